@@ -1,0 +1,108 @@
+//! `pirl bench`: throughput of the hot paths, measured on this machine, one core.
+
+use anyhow::Context;
+use pirl_core::{History, SplitMix64};
+use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, Scope, Workspace};
+use std::time::{Duration, Instant};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// How many histories the batch evaluator runs over.
+    #[arg(long, default_value_t = 100_000)]
+    histories: usize,
+    /// Seconds to spend on each measurement.
+    #[arg(long, default_value_t = 1.0)]
+    seconds: f64,
+}
+
+/// The PID template of the paper's sketch, on TrackPos.
+const PID_TEMPLATE: &str = "?0 * peek((?1 - h_TrackPos), -1) + ?2 * fold(+, (?1 - h_TrackPos)) \
+     + ?3 * (peek(h_TrackPos, -2) - peek(h_TrackPos, -1))";
+
+/// The PID sketch's conditional form, with two controllers.
+const PID_IF_TEMPLATE: &str = "if (?0 + ?1 * peek(h_TrackPos, -1) > 0) and (?2 + ?3 * peek(h_TrackPos, -1) > 0) \
+     then ?4 * peek((?5 - h_RPM), -1) + ?6 * fold(+, (?5 - h_RPM)) + ?7 * (peek(h_RPM, -2) - peek(h_RPM, -1)) \
+     else ?8 * peek((?9 - h_RPM), -1) + ?10 * fold(+, (?9 - h_RPM)) + ?11 * (peek(h_RPM, -2) - peek(h_RPM, -1))";
+
+pub fn run(args: &Args) -> anyhow::Result<()> {
+    anyhow::ensure!(args.histories > 0, "--histories must be at least 1");
+    let budget = Duration::from_secs_f64(args.seconds.max(0.01));
+    let sensors = vec!["TrackPos".to_string(), "RPM".to_string()];
+    let window = 5;
+    let histories = random_histories(args.histories, sensors.len(), window);
+    let batch = HistoryBatch::from_histories(sensors.len(), window, &histories);
+    println!("batch evaluator, {} histories, one core:", args.histories);
+    for (name, text) in [
+        ("PID template", PID_TEMPLATE),
+        ("PID template with if", PID_IF_TEMPLATE),
+    ] {
+        let program = parse_program(text).context("parsing a built-in benchmark template")?;
+        let expr = &program.outputs[0].body;
+        let compiled = CompiledExpr::new(expr, &sensors, window)?;
+        let mut workspace = Workspace::new();
+        let mut out = vec![0.0; batch.len()];
+        let mut theta = vec![0.5; compiled.params()];
+        let per_call = best_time(budget, || {
+            theta[0] += 1e-3;
+            compiled.eval(&batch, &theta, &mut workspace, &mut out);
+        });
+        let rate = (compiled.nodes() * batch.len()) as f64 / per_call;
+        println!(
+            "  {name:<22} {:>3} nodes  {:>8.3} ms/call  {:>8.2e} node-evaluations/s",
+            compiled.nodes(),
+            per_call * 1e3,
+            rate
+        );
+        let sample = &histories[..histories.len().min(10_000)];
+        let per_history = best_time(budget, || {
+            for history in sample {
+                let scope = Scope {
+                    history,
+                    sensor_names: &sensors,
+                    params: &theta,
+                };
+                std::hint::black_box(expr.eval(&scope).ok());
+            }
+        }) / sample.len() as f64;
+        println!(
+            "  {:<22}            {:>8.3} ms/call  {:>8.2e} node-evaluations/s (reference interpreter)",
+            "",
+            per_history * batch.len() as f64 * 1e3,
+            compiled.nodes() as f64 / per_history
+        );
+    }
+    Ok(())
+}
+
+fn random_histories(n: usize, sensors: usize, window: usize) -> Vec<History> {
+    let mut rng = SplitMix64::new(0x5eed);
+    let mut observation = vec![0.0; sensors];
+    (0..n)
+        .map(|_| {
+            let mut history = History::new(sensors, window);
+            observation
+                .iter_mut()
+                .for_each(|v| *v = rng.next_f64() * 2.0 - 1.0);
+            history.reset(&observation);
+            for _ in 1..window {
+                observation
+                    .iter_mut()
+                    .for_each(|v| *v = rng.next_f64() * 2.0 - 1.0);
+                history.push(&observation);
+            }
+            history
+        })
+        .collect()
+}
+
+/// The fastest of repeated runs of `f` within `budget`, in seconds.
+fn best_time(budget: Duration, mut f: impl FnMut()) -> f64 {
+    let started = Instant::now();
+    let mut best = f64::INFINITY;
+    while started.elapsed() < budget || best.is_infinite() {
+        let t = Instant::now();
+        f();
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    best
+}

@@ -1,0 +1,27 @@
+//! The shared vocabulary of pirl.
+//!
+//! Every other crate speaks in these terms: [`BoxSpace`] and [`ActionSpace`] describe what an
+//! environment observes and accepts (each observed channel carries a sensor name, so programs can
+//! say `h_TrackPos`), an [`Action`] is what a policy returns, a [`History`] is the fixed window of
+//! recent observations a policy reads, and the [`Env`] and [`Policy`] traits follow Gymnasium's
+//! conventions (`reset` with a seed; `step` returns reward, `terminated` and `truncated`).
+//! [`rollout`] runs a policy for many seeded episodes, in parallel, with results that do not
+//! depend on the thread count.
+
+#![warn(missing_docs)]
+
+mod action;
+mod env;
+mod history;
+mod policy;
+mod rollout;
+mod seed;
+mod space;
+
+pub use action::Action;
+pub use env::{Env, EnvError, Step, TimeLimit};
+pub use history::{History, DEFAULT_WINDOW};
+pub use policy::Policy;
+pub use rollout::{rollout, run_episode, Episode, ReturnStats};
+pub use seed::{episode_seed, SplitMix64};
+pub use space::{ActionSpace, BoxSpace, SpaceError};
