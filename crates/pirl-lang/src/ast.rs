@@ -343,6 +343,25 @@ impl Expr {
         }
     }
 
+    /// `peek(seq, index)` in normal form: `peek(tl^k(s), -j)` is `peek(s, -(j+k))`, the one tree
+    /// both notations parse to.
+    pub fn peek(seq: Seq, index: i64) -> Self {
+        let (mut seq, mut index) = (seq, index);
+        while index < 0 {
+            match seq {
+                Seq::Tail(inner) => {
+                    seq = *inner;
+                    index -= 1;
+                }
+                other => {
+                    seq = other;
+                    break;
+                }
+            }
+        }
+        Self::Peek { seq, index }
+    }
+
     /// `a op b`, boxed.
     pub fn binary(op: BinOp, lhs: Expr, rhs: Expr) -> Self {
         Self::Binary {

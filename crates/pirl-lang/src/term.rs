@@ -7,6 +7,27 @@
 use crate::ast::{BinOp, CmpOp, SensorRef};
 use crate::error::Pos;
 
+/// The children of a node kind, left to right, borrowed with `$borrow` (`&` or `&mut`): one
+/// list of the kinds' shapes for both kinds of access.
+macro_rules! children_of {
+    ($kind:expr, $($borrow:tt)+) => {{
+        use TermKind::*;
+        match $kind {
+            Number { .. }
+            | Param(_)
+            | Hole(_)
+            | Sensor(_)
+            | SensorVar(_)
+            | ActionVar(_)
+            | Action(_)
+            | NonTerminal(_) => vec![],
+            Peek(s, _) | Tail(s) | Fold(s) | Neg(s) | Not(s) => vec![$($borrow)+ **s],
+            Binary(_, a, b) | Cmp(_, a, b) | And(a, b) | Or(a, b) => vec![$($borrow)+ **a, $($borrow)+ **b],
+            If(c, a, b) => vec![$($borrow)+ **c, $($borrow)+ **a, $($borrow)+ **b],
+        }
+    }};
+}
+
 /// Deepest nesting the parser accepts; keeps every recursive pass far from the stack's end and
 /// JSON forms within serde_json's nesting limit.
 pub(crate) const MAX_DEPTH: u32 = 48;
@@ -43,13 +64,13 @@ pub(crate) enum TermKind {
 impl Term {
     /// A node over `children`, one deeper than the deepest of them.
     pub fn new(kind: TermKind, pos: Pos) -> Self {
-        let depth = 1 + kind.children().iter().map(|c| c.depth).max().unwrap_or(0);
+        let depth = 1 + children_of!(&kind, &).iter().map(|c| c.depth).max().unwrap_or(0);
         Self { kind, pos, depth }
     }
 
     /// The children, left to right.
     pub fn children(&self) -> Vec<&Term> {
-        self.kind.children()
+        children_of!(&self.kind, &)
     }
 
     /// Whether every result of the term (its leaves reached through `if` branches) is written
@@ -64,42 +85,10 @@ impl Term {
     }
 }
 
-impl TermKind {
-    fn children(&self) -> Vec<&Term> {
-        use TermKind::*;
-        match self {
-            Number { .. }
-            | Param(_)
-            | Hole(_)
-            | Sensor(_)
-            | SensorVar(_)
-            | ActionVar(_)
-            | Action(_)
-            | NonTerminal(_) => vec![],
-            Peek(s, _) | Tail(s) | Fold(s) | Neg(s) | Not(s) => vec![s],
-            Binary(_, a, b) | Cmp(_, a, b) | And(a, b) | Or(a, b) => vec![a, b],
-            If(c, a, b) => vec![c, a, b],
-        }
-    }
-}
-
 impl Term {
     /// Mutable access to the children, left to right.
     pub fn children_mut(&mut self) -> Vec<&mut Term> {
-        use TermKind::*;
-        match &mut self.kind {
-            Number { .. }
-            | Param(_)
-            | Hole(_)
-            | Sensor(_)
-            | SensorVar(_)
-            | ActionVar(_)
-            | Action(_)
-            | NonTerminal(_) => vec![],
-            Peek(s, _) | Tail(s) | Fold(s) | Neg(s) | Not(s) => vec![s],
-            Binary(_, a, b) | Cmp(_, a, b) | And(a, b) | Or(a, b) => vec![a, b],
-            If(c, a, b) => vec![c, a, b],
-        }
+        children_of!(&mut self.kind, &mut)
     }
 
     /// Calls `f` on every node, parents before children, left to right.

@@ -146,22 +146,7 @@ impl<'a> Typer<'a> {
                     "an action can only stand where the program's result is, not inside arithmetic or a condition",
                 ))
             }
-            Peek(seq, index) => {
-                let (mut seq, mut index) = (self.seq(seq)?, *index);
-                while index < 0 {
-                    match seq {
-                        Seq::Tail(inner) => {
-                            seq = *inner;
-                            index -= 1;
-                        }
-                        other => {
-                            seq = other;
-                            break;
-                        }
-                    }
-                }
-                Expr::Peek { seq, index }
-            }
+            Peek(seq, index) => Expr::peek(self.seq(seq)?, *index),
             Fold(seq) => Expr::Fold(self.seq(seq)?),
             Binary(op, a, b) => {
                 if self.sort_of(term) == Some(Sort::Seq) {

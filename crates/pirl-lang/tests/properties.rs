@@ -33,29 +33,11 @@ fn cmp_op() -> impl Strategy<Value = CmpOp> {
     prop::sample::select(vec![CmpOp::Lt, CmpOp::Le, CmpOp::Gt, CmpOp::Ge])
 }
 
-/// Rewrites `peek(tl(s), -k)` as `peek(s, -k-1)`, the one form the parser builds.
-fn peek(seq: Seq, index: i64) -> Expr {
-    let (mut seq, mut index) = (seq, index);
-    while index < 0 {
-        match seq {
-            Seq::Tail(inner) => {
-                seq = *inner;
-                index -= 1;
-            }
-            other => {
-                seq = other;
-                break;
-            }
-        }
-    }
-    Expr::Peek { seq, index }
-}
-
 fn leaf() -> impl Strategy<Value = Expr> {
     prop_oneof![
         dyadic().prop_map(Expr::Const),
         (0usize..3).prop_map(Expr::Param),
-        (sensor(), -3i64..3).prop_map(|(s, i)| peek(Seq::Sensor(s), i)),
+        (sensor(), -3i64..3).prop_map(|(s, i)| Expr::peek(Seq::Sensor(s), i)),
         sensor().prop_map(|s| Expr::Fold(Seq::Sensor(s))),
     ]
 }
@@ -96,7 +78,7 @@ fn expr() -> BoxedStrategy<Expr> {
             prop_oneof![
                 (bin_op(), inner.clone(), inner.clone()).prop_map(|(op, a, b)| Expr::binary(op, a, b)),
                 inner.clone().prop_map(|e| Expr::Neg(Box::new(e))),
-                (seq(leaf().boxed()), -3i64..3).prop_map(|(s, i)| peek(s, i)),
+                (seq(leaf().boxed()), -3i64..3).prop_map(|(s, i)| Expr::peek(s, i)),
                 seq(inner.clone()).prop_map(Expr::Fold),
                 (cond(leaf().boxed()), inner.clone(), inner).prop_map(|(c, a, b)| Expr::If {
                     cond: Box::new(c),
