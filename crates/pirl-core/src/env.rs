@@ -81,6 +81,7 @@ pub struct TimeLimit<E> {
     env: E,
     max_steps: usize,
     elapsed: usize,
+    id: Option<String>,
 }
 
 impl<E: Env> TimeLimit<E> {
@@ -90,7 +91,14 @@ impl<E: Env> TimeLimit<E> {
             env,
             max_steps,
             elapsed: 0,
+            id: None,
         }
+    }
+
+    /// Reports `id` (a registry id such as `CartPole-v0`) instead of the wrapped env's.
+    pub fn named(mut self, id: impl Into<String>) -> Self {
+        self.id = Some(id.into());
+        self
     }
 
     /// The step limit.
@@ -106,7 +114,7 @@ impl<E: Env> TimeLimit<E> {
 
 impl<E: Env> Env for TimeLimit<E> {
     fn id(&self) -> &str {
-        self.env.id()
+        self.id.as_deref().unwrap_or_else(|| self.env.id())
     }
     fn observation_space(&self) -> &BoxSpace {
         self.env.observation_space()

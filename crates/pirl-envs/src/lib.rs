@@ -1,0 +1,14 @@
+//! pirl's environments.
+//!
+//! The classic-control tasks of the paper's appendix, numerically the same as Gymnasium 1.4.0:
+//! the state evolves in float64 with Gymnasium's integration order, clipping, wrapping and
+//! thresholds, and observations are rounded to float32 as Gymnasium returns them. Initial states
+//! come from pirl's own portable generator, so a seed gives the same episode on every machine
+//! (not the episode Gymnasium's NumPy generator would give). [`make`] builds any of them by id.
+
+#![warn(missing_docs)]
+
+pub mod classic;
+mod registry;
+
+pub use registry::{make, EnvOptions, UnknownEnv, ENV_IDS};
