@@ -1,7 +1,8 @@
 //! `pirl bench`: throughput of the hot paths, measured on this machine, one core.
 
 use anyhow::Context;
-use pirl_core::{History, SplitMix64};
+use pirl_core::{Action, ActionSpace, History, SplitMix64};
+use pirl_envs::{make, EnvOptions, ENV_IDS};
 use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, Scope, Workspace};
 use std::time::{Duration, Instant};
 
@@ -27,6 +28,50 @@ const PID_IF_TEMPLATE: &str = "if (?0 + ?1 * peek(h_TrackPos, -1) > 0) and (?2 +
 pub fn run(args: &Args) -> anyhow::Result<()> {
     anyhow::ensure!(args.histories > 0, "--histories must be at least 1");
     let budget = Duration::from_secs_f64(args.seconds.max(0.01));
+    environments(budget)?;
+    evaluator(args, budget)
+}
+
+/// Steps per second of each registered environment with uniformly random actions.
+fn environments(budget: Duration) -> anyhow::Result<()> {
+    println!("environments, random actions, one core:");
+    for (id, _) in ENV_IDS {
+        let mut env = make(id, &EnvOptions::default())?;
+        let mut observation = vec![0.0; env.observation_space().dim()];
+        let mut rng = SplitMix64::new(1);
+        let space = env.action_space().clone();
+        let mut draw = move || match &space {
+            ActionSpace::Discrete { names } => {
+                Action::Discrete((rng.next_u64() % names.len() as u64) as usize)
+            }
+            ActionSpace::Continuous(bounds) => Action::Continuous(
+                bounds
+                    .low()
+                    .iter()
+                    .zip(bounds.high())
+                    .map(|(lo, hi)| lo + (hi - lo) * rng.next_f64())
+                    .collect(),
+            ),
+        };
+        env.reset(Some(0), &mut observation);
+        let started = Instant::now();
+        let mut steps = 0u64;
+        while started.elapsed() < budget {
+            for _ in 0..4096 {
+                if env.step(&draw(), &mut observation)?.done() {
+                    env.reset(None, &mut observation);
+                }
+            }
+            steps += 4096;
+        }
+        let rate = steps as f64 / started.elapsed().as_secs_f64();
+        println!("  {id:<16} {rate:>12.3e} steps/s");
+    }
+    Ok(())
+}
+
+/// Node-evaluations per second of the batch evaluator and of the interpreter.
+fn evaluator(args: &Args, budget: Duration) -> anyhow::Result<()> {
     let sensors = vec!["TrackPos".to_string(), "RPM".to_string()];
     let window = 5;
     let histories = random_histories(args.histories, sensors.len(), window);
