@@ -2,7 +2,7 @@
 //! state, observation and reward within 1e-9, every flag equal.
 
 use pirl_core::{Action, Env};
-use pirl_envs::classic::{Acrobot, CartPole, MountainCar, Pendulum};
+use pirl_envs::classic::{Acrobot, CartPole, Classic, MountainCar, Pendulum, Physics};
 use pirl_envs::{make, EnvOptions};
 use serde::Deserialize;
 
@@ -47,23 +47,20 @@ trait Replayable: Env {
     fn read(&self) -> Vec<f64>;
 }
 
-macro_rules! replayable {
-    ($env:ty, $n:literal) => {
-        impl Replayable for $env {
-            fn put(&mut self, state: &[f64], observation: &mut [f64]) {
-                let state: [f64; $n] = state.try_into().unwrap();
-                self.set_state(state, observation);
-            }
-            fn read(&self) -> Vec<f64> {
-                self.state().to_vec()
-            }
-        }
-    };
+impl<P: Physics> Replayable for Classic<P>
+where
+    P::State: for<'a> TryFrom<&'a [f64]> + AsRef<[f64]>,
+{
+    fn put(&mut self, state: &[f64], observation: &mut [f64]) {
+        let Ok(state) = P::State::try_from(state) else {
+            panic!("a {} state has the fixture's length", P::NAME)
+        };
+        self.set_state(state, observation);
+    }
+    fn read(&self) -> Vec<f64> {
+        self.state().as_ref().to_vec()
+    }
 }
-replayable!(CartPole, 4);
-replayable!(Acrobot, 4);
-replayable!(MountainCar, 2);
-replayable!(Pendulum, 2);
 
 fn replay(id: &str, mut inner: impl Replayable) {
     let fixture = fixture(id);

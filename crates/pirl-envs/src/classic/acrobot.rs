@@ -1,5 +1,5 @@
-use super::{discrete, observe, uniform};
-use pirl_core::{Action, ActionSpace, BoxSpace, Env, EnvError, SplitMix64, Step};
+use super::{discrete, observe, observe_all, symmetric, uniform, Classic, Physics};
+use pirl_core::{Action, ActionSpace, BoxSpace, SplitMix64};
 use std::f64::consts::PI;
 
 const LINK_LENGTH_1: f64 = 1.0;
@@ -20,56 +20,11 @@ const G: f64 = 9.8;
 /// Observation: `cos1`, `sin1`, `cos2`, `sin2` of the two joint angles, and the angular
 /// velocities `dtheta1`, `dtheta2`. Actions: torque -1, 0, +1 on the elbow. Reward -1 per step
 /// until the tip swings above the bar (reward 0 on that step).
-#[derive(Clone, Debug)]
-pub struct Acrobot {
-    observation_space: BoxSpace,
-    action_space: ActionSpace,
-    rng: SplitMix64,
-    state: [f64; 4],
-    terminated: bool,
-}
+pub type Acrobot = Classic<AcrobotPhysics>;
 
-impl Default for Acrobot {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl Acrobot {
-    /// An acrobot before its first reset.
-    pub fn new() -> Self {
-        let high = [1.0, 1.0, 1.0, 1.0, MAX_VEL_1, MAX_VEL_2].map(observe);
-        Self {
-            observation_space: BoxSpace::new(
-                ["cos1", "sin1", "cos2", "sin2", "dtheta1", "dtheta2"],
-                high.iter().map(|h| -h).collect(),
-                high.to_vec(),
-            )
-            .expect("valid space"),
-            action_space: ActionSpace::discrete(["torque_minus", "no_torque", "torque_plus"])
-                .expect("valid space"),
-            rng: SplitMix64::new(0),
-            state: [0.0; 4],
-            terminated: true,
-        }
-    }
-
-    /// The float64 state `[theta1, theta2, dtheta1, dtheta2]`.
-    pub fn state(&self) -> [f64; 4] {
-        self.state
-    }
-
-    /// Puts the acrobot in `state`, writing its observation.
-    pub fn set_state(&mut self, state: [f64; 4], observation: &mut [f64]) {
-        self.state = state;
-        self.terminated = false;
-        let [t1, t2, d1, d2] = state;
-        let values = [t1.cos(), t1.sin(), t2.cos(), t2.sin(), d1, d2];
-        for (o, v) in observation.iter_mut().zip(values) {
-            *o = observe(v);
-        }
-    }
-}
+/// The dynamics of [`Acrobot`]; the state is `[theta1, theta2, dtheta1, dtheta2]`.
+#[derive(Clone, Copy, Debug)]
+pub struct AcrobotPhysics;
 
 /// The time derivative of `[theta1, theta2, dtheta1, dtheta2, torque]`.
 fn dsdt(s: [f64; 5]) -> [f64; 5] {
@@ -119,34 +74,37 @@ fn wrap(mut x: f64, low: f64, high: f64) -> f64 {
     x
 }
 
-impl Env for Acrobot {
-    fn id(&self) -> &str {
-        "Acrobot"
+impl Physics for AcrobotPhysics {
+    type State = [f64; 4];
+    type Control = usize;
+    const NAME: &'static str = "Acrobot";
+
+    fn spaces() -> (BoxSpace, ActionSpace) {
+        let observation = symmetric(
+            &["cos1", "sin1", "cos2", "sin2", "dtheta1", "dtheta2"],
+            &[1.0, 1.0, 1.0, 1.0, MAX_VEL_1, MAX_VEL_2],
+        );
+        let actions =
+            ActionSpace::discrete(["torque_minus", "no_torque", "torque_plus"]).expect("valid space");
+        (observation, actions)
     }
 
-    fn observation_space(&self) -> &BoxSpace {
-        &self.observation_space
-    }
-
-    fn action_space(&self) -> &ActionSpace {
-        &self.action_space
-    }
-
-    fn reset(&mut self, seed: Option<u64>, observation: &mut [f64]) {
-        if let Some(seed) = seed {
-            self.rng = SplitMix64::new(seed);
-        }
+    fn initial_state(rng: &mut SplitMix64) -> [f64; 4] {
         // Gymnasium draws the initial state as float32.
-        let state = [0; 4].map(|_| observe(uniform(&mut self.rng, -0.1, 0.1)));
-        self.set_state(state, observation);
+        [0; 4].map(|_| observe(uniform(rng, -0.1, 0.1)))
     }
 
-    fn step(&mut self, action: &Action, observation: &mut [f64]) -> Result<Step, EnvError> {
-        let action = discrete(self.id(), action, 3)?;
-        if self.terminated {
-            return Err(EnvError::NeedsReset(self.id().into()));
-        }
-        let [t1, t2, d1, d2] = self.state;
+    fn observe(state: &[f64; 4], observation: &mut [f64]) {
+        let [t1, t2, d1, d2] = *state;
+        observe_all(&[t1.cos(), t1.sin(), t2.cos(), t2.sin(), d1, d2], observation);
+    }
+
+    fn control(action: &Action) -> Option<usize> {
+        discrete(action, 3)
+    }
+
+    fn advance(state: &[f64; 4], action: usize) -> ([f64; 4], f64, bool) {
+        let [t1, t2, d1, d2] = *state;
         let ns = rk4([t1, t2, d1, d2, AVAIL_TORQUE[action]], DT);
         let state = [
             wrap(ns[0], -PI, PI),
@@ -155,12 +113,6 @@ impl Env for Acrobot {
             ns[3].clamp(-MAX_VEL_2, MAX_VEL_2),
         ];
         let terminated = -state[0].cos() - (state[1] + state[0]).cos() > 1.0;
-        self.set_state(state, observation);
-        self.terminated = terminated;
-        Ok(Step {
-            reward: if terminated { 0.0 } else { -1.0 },
-            terminated,
-            truncated: false,
-        })
+        (state, if terminated { 0.0 } else { -1.0 }, terminated)
     }
 }

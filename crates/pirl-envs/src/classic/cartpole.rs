@@ -1,5 +1,5 @@
-use super::{discrete, observe, uniform};
-use pirl_core::{Action, ActionSpace, BoxSpace, Env, EnvError, SplitMix64, Step};
+use super::{discrete, observe_all, symmetric, uniform, Classic, Physics};
+use pirl_core::{Action, ActionSpace, BoxSpace, SplitMix64};
 
 const GRAVITY: f64 = 9.8;
 const MASS_CART: f64 = 1.0;
@@ -17,88 +17,42 @@ const X_THRESHOLD: f64 = 2.4;
 ///
 /// Observation: cart position `x`, cart velocity `x_dot`, pole angle `theta`, pole angular
 /// velocity `theta_dot`. Actions: 0 pushes left, 1 pushes right. Reward 1 per step, including
-/// the step that ends the episode (pole beyond 12°, cart beyond 2.4).
-#[derive(Clone, Debug)]
-pub struct CartPole {
-    observation_space: BoxSpace,
-    action_space: ActionSpace,
-    rng: SplitMix64,
-    state: [f64; 4],
-    terminated: bool,
-}
+/// the step that ends the episode (pole beyond 12°, cart beyond 2.4). Explicit Euler steps.
+pub type CartPole = Classic<CartPolePhysics>;
 
-impl Default for CartPole {
-    fn default() -> Self {
-        Self::new()
-    }
-}
+/// The dynamics of [`CartPole`]; the state is `[x, x_dot, theta, theta_dot]`.
+#[derive(Clone, Copy, Debug)]
+pub struct CartPolePhysics;
 
-impl CartPole {
-    /// A cart-pole before its first reset.
-    pub fn new() -> Self {
+impl Physics for CartPolePhysics {
+    type State = [f64; 4];
+    type Control = usize;
+    const NAME: &'static str = "CartPole";
+
+    fn spaces() -> (BoxSpace, ActionSpace) {
         let unbounded = f64::from(f32::MAX);
-        let high = [X_THRESHOLD * 2.0, unbounded, THETA_THRESHOLD * 2.0, unbounded].map(observe);
-        Self {
-            observation_space: BoxSpace::new(
-                ["x", "x_dot", "theta", "theta_dot"],
-                high.iter().map(|h| -h).collect(),
-                high.to_vec(),
-            )
-            .expect("valid space"),
-            action_space: ActionSpace::discrete(["push_left", "push_right"]).expect("valid space"),
-            rng: SplitMix64::new(0),
-            state: [0.0; 4],
-            terminated: true,
-        }
+        let observation = symmetric(
+            &["x", "x_dot", "theta", "theta_dot"],
+            &[X_THRESHOLD * 2.0, unbounded, THETA_THRESHOLD * 2.0, unbounded],
+        );
+        let actions = ActionSpace::discrete(["push_left", "push_right"]).expect("valid space");
+        (observation, actions)
     }
 
-    /// The float64 state `[x, x_dot, theta, theta_dot]`.
-    pub fn state(&self) -> [f64; 4] {
-        self.state
+    fn initial_state(rng: &mut SplitMix64) -> [f64; 4] {
+        [0; 4].map(|_| uniform(rng, -0.05, 0.05))
     }
 
-    /// Puts the system in `state` (as Gymnasium's `env.unwrapped.state = …`), writing its
-    /// observation.
-    pub fn set_state(&mut self, state: [f64; 4], observation: &mut [f64]) {
-        self.state = state;
-        self.terminated = false;
-        self.observe(observation);
+    fn observe(state: &[f64; 4], observation: &mut [f64]) {
+        observe_all(state, observation);
     }
 
-    fn observe(&self, observation: &mut [f64]) {
-        for (o, s) in observation.iter_mut().zip(self.state) {
-            *o = observe(s);
-        }
-    }
-}
-
-impl Env for CartPole {
-    fn id(&self) -> &str {
-        "CartPole"
+    fn control(action: &Action) -> Option<usize> {
+        discrete(action, 2)
     }
 
-    fn observation_space(&self) -> &BoxSpace {
-        &self.observation_space
-    }
-
-    fn action_space(&self) -> &ActionSpace {
-        &self.action_space
-    }
-
-    fn reset(&mut self, seed: Option<u64>, observation: &mut [f64]) {
-        if let Some(seed) = seed {
-            self.rng = SplitMix64::new(seed);
-        }
-        let state = [0; 4].map(|_| uniform(&mut self.rng, -0.05, 0.05));
-        self.set_state(state, observation);
-    }
-
-    fn step(&mut self, action: &Action, observation: &mut [f64]) -> Result<Step, EnvError> {
-        let action = discrete(self.id(), action, 2)?;
-        if self.terminated {
-            return Err(EnvError::NeedsReset(self.id().into()));
-        }
-        let [mut x, mut x_dot, mut theta, mut theta_dot] = self.state;
+    fn advance(state: &[f64; 4], action: usize) -> ([f64; 4], f64, bool) {
+        let [mut x, mut x_dot, mut theta, mut theta_dot] = *state;
         let force = if action == 1 { FORCE_MAG } else { -FORCE_MAG };
         let costheta = theta.cos();
         let sintheta = theta.sin();
@@ -110,17 +64,10 @@ impl Env for CartPole {
         x_dot += TAU * xacc;
         theta += TAU * theta_dot;
         theta_dot += TAU * thetaacc;
-        self.state = [x, x_dot, theta, theta_dot];
         // Gymnasium's comparisons, not a range test: a NaN state does not terminate there.
         #[allow(clippy::manual_range_contains)]
         let terminated =
             x < -X_THRESHOLD || x > X_THRESHOLD || theta < -THETA_THRESHOLD || theta > THETA_THRESHOLD;
-        self.terminated = terminated;
-        self.observe(observation);
-        Ok(Step {
-            reward: 1.0,
-            terminated: self.terminated,
-            truncated: false,
-        })
+        ([x, x_dot, theta, theta_dot], 1.0, terminated)
     }
 }

@@ -1,5 +1,5 @@
-use super::{discrete, observe, uniform};
-use pirl_core::{Action, ActionSpace, BoxSpace, Env, EnvError, SplitMix64, Step};
+use super::{discrete, observe, observe_all, uniform, Classic, Physics};
+use pirl_core::{Action, ActionSpace, BoxSpace, SplitMix64};
 
 const MIN_POSITION: f64 = -1.2;
 const MAX_POSITION: f64 = 0.6;
@@ -12,79 +12,42 @@ const GRAVITY: f64 = 0.0025;
 ///
 /// Observation: `position`, `velocity`. Actions: 0 accelerates left, 1 coasts, 2 accelerates
 /// right. Reward -1 per step; the episode ends when the car reaches the flag at 0.5.
-#[derive(Clone, Debug)]
-pub struct MountainCar {
-    observation_space: BoxSpace,
-    action_space: ActionSpace,
-    rng: SplitMix64,
-    state: [f64; 2],
-    terminated: bool,
-}
+pub type MountainCar = Classic<MountainCarPhysics>;
 
-impl Default for MountainCar {
-    fn default() -> Self {
-        Self::new()
-    }
-}
+/// The dynamics of [`MountainCar`]; the state is `[position, velocity]`.
+#[derive(Clone, Copy, Debug)]
+pub struct MountainCarPhysics;
 
-impl MountainCar {
-    /// A mountain car before its first reset.
-    pub fn new() -> Self {
-        Self {
-            observation_space: BoxSpace::new(
-                ["position", "velocity"],
-                vec![observe(MIN_POSITION), observe(-MAX_SPEED)],
-                vec![observe(MAX_POSITION), observe(MAX_SPEED)],
-            )
-            .expect("valid space"),
-            action_space: ActionSpace::discrete(["left", "coast", "right"]).expect("valid space"),
-            rng: SplitMix64::new(0),
-            state: [0.0; 2],
-            terminated: true,
-        }
+impl Physics for MountainCarPhysics {
+    type State = [f64; 2];
+    type Control = usize;
+    const NAME: &'static str = "MountainCar";
+
+    fn spaces() -> (BoxSpace, ActionSpace) {
+        let observation = BoxSpace::new(
+            ["position", "velocity"],
+            vec![observe(MIN_POSITION), observe(-MAX_SPEED)],
+            vec![observe(MAX_POSITION), observe(MAX_SPEED)],
+        )
+        .expect("valid space");
+        let actions = ActionSpace::discrete(["left", "coast", "right"]).expect("valid space");
+        (observation, actions)
     }
 
-    /// The float64 state `[position, velocity]`.
-    pub fn state(&self) -> [f64; 2] {
-        self.state
+    fn initial_state(rng: &mut SplitMix64) -> [f64; 2] {
+        [uniform(rng, -0.6, -0.4), 0.0]
     }
 
-    /// Puts the car in `state`, writing its observation.
-    pub fn set_state(&mut self, state: [f64; 2], observation: &mut [f64]) {
-        self.state = state;
-        self.terminated = false;
-        observation[0] = observe(state[0]);
-        observation[1] = observe(state[1]);
-    }
-}
-
-impl Env for MountainCar {
-    fn id(&self) -> &str {
-        "MountainCar"
+    fn observe(state: &[f64; 2], observation: &mut [f64]) {
+        observe_all(state, observation);
     }
 
-    fn observation_space(&self) -> &BoxSpace {
-        &self.observation_space
+    fn control(action: &Action) -> Option<usize> {
+        discrete(action, 3)
     }
 
-    fn action_space(&self) -> &ActionSpace {
-        &self.action_space
-    }
-
-    fn reset(&mut self, seed: Option<u64>, observation: &mut [f64]) {
-        if let Some(seed) = seed {
-            self.rng = SplitMix64::new(seed);
-        }
-        let position = uniform(&mut self.rng, -0.6, -0.4);
-        self.set_state([position, 0.0], observation);
-    }
-
-    fn step(&mut self, action: &Action, observation: &mut [f64]) -> Result<Step, EnvError> {
-        let action = discrete(self.id(), action, 3)?;
-        if self.terminated {
-            return Err(EnvError::NeedsReset(self.id().into()));
-        }
-        let [mut position, mut velocity] = self.state;
+    fn advance(state: &[f64; 2], action: usize) -> ([f64; 2], f64, bool) {
+        let [mut position, mut velocity] = *state;
         velocity += (action as f64 - 1.0) * FORCE + (3.0 * position).cos() * (-GRAVITY);
         velocity = velocity.clamp(-MAX_SPEED, MAX_SPEED);
         position += velocity;
@@ -93,12 +56,6 @@ impl Env for MountainCar {
             velocity = 0.0;
         }
         let terminated = position >= GOAL_POSITION && velocity >= 0.0;
-        self.set_state([position, velocity], observation);
-        self.terminated = terminated;
-        Ok(Step {
-            reward: -1.0,
-            terminated: self.terminated,
-            truncated: false,
-        })
+        ([position, velocity], -1.0, terminated)
     }
 }
