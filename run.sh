@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Sets up a fresh machine and runs pirl's main job.
 #
-# Today the main job shows the paper's programs in both notations and measures the batch
-# evaluator; `pirl reproduce` (the paper's tables) joins it as the environments, oracles and
-# NDPS land.
+# Today the main job shows the paper's programs, evaluates the appendix's classic-control
+# programs, and runs the benchmarks; `pirl reproduce` (the paper's tables) joins it as the oracles
+# and NDPS land.
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -16,5 +16,10 @@ for program in examples/policies/*.pirl; do
     echo "== $program"
     "$pirl" show --style appendix "$program"
 done
+echo
+# The appendix's programs in today's Gymnasium dynamics (SPEC.md: they fall short of Table 6).
+"$pirl" eval --policy examples/policies/cartpole.pirl --episodes 100
+"$pirl" eval --policy examples/policies/acrobot.pirl --episodes 100 --max-steps 200
+"$pirl" eval --policy examples/policies/mountaincar.pirl --episodes 100
 echo
 "$pirl" bench

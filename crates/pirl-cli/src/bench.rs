@@ -1,9 +1,9 @@
 //! `pirl bench`: throughput of the hot paths, measured on this machine, one core.
 
 use anyhow::Context;
-use pirl_core::{Action, ActionSpace, History, SplitMix64};
-use pirl_envs::{make, EnvOptions, ENV_IDS};
-use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, Scope, Workspace};
+use pirl_core::{rollout, Action, ActionSpace, History, SplitMix64};
+use pirl_envs::{make, EnvOptions, EnvSpec, ENV_IDS};
+use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, ProgramPolicy, Scope, Workspace};
 use std::time::{Duration, Instant};
 
 #[derive(clap::Args)]
@@ -29,12 +29,41 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     anyhow::ensure!(args.histories > 0, "--histories must be at least 1");
     let budget = Duration::from_secs_f64(args.seconds.max(0.01));
     environments(budget)?;
+    program_episodes(budget)?;
     evaluator(args, budget)
+}
+
+/// The appendix's CartPole program (Figure 9).
+const CARTPOLE_PROGRAM: &str = "if (fold(+, h0) - hd(h3)) > 0 then 0 else 1";
+
+/// Episodes per second of a program policy, as `pirl eval` plays them, on one thread.
+fn program_episodes(budget: Duration) -> anyhow::Result<()> {
+    let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default())?;
+    let probe = spec.make();
+    let program = parse_program(CARTPOLE_PROGRAM).context("parsing the benchmark program")?;
+    let policy = ProgramPolicy::new(&program, probe.observation_space(), probe.action_space())?;
+    let one_core = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
+    let episodes = 1000;
+    let mut steps = 0;
+    let per_batch = best_time(budget, || {
+        let played = one_core
+            .install(|| rollout(|| spec.make(), &policy, episodes, 0))
+            .expect("valid program");
+        steps = played.iter().map(|e| e.length).sum::<usize>();
+    });
+    outln!("pirl eval, appendix CartPole program on CartPole-v0, one core:");
+    outln!(
+        "  {:>12.3e} episodes/s  {:>12.3e} steps/s  (100 episodes in {:.3} ms)",
+        episodes as f64 / per_batch,
+        steps as f64 / per_batch,
+        per_batch * 100.0 / episodes as f64 * 1e3
+    );
+    Ok(())
 }
 
 /// Steps per second of each registered environment with uniformly random actions.
 fn environments(budget: Duration) -> anyhow::Result<()> {
-    println!("environments, random actions, one core:");
+    outln!("environments, random actions, one core:");
     for (id, _) in ENV_IDS {
         let mut env = make(id, &EnvOptions::default())?;
         let mut observation = vec![0.0; env.observation_space().dim()];
@@ -65,7 +94,7 @@ fn environments(budget: Duration) -> anyhow::Result<()> {
             steps += 4096;
         }
         let rate = steps as f64 / started.elapsed().as_secs_f64();
-        println!("  {id:<16} {rate:>12.3e} steps/s");
+        outln!("  {id:<16} {rate:>12.3e} steps/s");
     }
     Ok(())
 }
@@ -76,7 +105,7 @@ fn evaluator(args: &Args, budget: Duration) -> anyhow::Result<()> {
     let window = 5;
     let histories = random_histories(args.histories, sensors.len(), window);
     let batch = HistoryBatch::from_histories(sensors.len(), window, &histories);
-    println!("batch evaluator, {} histories, one core:", args.histories);
+    outln!("batch evaluator, {} histories, one core:", args.histories);
     for (name, text) in [
         ("PID template", PID_TEMPLATE),
         ("PID template with if", PID_IF_TEMPLATE),
@@ -92,7 +121,7 @@ fn evaluator(args: &Args, budget: Duration) -> anyhow::Result<()> {
             compiled.eval(&batch, &theta, &mut workspace, &mut out);
         });
         let rate = (compiled.nodes() * batch.len()) as f64 / per_call;
-        println!(
+        outln!(
             "  {name:<22} {:>3} nodes  {:>8.3} ms/call  {:>8.2e} node-evaluations/s",
             compiled.nodes(),
             per_call * 1e3,
@@ -109,7 +138,7 @@ fn evaluator(args: &Args, budget: Duration) -> anyhow::Result<()> {
                 std::hint::black_box(expr.eval(&scope).ok());
             }
         }) / sample.len() as f64;
-        println!(
+        outln!(
             "  {:<22}            {:>8.3} ms/call  {:>8.2e} node-evaluations/s (reference interpreter)",
             "",
             per_history * batch.len() as f64 * 1e3,

@@ -1,6 +1,16 @@
 //! `pirl`: programmatically interpretable reinforcement learning from the command line.
 
+/// `println!` that returns the write's error instead of panicking, so that a closed pipe
+/// (`pirl bench | head`) ends the output quietly.
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout(), $($arg)*)?
+    }};
+}
+
 mod bench;
+mod eval;
 mod show;
 
 use clap::{Parser, Subcommand};
@@ -21,6 +31,8 @@ struct Cli {
 enum Command {
     /// Parse a policy program and print it in canonical form (or as JSON).
     Show(show::Args),
+    /// Run a program for seeded episodes of an environment and report its return.
+    Eval(eval::Args),
     /// Measure the speed of pirl's hot paths on this machine.
     Bench(bench::Args),
 }
@@ -41,10 +53,12 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Show(args) => show::run(&args),
+        Command::Eval(args) => eval::run(&args),
         Command::Bench(args) => bench::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(error) if is_closed_pipe(&error) => ExitCode::SUCCESS,
         Err(error) => match error.downcast_ref::<InputError>() {
             Some(input) => {
                 eprintln!("{input}");
@@ -56,4 +70,11 @@ fn main() -> ExitCode {
             }
         },
     }
+}
+
+/// Whether the error is the reader of our output having gone away.
+fn is_closed_pipe(error: &anyhow::Error) -> bool {
+    error
+        .downcast_ref::<std::io::Error>()
+        .is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe)
 }

@@ -28,13 +28,13 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let (name, text) = read_source(&args.file)?;
     let program = parse_program(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&program)?);
+        outln!("{}", serde_json::to_string_pretty(&program)?);
     } else {
         let style = match args.style {
             StyleArg::Paper => Style::Paper,
             StyleArg::Appendix => Style::Appendix,
         };
-        print!("{}", program.to_text(style));
+        outln!("{}", program.to_text(style).trim_end());
     }
     Ok(())
 }

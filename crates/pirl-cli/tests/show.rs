@@ -1,43 +1,18 @@
 //! `pirl show` end to end: canonical text, JSON, and errors with exit code 2.
 
-use std::io::Write;
-use std::path::PathBuf;
-use std::process::{Command, Output, Stdio};
+mod common;
 
-fn pirl(args: &[&str], stdin: Option<&str>) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_pirl"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.unwrap_or("").as_bytes())
-        .unwrap();
-    child.wait_with_output().unwrap()
-}
-
-fn example(name: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/policies")
-        .join(name)
-        .display()
-        .to_string()
-}
+use common::{example, pirl};
 
 #[test]
 fn shows_an_example_in_both_styles() {
-    let paper = pirl(&["show", &example("cartpole.pirl")], None);
+    let paper = pirl(&["show", &example("cartpole.pirl")], "");
     assert!(paper.status.success());
     assert_eq!(
         String::from_utf8(paper.stdout).unwrap(),
         "#! env=CartPole-v0 window=5\nif fold(+, h0) - peek(h3, -1) > 0.0 then 0 else 1\n"
     );
-    let appendix = pirl(&["show", "--style", "appendix", &example("cartpole.pirl")], None);
+    let appendix = pirl(&["show", "--style", "appendix", &example("cartpole.pirl")], "");
     assert!(String::from_utf8(appendix.stdout)
         .unwrap()
         .contains("- hd(h3) > 0.0"));
@@ -45,10 +20,7 @@ fn shows_an_example_in_both_styles() {
 
 #[test]
 fn reads_standard_input_and_prints_json() {
-    let out = pirl(
-        &["show", "--json", "-"],
-        Some("steer = 0.5 * (0.0 - hd(h_TrackPos))\n"),
-    );
+    let out = pirl(&["show", "--json", "-"], "steer = 0.5 * (0.0 - hd(h_TrackPos))\n");
     assert!(out.status.success());
     let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(json["outputs"][0]["name"], "steer");
@@ -60,7 +32,7 @@ fn a_bad_program_is_reported_with_file_line_and_column() {
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("bad.pirl");
     std::fs::write(&file, "# a comment\nif hd(h0) > 0 then 1\n").unwrap();
-    let out = pirl(&["show", file.to_str().unwrap()], None);
+    let out = pirl(&["show", file.to_str().unwrap()], "");
     assert_eq!(out.status.code(), Some(2));
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert_eq!(
@@ -72,7 +44,7 @@ fn a_bad_program_is_reported_with_file_line_and_column() {
     );
     assert!(out.stdout.is_empty());
 
-    let stdin = pirl(&["show", "-"], Some("hd(h0) +"));
+    let stdin = pirl(&["show", "-"], "hd(h0) +");
     assert_eq!(stdin.status.code(), Some(2));
     assert!(String::from_utf8(stdin.stderr)
         .unwrap()
@@ -82,7 +54,7 @@ fn a_bad_program_is_reported_with_file_line_and_column() {
 
 #[test]
 fn a_missing_file_is_an_error_not_a_panic() {
-    let out = pirl(&["show", "/nonexistent/policy.pirl"], None);
+    let out = pirl(&["show", "/nonexistent/policy.pirl"], "");
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert!(

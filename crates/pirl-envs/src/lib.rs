@@ -11,4 +11,4 @@
 pub mod classic;
 mod registry;
 
-pub use registry::{make, EnvOptions, UnknownEnv, ENV_IDS};
+pub use registry::{make, EnvOptions, EnvSpec, UnknownEnv, ENV_IDS};

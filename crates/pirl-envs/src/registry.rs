@@ -29,20 +29,55 @@ pub struct UnknownEnv {
     pub known: String,
 }
 
+/// A registered environment with its options, checked: building it cannot fail, so it can be
+/// built once per worker thread.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct EnvSpec {
+    id: &'static str,
+    max_steps: usize,
+}
+
+impl EnvSpec {
+    /// The spec of the environment registered as `id`, with its time limit (or
+    /// `options.max_steps`).
+    pub fn new(id: &str, options: &EnvOptions) -> Result<Self, UnknownEnv> {
+        let Some(&(id, limit)) = ENV_IDS.iter().find(|(known, _)| *known == id) else {
+            return Err(UnknownEnv {
+                id: id.to_string(),
+                known: ENV_IDS.iter().map(|(id, _)| *id).collect::<Vec<_>>().join(", "),
+            });
+        };
+        Ok(Self {
+            id,
+            max_steps: options.max_steps.unwrap_or(limit),
+        })
+    }
+
+    /// The registry id.
+    pub fn id(&self) -> &'static str {
+        self.id
+    }
+
+    /// The step limit episodes are truncated at.
+    pub fn max_steps(&self) -> usize {
+        self.max_steps
+    }
+
+    /// A fresh environment, before its first reset.
+    pub fn make(&self) -> Box<dyn Env> {
+        let limited = |env: Box<dyn Env>| -> Box<dyn Env> {
+            Box::new(TimeLimit::new(env, self.max_steps).named(self.id))
+        };
+        match self.id.split('-').next() {
+            Some("CartPole") => limited(Box::<CartPole>::default()),
+            Some("Acrobot") => limited(Box::<Acrobot>::default()),
+            Some("MountainCar") => limited(Box::<MountainCar>::default()),
+            _ => limited(Box::<Pendulum>::default()),
+        }
+    }
+}
+
 /// The environment registered as `id`, with its time limit (or `options.max_steps`).
 pub fn make(id: &str, options: &EnvOptions) -> Result<Box<dyn Env>, UnknownEnv> {
-    let Some(&(_, limit)) = ENV_IDS.iter().find(|(known, _)| *known == id) else {
-        return Err(UnknownEnv {
-            id: id.to_string(),
-            known: ENV_IDS.iter().map(|(id, _)| *id).collect::<Vec<_>>().join(", "),
-        });
-    };
-    let max_steps = options.max_steps.unwrap_or(limit);
-    let limited = |env: Box<dyn Env>| -> Box<dyn Env> { Box::new(TimeLimit::new(env, max_steps).named(id)) };
-    Ok(match id.split('-').next() {
-        Some("CartPole") => limited(Box::<CartPole>::default()),
-        Some("Acrobot") => limited(Box::<Acrobot>::default()),
-        Some("MountainCar") => limited(Box::<MountainCar>::default()),
-        _ => limited(Box::<Pendulum>::default()),
-    })
+    EnvSpec::new(id, options).map(|spec| spec.make())
 }

@@ -1,0 +1,33 @@
+//! Running the `pirl` binary from tests.
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::{Command, Output, Stdio};
+
+/// Runs `pirl` with `args`, feeding `stdin`, with extra environment variables.
+pub fn pirl_with(args: &[&str], stdin: &str, vars: &[(&str, &str)]) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_pirl"))
+        .args(args)
+        .envs(vars.iter().copied())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
+    child.wait_with_output().unwrap()
+}
+
+/// Runs `pirl` with `args`, feeding `stdin`.
+pub fn pirl(args: &[&str], stdin: &str) -> Output {
+    pirl_with(args, stdin, &[])
+}
+
+/// The path of a shipped example program.
+pub fn example(name: &str) -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/policies")
+        .join(name)
+        .display()
+        .to_string()
+}
