@@ -4,6 +4,7 @@ use anyhow::Context;
 use pirl_core::{rollout, Action, ActionSpace, History, SplitMix64};
 use pirl_envs::{make, EnvOptions, EnvSpec, ENV_IDS};
 use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, ProgramPolicy, Scope, Workspace};
+use pirl_neural::{train_oracle, OracleConfig, Outcome, Progress, RunOptions};
 use std::time::{Duration, Instant};
 
 #[derive(clap::Args)]
@@ -14,6 +15,9 @@ pub struct Args {
     /// Seconds to spend on each measurement.
     #[arg(long, default_value_t = 1.0)]
     seconds: f64,
+    /// Also train every default oracle (seed 0) on one core and report the wall-clock time.
+    #[arg(long)]
+    oracles: bool,
 }
 
 /// The PID template of the paper's sketch, on TrackPos.
@@ -30,7 +34,44 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let budget = Duration::from_secs_f64(args.seconds.max(0.01));
     environments(budget)?;
     program_episodes(budget)?;
-    evaluator(args, budget)
+    evaluator(args, budget)?;
+    if args.oracles {
+        oracles()?;
+    }
+    Ok(())
+}
+
+/// Wall-clock time to train each default oracle configuration from seed 0, on one core.
+fn oracles() -> anyhow::Result<()> {
+    let one_core = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
+    outln!("oracle training, default configurations, seed 0, one core:");
+    for env in ["CartPole-v0", "Acrobot-v1", "MountainCar-v0", "Pendulum-v1"] {
+        let config = OracleConfig::default_for(env)?;
+        let dir = std::env::temp_dir().join(format!("pirl-bench-oracle-{}-{env}", std::process::id()));
+        let started = Instant::now();
+        let outcome = one_core.install(|| {
+            let mut go_on = |_: &Progress| true;
+            let options = RunOptions {
+                dir: &dir,
+                checkpoint_every: usize::MAX,
+                final_episodes: 100,
+                progress: &mut go_on,
+            };
+            train_oracle(&config, 0, options)
+        })?;
+        let seconds = started.elapsed().as_secs_f64();
+        std::fs::remove_dir_all(&dir).ok();
+        if let Outcome::Trained(trained) = outcome {
+            outln!(
+                "  {env:<16} {} {:>7} steps {seconds:>7.1} s  greedy 100 episodes {:.2} ± {:.2}",
+                config.algo.name(),
+                trained.steps,
+                trained.evaluation.mean,
+                trained.evaluation.std
+            );
+        }
+    }
+    Ok(())
 }
 
 /// The appendix's CartPole program (Figure 9).

@@ -11,7 +11,9 @@ macro_rules! outln {
 
 mod bench;
 mod eval;
+mod plot;
 mod show;
+mod train;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -33,6 +35,8 @@ enum Command {
     Show(show::Args),
     /// Run a program for seeded episodes of an environment and report its return.
     Eval(eval::Args),
+    /// Train a neural oracle (dueling double DQN, DDPG or TD3) on an environment.
+    TrainOracle(train::Args),
     /// Measure the speed of pirl's hot paths on this machine.
     Bench(bench::Args),
 }
@@ -54,6 +58,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Show(args) => show::run(&args),
         Command::Eval(args) => eval::run(&args),
+        Command::TrainOracle(args) => train::run(&args),
         Command::Bench(args) => bench::run(&args),
     };
     match result {

@@ -12,6 +12,7 @@
 
 mod action;
 mod env;
+mod files;
 mod history;
 mod policy;
 mod rollout;
@@ -20,6 +21,7 @@ mod space;
 
 pub use action::Action;
 pub use env::{Env, EnvError, Step, TimeLimit};
+pub use files::write_atomically;
 pub use history::{History, DEFAULT_WINDOW};
 pub use policy::Policy;
 pub use rollout::{rollout, run_episode, Episode, ReturnStats};

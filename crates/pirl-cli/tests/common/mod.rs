@@ -1,5 +1,8 @@
 //! Running the `pirl` binary from tests.
 
+// Each test binary includes this module and uses only part of it.
+#![allow(dead_code)]
+
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::{Command, Output, Stdio};

@@ -1,0 +1,298 @@
+//! Training an oracle from a configuration: choosing the agent, checkpointing to a directory,
+//! resuming, the final evaluation, and loading a trained oracle back.
+//!
+//! A run directory holds `train-state.{json,safetensors}` (everything needed to resume,
+//! rewritten at each checkpoint) and, once training is done, `oracle.{json,safetensors}` (the
+//! network and what it was trained on).
+
+use crate::checkpoint::{CheckpointError, NetworkMeta, Store};
+use crate::config::{Algo, OracleConfig};
+use crate::dqn::DqnAgent;
+use crate::policy::{Network, NeuralPolicy};
+use crate::td3::Td3Agent;
+use crate::train::{
+    run, Agent, Control, CurvePoint, Evaluator, Finish, LoopMeta, Model, Progress, Snapshot, TrainError,
+};
+use pirl_core::{rollout, ActionSpace, Env, ReturnStats, SplitMix64};
+use pirl_envs::{EnvOptions, EnvSpec};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// Seeds of evaluation episodes are drawn apart from training ones.
+const EVAL_SALT: u64 = 0x0e7a_1ba5_e5ee_d000;
+/// The final evaluation uses other episodes again than the periodic ones.
+const FINAL_SALT: u64 = 0xf1a1_0000_5eed_0001;
+/// Network initialisation draws from its own stream.
+const INIT_SALT: u64 = 0x1417_0000_0000_0001;
+/// The checkpoint format version this build writes and reads.
+const FORMAT_VERSION: u32 = 1;
+
+/// The stem of a trained oracle's files.
+pub const ORACLE_FILE: &str = "oracle";
+/// The stem of the resumable training state's files.
+pub const TRAIN_STATE_FILE: &str = "train-state";
+
+/// What `oracle.json` says.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OracleManifest {
+    /// Always `pirl-oracle`.
+    pub format: String,
+    /// The format version.
+    pub version: u32,
+    /// The pirl version that wrote it.
+    pub pirl: String,
+    /// The training configuration (environment, algorithm, hyperparameters).
+    pub config: OracleConfig,
+    /// The run's seed.
+    pub seed: u64,
+    /// Environment steps trained.
+    pub step: usize,
+    /// The network.
+    pub network: NetworkMeta,
+}
+
+/// What `train-state.json` says.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TrainStateManifest {
+    format: String,
+    version: u32,
+    pirl: String,
+    config: OracleConfig,
+    seed: u64,
+    state: LoopMeta,
+}
+
+/// How a run went.
+#[derive(Clone, Debug)]
+pub enum Outcome {
+    /// Training finished: the oracle is written and evaluated.
+    Trained(Box<TrainedOracle>),
+    /// Training stopped on request; `train-state` holds the run at `step`.
+    Interrupted {
+        /// Where the run stopped.
+        step: usize,
+    },
+}
+
+/// A trained oracle with its record.
+#[derive(Clone, Debug)]
+pub struct TrainedOracle {
+    /// The network (the best of the periodic evaluations).
+    pub network: Network,
+    /// The learning curve.
+    pub curve: Vec<CurvePoint>,
+    /// Environment steps taken.
+    pub steps: usize,
+    /// The final greedy evaluation.
+    pub evaluation: ReturnStats,
+    /// Its episode returns.
+    pub returns: Vec<f64>,
+}
+
+/// How a run is driven.
+pub struct RunOptions<'a> {
+    /// Where checkpoints and the oracle go.
+    pub dir: &'a Path,
+    /// Steps between checkpoints.
+    pub checkpoint_every: usize,
+    /// Episodes of the final evaluation.
+    pub final_episodes: usize,
+    /// Progress reports; returning false stops the run at the end of the episode.
+    pub progress: &'a mut dyn FnMut(&Progress) -> bool,
+}
+
+/// The environment a configuration trains on.
+pub fn env_spec(config: &OracleConfig) -> Result<EnvSpec, TrainError> {
+    EnvSpec::new(
+        &config.env,
+        &EnvOptions {
+            max_steps: config.max_steps,
+        },
+    )
+    .map_err(|e| TrainError::Unsuitable(e.to_string()))
+}
+
+/// Trains per `config` from `seed`, checkpointing into `options.dir`.
+pub fn train_oracle(config: &OracleConfig, seed: u64, options: RunOptions) -> Result<Outcome, TrainError> {
+    train_from(config, seed, options, None)
+}
+
+/// Resumes the run whose state is in `options.dir`, with its own configuration and seed (its
+/// step budget replaced by `total_steps` if given).
+pub fn resume_oracle(options: RunOptions, total_steps: Option<usize>) -> Result<Outcome, TrainError> {
+    let (manifest, store): (TrainStateManifest, Store) = Store::read(options.dir, TRAIN_STATE_FILE)?;
+    check_format(
+        &manifest.format,
+        manifest.version,
+        "pirl-train-state",
+        options.dir,
+    )?;
+    let mut config = manifest.config;
+    if let Some(steps) = total_steps {
+        config.set_total_steps(steps);
+    }
+    let snapshot = Snapshot {
+        meta: manifest.state,
+        store,
+    };
+    train_from(&config, manifest.seed, options, Some(snapshot))
+}
+
+fn check_format(format: &str, version: u32, expected: &str, dir: &Path) -> Result<(), CheckpointError> {
+    if format != expected || version != FORMAT_VERSION {
+        return Err(CheckpointError::Manifest {
+            path: dir.to_path_buf(),
+            message: format!(
+                "expected {expected} version {FORMAT_VERSION}, found {format} version {version}"
+            ),
+        });
+    }
+    Ok(())
+}
+
+fn train_from(
+    config: &OracleConfig,
+    seed: u64,
+    options: RunOptions,
+    resume: Option<Snapshot>,
+) -> Result<Outcome, TrainError> {
+    let spec = env_spec(config)?;
+    let probe = spec.make();
+    let obs_dim = probe.observation_space().dim();
+    let mut init = SplitMix64::new(seed ^ INIT_SALT);
+    match (config.algo, probe.action_space().clone()) {
+        (Algo::Dqn, ActionSpace::Discrete { names }) => {
+            let dqn = config
+                .dqn
+                .clone()
+                .ok_or_else(|| TrainError::Unsuitable("no [dqn] section".into()))?;
+            let agent = DqnAgent::new(dqn, obs_dim, names.len(), &mut init);
+            drive(config, seed, &spec, agent, options, resume)
+        }
+        (Algo::Ddpg | Algo::Td3, ActionSpace::Continuous(bounds)) => {
+            let ac = config
+                .actor_critic()
+                .cloned()
+                .ok_or_else(|| TrainError::Unsuitable(format!("no [{}] section", config.algo.name())))?;
+            let agent = Td3Agent::new(
+                ac,
+                obs_dim,
+                bounds.low().to_vec(),
+                bounds.high().to_vec(),
+                &mut init,
+            );
+            drive(config, seed, &spec, agent, options, resume)
+        }
+        (algo, _) => Err(TrainError::Unsuitable(format!(
+            "{} cannot train on {}: DQN needs discrete actions, DDPG and TD3 continuous ones",
+            algo.name(),
+            spec.id()
+        ))),
+    }
+}
+
+fn drive<A: Agent>(
+    config: &OracleConfig,
+    seed: u64,
+    spec: &EnvSpec,
+    mut agent: A,
+    options: RunOptions,
+    resume: Option<Snapshot>,
+) -> Result<Outcome, TrainError> {
+    let dir = options.dir;
+    std::fs::create_dir_all(dir).map_err(|source| CheckpointError::Io {
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    let mut evaluator = Evaluator::new(spec.clone(), config.eval.clone(), seed ^ EVAL_SALT);
+    let mut checkpoint = |snapshot: &Snapshot| {
+        let manifest = TrainStateManifest {
+            format: "pirl-train-state".into(),
+            version: FORMAT_VERSION,
+            pirl: env!("CARGO_PKG_VERSION").into(),
+            config: config.clone(),
+            seed,
+            state: snapshot.meta.clone(),
+        };
+        snapshot.store.write(dir, TRAIN_STATE_FILE, &manifest)
+    };
+    let mut control = Control {
+        progress: options.progress,
+        checkpoint_every: options.checkpoint_every,
+        checkpoint: &mut checkpoint,
+    };
+    let finish = run(spec, &mut agent, seed, &mut evaluator, &mut control, resume)?;
+    if let Finish::Interrupted { step } = finish {
+        return Ok(Outcome::Interrupted { step });
+    }
+    let steps = evaluator.curve.last().map_or(0, |p| p.step);
+    let network = evaluator.best_or(agent.model()).to_network();
+    save_oracle(dir, config, seed, steps, &network)?;
+    let policy = NeuralPolicy::new(network.clone());
+    let episodes = rollout(
+        || spec.make(),
+        &policy,
+        options.final_episodes.max(1),
+        seed ^ FINAL_SALT,
+    )?;
+    Ok(Outcome::Trained(Box::new(TrainedOracle {
+        network,
+        curve: evaluator.curve,
+        steps,
+        evaluation: ReturnStats::of(&episodes).expect("at least one episode"),
+        returns: episodes.iter().map(|e| e.total_reward).collect(),
+    })))
+}
+
+/// Writes `dir/oracle.{json,safetensors}`.
+pub fn save_oracle(
+    dir: &Path,
+    config: &OracleConfig,
+    seed: u64,
+    step: usize,
+    network: &Network,
+) -> Result<(), CheckpointError> {
+    let mut store = Store::default();
+    let manifest = OracleManifest {
+        format: "pirl-oracle".into(),
+        version: FORMAT_VERSION,
+        pirl: env!("CARGO_PKG_VERSION").into(),
+        config: config.clone(),
+        seed,
+        step,
+        network: network.save(&mut store, "params"),
+    };
+    store.write(dir, ORACLE_FILE, &manifest)
+}
+
+/// Reads the oracle in `dir`, checking its format and that its network fits its environment.
+pub fn load_oracle(dir: &Path) -> Result<(OracleManifest, Network), TrainError> {
+    let (manifest, mut store): (OracleManifest, Store) = Store::read(dir, ORACLE_FILE)?;
+    check_format(&manifest.format, manifest.version, "pirl-oracle", dir)?;
+    let network = Network::load(&manifest.network, &mut store, "params")?;
+    let spec = env_spec(&manifest.config)?;
+    let env = spec.make();
+    let (inputs, outputs) = match &network {
+        Network::Q(q) => (q.net.inputs(), q.actions()),
+        Network::Actor(actor) => (actor.net.inputs(), actor.net.outputs()),
+    };
+    let fits = inputs == env.observation_space().dim()
+        && match (env.action_space(), &network) {
+            (ActionSpace::Discrete { names }, Network::Q(_)) => names.len() == outputs,
+            (ActionSpace::Continuous(bounds), Network::Actor(_)) => bounds.dim() == outputs,
+            _ => false,
+        };
+    if !fits {
+        return Err(CheckpointError::Manifest {
+            path: dir.join(format!("{ORACLE_FILE}.json")),
+            message: format!(
+                "its network ({inputs} inputs, {outputs} outputs) does not fit {}",
+                spec.id()
+            ),
+        }
+        .into());
+    }
+    Ok((manifest, network))
+}

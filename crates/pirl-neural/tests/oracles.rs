@@ -1,0 +1,199 @@
+//! Oracles end to end on tiny budgets: learning, determinism, checkpoints and resuming.
+
+use pirl_core::{rollout, History, Policy, ReturnStats, SplitMix64};
+use pirl_neural::{
+    load_oracle, resume_oracle, save_oracle, train_oracle, Network, NeuralPolicy, OracleConfig, Outcome,
+    Progress, RunOptions, TrainedOracle,
+};
+use std::path::{Path, PathBuf};
+
+fn scratch_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("pirl-oracles-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+/// A default configuration with a small budget, no early stop, and a few evaluations.
+fn tiny(env: &str, steps: usize) -> OracleConfig {
+    let mut config = OracleConfig::default_for(env).unwrap();
+    config.set_total_steps(steps);
+    config.eval.every = steps / 4;
+    config.eval.episodes = 5;
+    config.eval.stop_at = None;
+    config
+}
+
+fn train(config: &OracleConfig, seed: u64, dir: &Path, stop_after: Option<usize>) -> Outcome {
+    let mut progress = |p: &Progress| stop_after.is_none_or(|limit| p.step < limit);
+    let options = RunOptions {
+        dir,
+        checkpoint_every: 1_000_000,
+        final_episodes: 20,
+        progress: &mut progress,
+    };
+    train_oracle(config, seed, options).unwrap()
+}
+
+fn trained(outcome: Outcome) -> TrainedOracle {
+    match outcome {
+        Outcome::Trained(t) => *t,
+        Outcome::Interrupted { step } => panic!("interrupted at {step}"),
+    }
+}
+
+fn params(network: &Network) -> &[f32] {
+    match network {
+        Network::Q(q) => &q.net.params,
+        Network::Actor(a) => &a.net.params,
+    }
+}
+
+#[derive(Clone)]
+struct Uniform(u64);
+
+impl Policy for Uniform {
+    fn window(&self) -> usize {
+        1
+    }
+    fn act(&mut self, _: &History) -> pirl_core::Action {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        pirl_core::Action::Discrete((self.0 >> 33) as usize % 2)
+    }
+}
+
+#[test]
+fn dqn_on_a_tiny_budget_beats_a_random_policy() {
+    let config = tiny("CartPole-v0", 4_000);
+    let dir = scratch_dir("dqn");
+    let result = trained(train(&config, 0, &dir, None));
+    let spec = pirl_neural::env_spec(&config).unwrap();
+    let random = ReturnStats::of(&rollout(|| spec.make(), &Uniform(1), 50, 7).unwrap()).unwrap();
+    assert!(
+        result.evaluation.mean > 2.0 * random.mean,
+        "{} vs random {}",
+        result.evaluation.mean,
+        random.mean
+    );
+    for file in ["oracle.json", "oracle.safetensors"] {
+        assert!(dir.join(file).exists(), "{file} written");
+    }
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn td3_on_a_tiny_budget_beats_a_random_policy() {
+    let config = tiny("Pendulum-v1", 8_000);
+    let dir = scratch_dir("td3");
+    let result = trained(train(&config, 0, &dir, None));
+    // Uniform random torques average about -1,200 on Pendulum.
+    assert!(result.evaluation.mean > -900.0, "{}", result.evaluation.mean);
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn the_same_seed_gives_the_same_weights() {
+    for env in ["CartPole-v0", "Pendulum-v1"] {
+        let config = tiny(env, 1_500);
+        let (a, b) = (scratch_dir("same-a"), scratch_dir("same-b"));
+        let first = trained(train(&config, 3, &a, None));
+        let second = trained(train(&config, 3, &b, None));
+        assert_eq!(params(&first.network), params(&second.network), "{env}");
+        assert_eq!(first.returns, second.returns);
+        let other = trained(train(&config, 4, &b, None));
+        assert_ne!(
+            params(&first.network),
+            params(&other.network),
+            "{env}: seeds matter"
+        );
+        for dir in [a, b] {
+            std::fs::remove_dir_all(dir).unwrap();
+        }
+    }
+}
+
+#[test]
+fn a_resumed_run_is_the_run_that_was_not_interrupted() {
+    for env in ["CartPole-v0", "Pendulum-v1"] {
+        let config = tiny(env, 2_000);
+        let (whole, parts) = (scratch_dir("whole"), scratch_dir("parts"));
+        let uninterrupted = trained(train(&config, 5, &whole, None));
+        let Outcome::Interrupted { step } = train(&config, 5, &parts, Some(900)) else {
+            panic!("{env}: the run should stop when asked")
+        };
+        assert!(
+            (900..2_000).contains(&step),
+            "{env}: stopped at an episode end after the request, at {step}"
+        );
+        let mut go_on = |_: &Progress| true;
+        let options = RunOptions {
+            dir: &parts,
+            checkpoint_every: 1_000_000,
+            final_episodes: 20,
+            progress: &mut go_on,
+        };
+        let resumed = trained(resume_oracle(options, None).unwrap());
+        assert_eq!(params(&resumed.network), params(&uninterrupted.network), "{env}");
+        assert_eq!(resumed.curve, uninterrupted.curve, "{env}");
+        assert_eq!(resumed.returns, uninterrupted.returns, "{env}");
+        for dir in [whole, parts] {
+            std::fs::remove_dir_all(dir).unwrap();
+        }
+    }
+}
+
+#[test]
+fn a_checkpoint_round_trip_acts_identically() {
+    for env in ["CartPole-v0", "Pendulum-v1"] {
+        let config = tiny(env, 1_200);
+        let dir = scratch_dir("round-trip");
+        let result = trained(train(&config, 1, &dir, None));
+        let (manifest, loaded) = load_oracle(&dir).unwrap();
+        assert_eq!(manifest.config, config);
+        assert_eq!(loaded, result.network);
+        let (mut original, mut reloaded) = (NeuralPolicy::new(result.network), NeuralPolicy::new(loaded));
+        let spec = pirl_neural::env_spec(&config).unwrap();
+        let dim = spec.make().observation_space().dim();
+        let mut rng = SplitMix64::new(9);
+        for _ in 0..200 {
+            let obs: Vec<f64> = (0..dim).map(|_| rng.next_f64() * 4.0 - 2.0).collect();
+            let mut history = History::new(dim, 1);
+            history.reset(&obs);
+            assert_eq!(original.act(&history), reloaded.act(&history));
+        }
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+}
+
+#[test]
+fn damaged_or_mismatched_checkpoints_are_clear_errors() {
+    let config = tiny("CartPole-v0", 1_200);
+    let dir = scratch_dir("damaged");
+    let result = trained(train(&config, 2, &dir, None));
+    let tensors = dir.join("oracle.safetensors");
+    let bytes = std::fs::read(&tensors).unwrap();
+    std::fs::write(&tensors, &bytes[..bytes.len() / 2]).unwrap();
+    let error = load_oracle(&dir).unwrap_err().to_string();
+    assert!(
+        error.contains("oracle.safetensors") && error.contains("not a safetensors file"),
+        "{error}"
+    );
+
+    // A network saved under another environment's name does not fit it.
+    let mut acrobot = config.clone();
+    acrobot.env = "Acrobot-v1".into();
+    save_oracle(&dir, &acrobot, 2, 1_200, &result.network).unwrap();
+    let error = load_oracle(&dir).unwrap_err().to_string();
+    assert!(error.contains("does not fit Acrobot-v1"), "{error}");
+
+    std::fs::write(dir.join("oracle.json"), "{\"format\": \"pirl-oracle\"").unwrap();
+    let error = load_oracle(&dir).unwrap_err().to_string();
+    assert!(error.contains("oracle.json"), "{error}");
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(load_oracle(&dir)
+        .unwrap_err()
+        .to_string()
+        .contains("No such file"));
+}
