@@ -2,8 +2,8 @@
 # Sets up a fresh machine and runs pirl's main job.
 #
 # Today the main job shows the paper's programs, evaluates the appendix's classic-control
-# programs, and runs the benchmarks; `pirl reproduce` (the paper's tables) joins it as the oracles
-# and NDPS land.
+# programs, trains the neural oracles (into out/oracles/), and runs the benchmarks;
+# `pirl reproduce` (the paper's tables) joins it as NDPS lands.
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -21,5 +21,9 @@ echo
 "$pirl" eval --policy examples/policies/cartpole.pirl --episodes 100
 "$pirl" eval --policy examples/policies/acrobot.pirl --episodes 100 --max-steps 200
 "$pirl" eval --policy examples/policies/mountaincar.pirl --episodes 100
+echo
+for env in CartPole-v0 Acrobot-v1 MountainCar-v0 Pendulum-v1; do
+    "$pirl" train-oracle --env "$env" --seed 0 --out "out/oracles/$env"
+done
 echo
 "$pirl" bench

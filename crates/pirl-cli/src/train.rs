@@ -6,7 +6,7 @@
 //! after a checkpoint; `--resume` continues the run exactly where it stopped.
 
 use crate::plot::{LineChart, Series};
-use crate::InputError;
+use crate::{InputError, Interrupted};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
 use pirl_neural::{
@@ -132,7 +132,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
                 config.env,
                 args.out.display()
             );
-            Err(InputError("training interrupted".into()).into())
+            Err(Interrupted.into())
         }
         Outcome::Trained(trained) => {
             write_record(&args.out, &config, args.seed, seconds, &trained)?;
