@@ -166,6 +166,14 @@ fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), CheckpointError> {
     })
 }
 
+/// An agent's part of a manifest, read back as `T`.
+pub(crate) fn agent_meta<T: DeserializeOwned>(meta: serde_json::Value) -> Result<T, CheckpointError> {
+    serde_json::from_value(meta).map_err(|e| CheckpointError::Manifest {
+        path: "the agent's state".into(),
+        message: e.to_string(),
+    })
+}
+
 /// How a network is described in a manifest; its parameters go in the tensor file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]

@@ -8,7 +8,7 @@
 //! itself is shared with the other algorithms ([`crate::train`]).
 
 use crate::adam::{clip_grad_norm, Adam};
-use crate::checkpoint::{CheckpointError, Store};
+use crate::checkpoint::{agent_meta, CheckpointError, Store};
 use crate::mlp::{Activations, Mlp, Output};
 use crate::normalize::Normalizer;
 use crate::policy::Network;
@@ -267,10 +267,7 @@ impl Agent for DqnAgent {
     }
 
     fn restore(&mut self, meta: serde_json::Value, store: &mut Store) -> Result<(), CheckpointError> {
-        let meta: DqnMeta = serde_json::from_value(meta).map_err(|e| CheckpointError::Manifest {
-            path: "agent".into(),
-            message: e.to_string(),
-        })?;
+        let meta: DqnMeta = agent_meta(meta)?;
         let count = self.online.net.params.len();
         self.online.net.params = store.take("online", Some(count))?;
         self.target.params = store.take("target", Some(count))?;

@@ -10,6 +10,8 @@ pub struct NStep {
     n: usize,
     gamma: f32,
     pending: VecDeque<(Vec<f32>, Vec<f32>, f32)>,
+    /// Observation and action buffers of stored steps, reused so stepping does not allocate.
+    spare: Vec<(Vec<f32>, Vec<f32>)>,
 }
 
 impl NStep {
@@ -19,6 +21,7 @@ impl NStep {
             n: n.max(1),
             gamma,
             pending: VecDeque::new(),
+            spare: Vec::new(),
         }
     }
 
@@ -48,6 +51,7 @@ impl NStep {
         let discount = if terminated { 0.0 } else { factor };
         let (obs, action, _) = self.pending.pop_front().expect("a pending step");
         replay.push(&obs, &action, ret, next_obs, discount);
+        self.spare.push((obs, action));
     }
 }
 

@@ -8,7 +8,7 @@
 //! shared with the other algorithms ([`crate::train`]).
 
 use crate::adam::{clip_grad_norm, Adam};
-use crate::checkpoint::{CheckpointError, Store};
+use crate::checkpoint::{agent_meta, CheckpointError, Store};
 use crate::dqn::{normalize_rows, soft_update};
 use crate::mlp::{Activations, Mlp, Output};
 use crate::normalize::Normalizer;
@@ -298,10 +298,7 @@ impl Agent for Td3Agent {
     }
 
     fn restore(&mut self, meta: serde_json::Value, store: &mut Store) -> Result<(), CheckpointError> {
-        let meta: Td3Meta = serde_json::from_value(meta).map_err(|e| CheckpointError::Manifest {
-            path: "agent".into(),
-            message: e.to_string(),
-        })?;
+        let meta: Td3Meta = agent_meta(meta)?;
         let actor_len = self.actor.net.params.len();
         self.actor.net.params = store.take("actor", Some(actor_len))?;
         self.target_actor.params = store.take("target_actor", Some(actor_len))?;
@@ -312,7 +309,7 @@ impl Agent for Td3Agent {
         }
         if meta.critic_adam_steps.len() != self.critic_adam.len() {
             return Err(CheckpointError::Manifest {
-                path: "agent".into(),
+                path: "the agent's state".into(),
                 message: format!(
                     "{} critics saved, {} configured",
                     meta.critic_adam_steps.len(),
