@@ -1,0 +1,218 @@
+//! Labelled history sets: the histories a search imitates the oracle on, with the oracle's
+//! action for each, stored column-wise for the batch evaluator.
+//!
+//! `create` fills a set from the oracle's own rollouts; `update` runs the current program and
+//! labels what it visits with the oracle (DAgger-like), so the set grows where the program goes.
+//! The set is bounded: past `capacity`, the oldest histories are dropped, since the newest are
+//! those the latest program visits.
+
+use pirl_core::{run_episode, Action, ActionSpace, Env, EnvError, History, Policy};
+use pirl_envs::EnvSpec;
+use pirl_lang::HistoryBatch;
+use pirl_neural::NeuralPolicy;
+use thiserror::Error;
+
+/// Why histories could not be collected.
+#[derive(Debug, Error, PartialEq)]
+pub enum HistoryError {
+    /// The environment refused a step.
+    #[error(transparent)]
+    Env(#[from] EnvError),
+    /// The program reads another window than the set stores.
+    #[error("the program reads histories of {program} steps, but the set keeps {set}")]
+    WindowMismatch {
+        /// The program's window.
+        program: usize,
+        /// The set's window.
+        set: usize,
+    },
+}
+
+/// What the oracle chose for each history.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Labels {
+    /// Discrete actions, with the oracle's Q-values (one row of `actions` values per history)
+    /// when it has them, for weighting mismatches by how much they cost.
+    Discrete {
+        /// The oracle's action per history.
+        actions: Vec<usize>,
+        /// Q-values, `len × n` row-major, if the oracle is a Q-network.
+        q: Option<Vec<f32>>,
+        /// How many actions there are.
+        n: usize,
+    },
+    /// Continuous actions: one column per action output.
+    Continuous {
+        /// `outputs[j][i]`: output j of the oracle's action on history i.
+        outputs: Vec<Vec<f64>>,
+    },
+}
+
+/// Histories with the oracle's labels.
+#[derive(Clone, Debug)]
+pub struct LabelledHistories {
+    /// The histories, column-wise.
+    pub batch: HistoryBatch,
+    /// The labels, in the same order.
+    pub labels: Labels,
+    kept: Vec<History>,
+    capacity: usize,
+}
+
+impl LabelledHistories {
+    /// An empty set for an environment, histories of `window` steps, at most `capacity` kept.
+    pub fn new(spec: &EnvSpec, window: usize, capacity: usize) -> Self {
+        let env = spec.make();
+        let sensors = env.observation_space().dim();
+        let labels = match env.action_space() {
+            ActionSpace::Discrete { names } => Labels::Discrete {
+                actions: Vec::new(),
+                q: None,
+                n: names.len(),
+            },
+            ActionSpace::Continuous(space) => Labels::Continuous {
+                outputs: vec![Vec::new(); space.dim()],
+            },
+        };
+        Self {
+            batch: HistoryBatch::new(sensors, window),
+            labels,
+            kept: Vec::new(),
+            capacity: capacity.max(1),
+        }
+    }
+
+    /// How many labelled histories the set holds.
+    pub fn len(&self) -> usize {
+        self.kept.len()
+    }
+
+    /// Whether the set is empty.
+    pub fn is_empty(&self) -> bool {
+        self.kept.is_empty()
+    }
+
+    /// Plays `episodes` episodes of the oracle itself (episode i seeded from `seed` and i) and
+    /// adds every history it saw, labelled with its own action.
+    pub fn create(
+        &mut self,
+        spec: &EnvSpec,
+        oracle: &NeuralPolicy,
+        episodes: usize,
+        seed: u64,
+    ) -> Result<(), HistoryError> {
+        let mut driver = WindowOf {
+            inner: oracle.clone(),
+            window: self.batch.window(),
+        };
+        self.collect(spec, &mut driver, oracle, episodes, seed)
+    }
+
+    /// Plays `episodes` episodes of `program` (which must read histories of the set's window)
+    /// and adds every history it visited, labelled with what the oracle would have done there.
+    pub fn update(
+        &mut self,
+        spec: &EnvSpec,
+        program: &mut dyn Policy,
+        oracle: &NeuralPolicy,
+        episodes: usize,
+        seed: u64,
+    ) -> Result<(), HistoryError> {
+        if program.window() != self.batch.window() {
+            return Err(HistoryError::WindowMismatch {
+                program: program.window(),
+                set: self.batch.window(),
+            });
+        }
+        self.collect(spec, program, oracle, episodes, seed)
+    }
+
+    fn collect(
+        &mut self,
+        spec: &EnvSpec,
+        driver: &mut dyn Policy,
+        oracle: &NeuralPolicy,
+        episodes: usize,
+        seed: u64,
+    ) -> Result<(), HistoryError> {
+        let mut labeller = oracle.clone();
+        let mut env = spec.make();
+        for episode in 0..episodes {
+            let episode_seed = pirl_core::episode_seed(seed, episode as u64);
+            run_episode(&mut env, driver, episode_seed, |history, _, _| {
+                self.kept.push(history.clone());
+                let label = labeller.act(history);
+                let q = labeller.q_values(history).map(<[f32]>::to_vec);
+                push_label(&mut self.labels, label, q);
+            })?;
+        }
+        self.trim();
+        self.rebuild();
+        Ok(())
+    }
+
+    /// Drops the oldest histories beyond the capacity.
+    fn trim(&mut self) {
+        let excess = self.kept.len().saturating_sub(self.capacity);
+        if excess == 0 {
+            return;
+        }
+        self.kept.drain(..excess);
+        match &mut self.labels {
+            Labels::Discrete { actions, q, n } => {
+                actions.drain(..excess);
+                if let Some(q) = q {
+                    q.drain(..excess * *n);
+                }
+            }
+            Labels::Continuous { outputs } => outputs.iter_mut().for_each(|o| {
+                o.drain(..excess);
+            }),
+        }
+    }
+
+    fn rebuild(&mut self) {
+        self.batch.clear();
+        for history in &self.kept {
+            self.batch.push(history);
+        }
+    }
+}
+
+fn push_label(labels: &mut Labels, action: Action, q_values: Option<Vec<f32>>) {
+    match (labels, action) {
+        (Labels::Discrete { actions, q, .. }, Action::Discrete(a)) => {
+            actions.push(a);
+            if let Some(values) = q_values {
+                q.get_or_insert_with(Vec::new).extend(values);
+            }
+        }
+        (Labels::Continuous { outputs }, Action::Continuous(values)) => {
+            for (column, v) in outputs.iter_mut().zip(values) {
+                column.push(v);
+            }
+        }
+        _ => unreachable!("an oracle acts in its environment's action space"),
+    }
+}
+
+/// The oracle run with the set's window (it reads only the latest observation), so that the
+/// histories it visits are those programs of that window read.
+struct WindowOf {
+    inner: NeuralPolicy,
+    window: usize,
+}
+
+impl Policy for WindowOf {
+    fn window(&self) -> usize {
+        self.window
+    }
+
+    fn act(&mut self, history: &History) -> Action {
+        self.inner.act(history)
+    }
+
+    fn reset(&mut self) {
+        self.inner.reset();
+    }
+}

@@ -1,0 +1,113 @@
+//! Labelled histories from a trained oracle, and least squares recovering planted gains.
+
+use pirl_core::{History, SplitMix64};
+use pirl_envs::{EnvOptions, EnvSpec};
+use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, ProgramPolicy, Workspace};
+use pirl_ndps::{discrete_distance, least_squares, linear_params, LabelledHistories, Labels, Weighting};
+use pirl_neural::{train_oracle, NeuralPolicy, OracleConfig, Outcome, Progress, RunOptions};
+
+fn template(text: &str) -> pirl_lang::Expr {
+    parse_program(text).unwrap().outputs.remove(0).body
+}
+
+#[test]
+fn the_pid_gains_are_linear_and_the_target_is_not() {
+    let pid = template(
+        "?0 * peek((?1 - h_TrackPos), -1) + ?2 * fold(+, (?1 - h_TrackPos)) + ?3 * (peek(h_TrackPos, -2) - peek(h_TrackPos, -1))",
+    );
+    assert_eq!(linear_params(&pid), vec![0, 2, 3]);
+    let conditional =
+        template("if ?0 + ?1 * hd(h_RPM) > 0 then ?2 * hd(h_RPM) + ?3 else -?4 * fold(+, h_RPM)");
+    assert_eq!(linear_params(&conditional), vec![2, 3, 4]);
+    assert_eq!(
+        linear_params(&template("?0 * ?1 * hd(h_RPM)")),
+        Vec::<usize>::new()
+    );
+}
+
+#[test]
+fn least_squares_recovers_planted_gains_exactly() {
+    let names = vec!["TrackPos".to_string(), "RPM".to_string()];
+    let pid = template(
+        "?0 * peek((?1 - h_TrackPos), -1) + ?2 * fold(+, (?1 - h_TrackPos)) + ?3 * (peek(h_TrackPos, -2) - peek(h_TrackPos, -1))",
+    );
+    let compiled = CompiledExpr::new(&pid, &names, 5).unwrap();
+    let mut rng = SplitMix64::new(2);
+    let histories: Vec<History> = (0..300)
+        .map(|_| {
+            let mut h = History::new(2, 5);
+            h.reset(&[rng.next_f64() * 2.0 - 1.0, rng.next_f64()]);
+            for _ in 0..4 {
+                h.push(&[rng.next_f64() * 2.0 - 1.0, rng.next_f64()]);
+            }
+            h
+        })
+        .collect();
+    let batch = HistoryBatch::from_histories(2, 5, &histories);
+    let planted = [0.97, 0.1, 0.05, 49.98];
+    let mut workspace = Workspace::new();
+    let mut targets = vec![0.0; batch.len()];
+    compiled.eval(&batch, &planted, &mut workspace, &mut targets);
+    // The target (?1) is held at its planted value; the gains start far off.
+    let start = [5.0, 0.1, -3.0, 0.0];
+    let fitted = least_squares(
+        &compiled,
+        &batch,
+        &targets,
+        &start,
+        &linear_params(&pid),
+        &mut workspace,
+    );
+    for (got, want) in fitted.iter().zip(planted) {
+        assert!((got - want).abs() < 1e-8, "{fitted:?}");
+    }
+}
+
+#[test]
+fn histories_come_from_the_oracle_and_then_from_the_program() {
+    let mut config = OracleConfig::default_for("CartPole-v0").unwrap();
+    config.set_total_steps(3_000);
+    let dir = std::env::temp_dir().join(format!("pirl-ndps-foundations-{}", std::process::id()));
+    let mut go_on = |_: &Progress| true;
+    let options = RunOptions {
+        dir: &dir,
+        checkpoint_every: usize::MAX,
+        final_episodes: 5,
+        progress: &mut go_on,
+    };
+    let Outcome::Trained(trained) = train_oracle(&config, 0, options).unwrap() else {
+        panic!("not interrupted")
+    };
+    std::fs::remove_dir_all(&dir).unwrap();
+    let oracle = NeuralPolicy::new(trained.network);
+    let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
+
+    let mut set = LabelledHistories::new(&spec, 5, 10_000);
+    set.create(&spec, &oracle, 3, 1).unwrap();
+    let from_oracle = set.len();
+    assert!(from_oracle >= 3 && set.batch.len() == from_oracle);
+    // The oracle agrees with itself everywhere.
+    let Labels::Discrete { actions, q, .. } = &set.labels else {
+        panic!("CartPole is discrete")
+    };
+    let labels: Vec<f64> = actions.iter().map(|&a| a as f64).collect();
+    assert_eq!(discrete_distance(&labels, &set.labels, Weighting::Uniform), 0.0);
+    assert_eq!(
+        q.as_ref().map(Vec::len),
+        Some(2 * from_oracle),
+        "Q-values kept for weighting"
+    );
+
+    // A program's own visits are added, labelled by the oracle.
+    let program = parse_program("if fold(+, h0) - hd(h3) > 0 then 0 else 1").unwrap();
+    let env = spec.make();
+    let mut policy = ProgramPolicy::new(&program, env.observation_space(), env.action_space()).unwrap();
+    set.update(&spec, &mut policy, &oracle, 2, 9).unwrap();
+    assert!(set.len() > from_oracle);
+
+    // The set stays within its capacity, keeping the newest.
+    let mut small = LabelledHistories::new(&spec, 5, 50);
+    small.create(&spec, &oracle, 3, 1).unwrap();
+    assert_eq!(small.len(), 50.min(from_oracle));
+    assert_eq!(small.batch.len(), small.len());
+}
