@@ -39,18 +39,15 @@ pub fn discrete_distance(chosen: &[f64], labels: &Labels, weighting: Weighting) 
     total
 }
 
-/// The summed Euclidean distance of continuous actions from the oracle's: `outputs[j]` holds
-/// output j of the program on every history, `scales[j]` divides that output's differences
-/// (so that outputs of different ranges weigh alike).
-pub fn continuous_distance(outputs: &[&[f64]], labels: &Labels, scales: &[f64]) -> f64 {
-    let Labels::Continuous { outputs: oracle } = labels else {
-        panic!("continuous distance over discrete labels");
-    };
-    assert_eq!(outputs.len(), oracle.len(), "one column per action output");
-    let histories = oracle.first().map_or(0, Vec::len);
+/// The summed Euclidean distance of continuous actions from the oracle's: `program[j]` and
+/// `oracle[j]` hold output j on every history, and `scales[j]` divides that output's
+/// differences (so that outputs of different ranges weigh alike).
+pub fn continuous_distance(program: &[&[f64]], oracle: &[&[f64]], scales: &[f64]) -> f64 {
+    assert_eq!(program.len(), oracle.len(), "one column per action output");
+    let histories = oracle.first().map_or(0, |column| column.len());
     (0..histories)
         .map(|i| {
-            outputs
+            program
                 .iter()
                 .zip(oracle)
                 .zip(scales)
@@ -86,12 +83,10 @@ mod tests {
 
     #[test]
     fn continuous_distance_sums_scaled_euclidean_norms() {
-        let labels = Labels::Continuous {
-            outputs: vec![vec![0.0, 1.0], vec![0.0, 0.0]],
-        };
-        let steer = [3.0, 1.0];
-        let accel = [8.0, 0.0];
+        let (oracle_steer, oracle_accel) = ([0.0, 1.0], [0.0, 0.0]);
+        let (steer, accel) = ([3.0, 1.0], [8.0, 0.0]);
         // History 0: sqrt(3² + (8/2)²) = 5; history 1: 0.
-        assert_eq!(continuous_distance(&[&steer, &accel], &labels, &[1.0, 2.0]), 5.0);
+        let distance = continuous_distance(&[&steer, &accel], &[&oracle_steer, &oracle_accel], &[1.0, 2.0]);
+        assert_eq!(distance, 5.0);
     }
 }

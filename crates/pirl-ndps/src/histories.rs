@@ -82,6 +82,34 @@ impl LabelledHistories {
         }
     }
 
+    /// A set of given histories and labels (one label per history), for labels that come from
+    /// elsewhere than an oracle; `None` if the counts or shapes disagree.
+    pub fn from_labelled(histories: Vec<History>, labels: Labels, capacity: usize) -> Option<Self> {
+        let first = histories.first()?;
+        let (sensors, window) = (first.sensors(), first.window());
+        let counts_agree = match &labels {
+            Labels::Discrete { actions, q, n } => {
+                actions.len() == histories.len() && q.as_ref().is_none_or(|q| q.len() == n * histories.len())
+            }
+            Labels::Continuous { outputs } => outputs.iter().all(|o| o.len() == histories.len()),
+        };
+        let shapes_agree = histories
+            .iter()
+            .all(|h| (h.sensors(), h.window()) == (sensors, window));
+        if !counts_agree || !shapes_agree {
+            return None;
+        }
+        let mut set = Self {
+            batch: HistoryBatch::new(sensors, window),
+            labels,
+            kept: histories,
+            capacity: capacity.max(1),
+        };
+        set.trim();
+        set.rebuild();
+        Some(set)
+    }
+
     /// How many labelled histories the set holds.
     pub fn len(&self) -> usize {
         self.kept.len()

@@ -4,14 +4,19 @@
 //! The pieces so far: [`LabelledHistories`], the histories the search imitates the oracle on
 //! (from the oracle's rollouts, then DAgger-like from the program's); the imitation distance
 //! ([`discrete_distance`], [`continuous_distance`]); and exact least squares for the
-//! parameters a template is linear in ([`linear_params`], [`least_squares`]).
+//! parameters a template is linear in ([`linear_params`], [`least_squares`]); and Bayesian
+//! optimisation in a box ([`minimize`]) for the rest.
 
 #![warn(missing_docs)]
 
+mod bayes;
 mod distance;
+mod fit;
 mod histories;
 mod least_squares;
 
+pub use bayes::{minimize, BayesConfig, Minimum};
 pub use distance::{continuous_distance, discrete_distance, Weighting};
+pub use fit::{fit, Fit, FitOptions};
 pub use histories::{HistoryError, LabelledHistories, Labels};
 pub use least_squares::{least_squares, linear_params};

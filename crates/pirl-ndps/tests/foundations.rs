@@ -3,7 +3,10 @@
 use pirl_core::{History, SplitMix64};
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, ProgramPolicy, Workspace};
-use pirl_ndps::{discrete_distance, least_squares, linear_params, LabelledHistories, Labels, Weighting};
+use pirl_ndps::{
+    discrete_distance, fit, least_squares, linear_params, BayesConfig, FitOptions, LabelledHistories, Labels,
+    Weighting,
+};
 use pirl_neural::{train_oracle, NeuralPolicy, OracleConfig, Outcome, Progress, RunOptions};
 
 fn template(text: &str) -> pirl_lang::Expr {
@@ -110,4 +113,90 @@ fn histories_come_from_the_oracle_and_then_from_the_program() {
     small.create(&spec, &oracle, 3, 1).unwrap();
     assert_eq!(small.len(), 50.min(from_oracle));
     assert_eq!(small.batch.len(), small.len());
+}
+
+fn random_histories(n: usize, seed: u64) -> Vec<History> {
+    let mut rng = SplitMix64::new(seed);
+    (0..n)
+        .map(|_| {
+            let mut h = History::new(2, 5);
+            h.reset(&[rng.next_f64() * 2.0 - 1.0, rng.next_f64()]);
+            for _ in 0..4 {
+                h.push(&[rng.next_f64() * 2.0 - 1.0, rng.next_f64()]);
+            }
+            h
+        })
+        .collect()
+}
+
+fn outputs_of(expr: &pirl_lang::Expr, histories: &[History], theta: &[f64]) -> Vec<f64> {
+    let names = vec!["TrackPos".to_string(), "RPM".to_string()];
+    let compiled = CompiledExpr::new(expr, &names, 5).unwrap();
+    let batch = HistoryBatch::from_histories(2, 5, histories);
+    let mut out = vec![0.0; batch.len()];
+    compiled.eval(&batch, theta, &mut Workspace::new(), &mut out);
+    out
+}
+
+#[test]
+fn bayesian_optimisation_with_least_squares_recovers_a_planted_pid_controller() {
+    let names = vec!["TrackPos".to_string(), "RPM".to_string()];
+    let pid = template(
+        "?0 * peek((?1 - h_RPM), -1) + ?2 * fold(+, (?1 - h_RPM)) + ?3 * (peek(h_RPM, -2) - peek(h_RPM, -1))",
+    );
+    let histories = random_histories(400, 5);
+    let planted = [3.97, 0.44, 0.01, 48.79];
+    let labels = Labels::Continuous {
+        outputs: vec![outputs_of(&pid, &histories, &planted)],
+    };
+    let set = LabelledHistories::from_labelled(histories, labels, 10_000).unwrap();
+    let options = FitOptions {
+        low: vec![-100.0, -1.0, -100.0, -100.0],
+        high: vec![100.0, 1.0, 100.0, 100.0],
+        bayes: BayesConfig::default(),
+        weighting: Weighting::Uniform,
+        output: 0,
+        scale: 1.0,
+    };
+    let found = fit(&pid, &names, &set, &[0.0, 0.0, 0.0, 0.0], &options).unwrap();
+    // Only the target is searched; the gains follow exactly from it.
+    assert!((found.theta[1] - 0.44).abs() < 1e-3, "{found:?}");
+    for (got, want) in found.theta.iter().zip(planted) {
+        assert!((got - want).abs() < 0.05 * want.abs().max(1.0), "{found:?}");
+    }
+    assert!(found.distance / 400.0 < 1e-2, "{found:?}");
+}
+
+#[test]
+fn bayesian_optimisation_reproduces_a_planted_decision_rule() {
+    let names = vec!["TrackPos".to_string(), "RPM".to_string()];
+    let rule = template("if ?0 + ?1 * hd(h_TrackPos) > 0 then 1 else 0");
+    let histories = random_histories(300, 8);
+    let actions: Vec<usize> = outputs_of(&rule, &histories, &[0.3, -1.0])
+        .iter()
+        .map(|&a| a as usize)
+        .collect();
+    let set = LabelledHistories::from_labelled(
+        histories,
+        Labels::Discrete {
+            actions,
+            q: None,
+            n: 2,
+        },
+        10_000,
+    )
+    .unwrap();
+    let options = FitOptions {
+        low: vec![-1.0, -2.0],
+        high: vec![1.0, 2.0],
+        bayes: BayesConfig::default(),
+        weighting: Weighting::Uniform,
+        output: 0,
+        scale: 1.0,
+    };
+    let found = fit(&rule, &names, &set, &[0.0, 1.0], &options).unwrap();
+    // Any θ with the same threshold -θ0/θ1 (and sign) reproduces the rule; a handful of the
+    // 300 histories may sit between a near-equivalent threshold and the planted one.
+    assert!(found.distance <= 3.0, "{found:?}");
+    assert!(found.theta[1] < 0.0, "{found:?}");
 }
