@@ -8,6 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 command -v cargo >/dev/null || { echo "pirl needs a Rust toolchain: cargo was not found" >&2; exit 1; }
+bash scripts/system-packages.sh
 
 cargo build --release --locked -p pirl-cli
 pirl=./target/release/pirl

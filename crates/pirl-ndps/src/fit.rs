@@ -1,15 +1,23 @@
 //! Fitting a template's parameters θ to imitate the oracle on a labelled history set.
 //!
-//! Continuous outputs: Bayesian optimisation over the parameters the template is not linear in,
-//! each evaluation solving the linear ones (the PID gains) exactly by least squares, and scoring
-//! the summed Euclidean distance to the oracle. Discrete outputs: Bayesian optimisation of the
-//! (Q-weighted) mismatch count over every parameter.
+//! Two fitters, as the paper has:
+//! - Bayesian optimisation. For continuous outputs it searches the parameters the template is
+//!   not linear in, each evaluation solving the linear ones (the PID gains) exactly by least
+//!   squares and scoring the summed Euclidean distance to the oracle; for discrete outputs it
+//!   minimises the (Q-weighted) mismatch count over every parameter.
+//! - MaxSMT (Z3): the θ satisfying the most weight of "the template gives the oracle's action"
+//!   over an evenly spaced subsample of the histories.
+//!
+//! Either way the distance reported is over the whole set, so fits compare like with like.
 
 use crate::bayes::{minimize, BayesConfig};
 use crate::distance::{continuous_distance, discrete_distance, Weighting};
 use crate::histories::{LabelledHistories, Labels};
 use crate::least_squares::{least_squares, linear_params};
+use pirl_core::History;
 use pirl_lang::{CompiledExpr, EvalError, Expr, Workspace};
+use pirl_smt::{fit_maxsmt, MaxSmtError, MaxSmtOptions, Target};
+use thiserror::Error;
 
 /// Fitted parameters and the distance they reach.
 #[derive(Clone, Debug, PartialEq)]
@@ -20,6 +28,34 @@ pub struct Fit {
     pub distance: f64,
 }
 
+/// The method that fits θ.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Fitter {
+    /// Bayesian optimisation (with least squares for linear parameters).
+    Bayes(BayesConfig),
+    /// MaxSMT over at most `max_histories` histories; continuous outputs match within
+    /// `tolerance`.
+    MaxSmt {
+        /// Z3's limits.
+        options: MaxSmtOptions,
+        /// The subsample's size.
+        max_histories: usize,
+        /// How close a continuous output must come to count as matching.
+        tolerance: f64,
+    },
+}
+
+/// Why a fit failed.
+#[derive(Debug, Error, PartialEq)]
+pub enum FitError {
+    /// The template does not run on the set's histories.
+    #[error(transparent)]
+    Eval(#[from] EvalError),
+    /// Z3 could not fit it.
+    #[error(transparent)]
+    MaxSmt(#[from] MaxSmtError),
+}
+
 /// Where and how hard to search.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FitOptions {
@@ -27,8 +63,8 @@ pub struct FitOptions {
     pub low: Vec<f64>,
     /// See `low`.
     pub high: Vec<f64>,
-    /// The Bayesian optimiser's budget and seed.
-    pub bayes: BayesConfig,
+    /// Which fitter, and its budget.
+    pub fitter: Fitter,
     /// How discrete mismatches are weighed.
     pub weighting: Weighting,
     /// For continuous labels: which action output the template drives, and its scale.
@@ -45,7 +81,23 @@ pub fn fit(
     set: &LabelledHistories,
     start: &[f64],
     options: &FitOptions,
-) -> Result<Fit, EvalError> {
+) -> Result<Fit, FitError> {
+    if let Fitter::MaxSmt {
+        options: z3,
+        max_histories,
+        tolerance,
+    } = &options.fitter
+    {
+        return fit_maxsmt_on(
+            template,
+            sensor_names,
+            set,
+            options,
+            z3,
+            *max_histories,
+            *tolerance,
+        );
+    }
     let compiled = CompiledExpr::new(template, sensor_names, set.batch.window())?;
     let params = compiled.params();
     assert!(
@@ -119,7 +171,10 @@ fn search(
         &low,
         &high,
         &from,
-        &options.bayes,
+        match &options.fitter {
+            Fitter::Bayes(config) => config,
+            Fitter::MaxSmt { .. } => unreachable!("MaxSMT fits do not search"),
+        },
     );
     for (&i, v) in free.iter().zip(&found.x) {
         theta[i] = *v;
@@ -128,4 +183,77 @@ fn search(
         theta,
         distance: found.value,
     }
+}
+
+/// MaxSMT on an evenly spaced subsample, then the distance of its θ over the whole set.
+fn fit_maxsmt_on(
+    template: &Expr,
+    sensor_names: &[String],
+    set: &LabelledHistories,
+    options: &FitOptions,
+    z3: &MaxSmtOptions,
+    max_histories: usize,
+    tolerance: f64,
+) -> Result<Fit, FitError> {
+    let n = set.len();
+    let step = n.div_ceil(max_histories.max(1)).max(1);
+    let chosen: Vec<usize> = (0..n).step_by(step).collect();
+    let histories: Vec<History> = chosen.iter().map(|&i| set.histories()[i].clone()).collect();
+    let theta = match &set.labels {
+        Labels::Discrete { actions, q, n: count } => {
+            let chosen_actions: Vec<usize> = chosen.iter().map(|&i| actions[i]).collect();
+            // Weighted by how much the oracle prefers its action over the worst one.
+            let weights: Option<Vec<u32>> = match (options.weighting, q) {
+                (Weighting::QGap, Some(q)) => Some(
+                    chosen
+                        .iter()
+                        .map(|&i| {
+                            let row = &q[i * count..(i + 1) * count];
+                            let worst = row.iter().copied().fold(f32::INFINITY, f32::min);
+                            ((row[actions[i]] - worst) * 1000.0).round().max(1.0) as u32
+                        })
+                        .collect(),
+                ),
+                _ => None,
+            };
+            fit_maxsmt(
+                template,
+                sensor_names,
+                &histories,
+                Target::Discrete(&chosen_actions),
+                weights.as_deref(),
+                z3,
+            )?
+            .theta
+        }
+        Labels::Continuous { outputs } => {
+            let values: Vec<f64> = chosen.iter().map(|&i| outputs[options.output][i]).collect();
+            let target = Target::Continuous {
+                values: &values,
+                tolerance,
+            };
+            fit_maxsmt(template, sensor_names, &histories, target, None, z3)?.theta
+        }
+    };
+    let distance = distance_on_set(template, sensor_names, set, &theta, options)?;
+    Ok(Fit { theta, distance })
+}
+
+/// The imitation distance of `template` under `theta` over the whole set.
+fn distance_on_set(
+    template: &Expr,
+    sensor_names: &[String],
+    set: &LabelledHistories,
+    theta: &[f64],
+    options: &FitOptions,
+) -> Result<f64, EvalError> {
+    let compiled = CompiledExpr::new(template, sensor_names, set.batch.window())?;
+    let mut outputs = vec![0.0; set.len()];
+    compiled.eval(&set.batch, theta, &mut Workspace::new(), &mut outputs);
+    Ok(match &set.labels {
+        Labels::Discrete { .. } => discrete_distance(&outputs, &set.labels, options.weighting),
+        Labels::Continuous { outputs: oracle } => {
+            continuous_distance(&[&outputs], &[&oracle[options.output]], &[options.scale])
+        }
+    })
 }

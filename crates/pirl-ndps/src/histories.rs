@@ -110,6 +110,11 @@ impl LabelledHistories {
         Some(set)
     }
 
+    /// The histories, in the order of the labels.
+    pub fn histories(&self) -> &[History] {
+        &self.kept
+    }
+
     /// How many labelled histories the set holds.
     pub fn len(&self) -> usize {
         self.kept.len()

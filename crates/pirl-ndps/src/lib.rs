@@ -5,7 +5,8 @@
 //! (from the oracle's rollouts, then DAgger-like from the program's); the imitation distance
 //! ([`discrete_distance`], [`continuous_distance`]); and exact least squares for the
 //! parameters a template is linear in ([`linear_params`], [`least_squares`]); and Bayesian
-//! optimisation in a box ([`minimize`]) for the rest.
+//! optimisation in a box ([`minimize`]) for the rest; and [`fit`], which fits a template's θ
+//! with either Bayesian optimisation or MaxSMT ([`Fitter`]).
 
 #![warn(missing_docs)]
 
@@ -17,6 +18,7 @@ mod least_squares;
 
 pub use bayes::{minimize, BayesConfig, Minimum};
 pub use distance::{continuous_distance, discrete_distance, Weighting};
-pub use fit::{fit, Fit, FitOptions};
+pub use fit::{fit, Fit, FitError, FitOptions, Fitter};
 pub use histories::{HistoryError, LabelledHistories, Labels};
 pub use least_squares::{least_squares, linear_params};
+pub use pirl_smt::MaxSmtOptions;

@@ -4,8 +4,8 @@ use pirl_core::{History, SplitMix64};
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, ProgramPolicy, Workspace};
 use pirl_ndps::{
-    discrete_distance, fit, least_squares, linear_params, BayesConfig, FitOptions, LabelledHistories, Labels,
-    Weighting,
+    discrete_distance, fit, least_squares, linear_params, BayesConfig, FitOptions, Fitter, LabelledHistories,
+    Labels, MaxSmtOptions, Weighting,
 };
 use pirl_neural::{train_oracle, NeuralPolicy, OracleConfig, Outcome, Progress, RunOptions};
 
@@ -153,7 +153,7 @@ fn bayesian_optimisation_with_least_squares_recovers_a_planted_pid_controller() 
     let options = FitOptions {
         low: vec![-100.0, -1.0, -100.0, -100.0],
         high: vec![100.0, 1.0, 100.0, 100.0],
-        bayes: BayesConfig::default(),
+        fitter: Fitter::Bayes(BayesConfig::default()),
         weighting: Weighting::Uniform,
         output: 0,
         scale: 1.0,
@@ -189,7 +189,7 @@ fn bayesian_optimisation_reproduces_a_planted_decision_rule() {
     let options = FitOptions {
         low: vec![-1.0, -2.0],
         high: vec![1.0, 2.0],
-        bayes: BayesConfig::default(),
+        fitter: Fitter::Bayes(BayesConfig::default()),
         weighting: Weighting::Uniform,
         output: 0,
         scale: 1.0,
@@ -199,4 +199,39 @@ fn bayesian_optimisation_reproduces_a_planted_decision_rule() {
     // 300 histories may sit between a near-equivalent threshold and the planted one.
     assert!(found.distance <= 3.0, "{found:?}");
     assert!(found.theta[1] < 0.0, "{found:?}");
+}
+
+#[test]
+fn maxsmt_reproduces_the_planted_decision_rule_exactly() {
+    let names = vec!["TrackPos".to_string(), "RPM".to_string()];
+    let rule = template("if ?0 + ?1 * hd(h_TrackPos) > 0 then 1 else 0");
+    let histories = random_histories(300, 8);
+    let actions: Vec<usize> = outputs_of(&rule, &histories, &[0.3, -1.0])
+        .iter()
+        .map(|&a| a as usize)
+        .collect();
+    let set = LabelledHistories::from_labelled(
+        histories,
+        Labels::Discrete {
+            actions,
+            q: None,
+            n: 2,
+        },
+        10_000,
+    )
+    .unwrap();
+    let options = FitOptions {
+        low: vec![-1.0, -2.0],
+        high: vec![1.0, 2.0],
+        fitter: Fitter::MaxSmt {
+            options: MaxSmtOptions::default(),
+            max_histories: 300,
+            tolerance: 0.0,
+        },
+        weighting: Weighting::Uniform,
+        output: 0,
+        scale: 1.0,
+    };
+    let found = fit(&rule, &names, &set, &[0.0, 1.0], &options).unwrap();
+    assert_eq!(found.distance, 0.0, "{found:?}");
 }
