@@ -107,6 +107,13 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     };
     let started = Instant::now();
     let (config, outcome) = if args.resume {
+        if args.config.is_some() || args.algo.is_some() {
+            return Err(InputError(
+                "--resume continues the saved run with its own configuration: drop --config and --algo"
+                    .into(),
+            )
+            .into());
+        }
         let config = resumed_config(&args.out)?;
         if config.env != args.env {
             return Err(InputError(format!(

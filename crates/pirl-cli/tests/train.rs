@@ -56,7 +56,11 @@ fn a_tiny_run_writes_the_oracle_curve_and_evaluation() {
 fn unusable_requests_are_refused_with_exit_code_2() {
     let dir = scratch("refused");
     let out_dir = dir.to_str().unwrap();
-    let cases: [(&[&str], &str); 4] = [
+    let cases: [(&[&str], &str); 5] = [
+        (
+            &["--env", "CartPole-v0", "--resume", "--algo", "dqn"],
+            "drop --config and --algo",
+        ),
         (
             &["--env", "CartPole-v9"],
             "no default oracle configuration for `CartPole-v9`",
