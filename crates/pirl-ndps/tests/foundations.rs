@@ -167,34 +167,48 @@ fn bayesian_optimisation_with_least_squares_recovers_a_planted_pid_controller() 
     assert!(found.distance / 400.0 < 1e-2, "{found:?}");
 }
 
-#[test]
-fn bayesian_optimisation_reproduces_a_planted_decision_rule() {
-    let names = vec!["TrackPos".to_string(), "RPM".to_string()];
+/// A rule `if 0.3 - hd(h_TrackPos) > 0 then 1 else 0` as a template, and a set labelled by it.
+fn planted_rule() -> (pirl_lang::Expr, LabelledHistories) {
     let rule = template("if ?0 + ?1 * hd(h_TrackPos) > 0 then 1 else 0");
     let histories = random_histories(300, 8);
     let actions: Vec<usize> = outputs_of(&rule, &histories, &[0.3, -1.0])
         .iter()
         .map(|&a| a as usize)
         .collect();
-    let set = LabelledHistories::from_labelled(
-        histories,
-        Labels::Discrete {
-            actions,
-            q: None,
-            n: 2,
-        },
-        10_000,
+    let labels = Labels::Discrete {
+        actions,
+        q: None,
+        n: 2,
+    };
+    (
+        rule,
+        LabelledHistories::from_labelled(histories, labels, 10_000).unwrap(),
     )
-    .unwrap();
-    let options = FitOptions {
+}
+
+fn rule_options(fitter: Fitter) -> FitOptions {
+    FitOptions {
         low: vec![-1.0, -2.0],
         high: vec![1.0, 2.0],
-        fitter: Fitter::Bayes(BayesConfig::default()),
+        fitter,
         weighting: Weighting::Uniform,
         output: 0,
         scale: 1.0,
-    };
-    let found = fit(&rule, &names, &set, &[0.0, 1.0], &options).unwrap();
+    }
+}
+
+#[test]
+fn bayesian_optimisation_reproduces_a_planted_decision_rule() {
+    let (rule, set) = planted_rule();
+    let options = rule_options(Fitter::Bayes(BayesConfig::default()));
+    let found = fit(
+        &rule,
+        &["TrackPos".to_string(), "RPM".to_string()],
+        &set,
+        &[0.0, 1.0],
+        &options,
+    )
+    .unwrap();
     // Any θ with the same threshold -θ0/θ1 (and sign) reproduces the rule; a handful of the
     // 300 histories may sit between a near-equivalent threshold and the planted one.
     assert!(found.distance <= 3.0, "{found:?}");
@@ -203,35 +217,19 @@ fn bayesian_optimisation_reproduces_a_planted_decision_rule() {
 
 #[test]
 fn maxsmt_reproduces_the_planted_decision_rule_exactly() {
-    let names = vec!["TrackPos".to_string(), "RPM".to_string()];
-    let rule = template("if ?0 + ?1 * hd(h_TrackPos) > 0 then 1 else 0");
-    let histories = random_histories(300, 8);
-    let actions: Vec<usize> = outputs_of(&rule, &histories, &[0.3, -1.0])
-        .iter()
-        .map(|&a| a as usize)
-        .collect();
-    let set = LabelledHistories::from_labelled(
-        histories,
-        Labels::Discrete {
-            actions,
-            q: None,
-            n: 2,
-        },
-        10_000,
+    let (rule, set) = planted_rule();
+    let options = rule_options(Fitter::MaxSmt {
+        options: MaxSmtOptions::default(),
+        max_histories: 300,
+        tolerance: 0.0,
+    });
+    let found = fit(
+        &rule,
+        &["TrackPos".to_string(), "RPM".to_string()],
+        &set,
+        &[0.0, 1.0],
+        &options,
     )
     .unwrap();
-    let options = FitOptions {
-        low: vec![-1.0, -2.0],
-        high: vec![1.0, 2.0],
-        fitter: Fitter::MaxSmt {
-            options: MaxSmtOptions::default(),
-            max_histories: 300,
-            tolerance: 0.0,
-        },
-        weighting: Weighting::Uniform,
-        output: 0,
-        scale: 1.0,
-    };
-    let found = fit(&rule, &names, &set, &[0.0, 1.0], &options).unwrap();
     assert_eq!(found.distance, 0.0, "{found:?}");
 }
