@@ -6,7 +6,8 @@
 //! ([`discrete_distance`], [`continuous_distance`]); and exact least squares for the
 //! parameters a template is linear in ([`linear_params`], [`least_squares`]); and Bayesian
 //! optimisation in a box ([`minimize`]) for the rest; and [`fit`], which fits a template's θ
-//! with either Bayesian optimisation or MaxSMT ([`Fitter`]).
+//! with either Bayesian optimisation or MaxSMT ([`Fitter`]); and [`search`], the loop of
+//! Algorithm 1 over a sketch's templates.
 
 #![warn(missing_docs)]
 
@@ -15,6 +16,7 @@ mod distance;
 mod fit;
 mod histories;
 mod least_squares;
+mod search;
 
 pub use bayes::{minimize, BayesConfig, Minimum};
 pub use distance::{continuous_distance, discrete_distance, Weighting};
@@ -22,3 +24,4 @@ pub use fit::{fit, Fit, FitError, FitOptions, Fitter};
 pub use histories::{HistoryError, LabelledHistories, Labels};
 pub use least_squares::{least_squares, linear_params};
 pub use pirl_smt::MaxSmtOptions;
+pub use search::{search, Candidate, Found, Iteration, SearchConfig, SearchError};

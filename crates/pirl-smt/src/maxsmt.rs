@@ -6,7 +6,7 @@ use pirl_core::History;
 use pirl_lang::Expr;
 use thiserror::Error;
 use z3::ast::{Bool, Real};
-use z3::{Optimize, Params, SatResult};
+use z3::{with_z3_config, Config, Optimize, Params, SatResult};
 
 /// What the template must reproduce on each history.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -25,7 +25,12 @@ pub enum Target<'a> {
 /// How a MaxSMT fit runs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MaxSmtOptions {
-    /// Z3's time limit for the fit, in milliseconds; on expiry the best model found is used.
+    /// Z3's resource budget for the fit (its `rlimit`: a count of internal steps, so the same
+    /// fit stops at the same point on any machine, unlike a time limit); when it runs out, the
+    /// best model found so far is used.
+    pub rlimit: u32,
+    /// A wall-clock guard in milliseconds against a fit that would run away; the budget above
+    /// is what normally ends a fit, and results are reproducible only while this never fires.
     pub timeout_ms: u32,
     /// Every parameter is kept within ±this (a hard constraint), so models stay meaningful.
     pub bound: f64,
@@ -37,7 +42,8 @@ pub struct MaxSmtOptions {
 impl Default for MaxSmtOptions {
     fn default() -> Self {
         Self {
-            timeout_ms: 2_000,
+            rlimit: 2_000_000,
+            timeout_ms: 60_000,
             bound: 1e3,
             margin: 1e-6,
         }
@@ -53,7 +59,7 @@ pub struct MaxSmtFit {
     pub satisfied: u64,
     /// The weight of all of them.
     pub total: u64,
-    /// Whether Z3 proved the fit optimal (false when the time limit cut it short).
+    /// Whether Z3 proved the fit optimal (false when its budget cut it short).
     pub optimal: bool,
 }
 
@@ -73,8 +79,8 @@ pub enum MaxSmtError {
         /// Weights given.
         weights: usize,
     },
-    /// Z3 found no model within the time limit.
-    #[error("Z3 found no model within {0} ms")]
+    /// Z3 found no model within its budget.
+    #[error("Z3 found no model within its budget (rlimit {0})")]
     NoModel(u32),
 }
 
@@ -100,11 +106,27 @@ pub fn fit_maxsmt(
             weights: weight_count,
         });
     }
+    // A fresh Z3 context per fit: results then depend on this fit's constraints alone, not
+    // on what earlier fits left in the thread's context.
+    with_z3_config(&Config::new(), || {
+        solve(template, sensor_names, histories, target, weights, options)
+    })
+}
+
+fn solve(
+    template: &Expr,
+    sensor_names: &[String],
+    histories: &[History],
+    target: Target,
+    weights: Option<&[u32]>,
+    options: &MaxSmtOptions,
+) -> Result<MaxSmtFit, MaxSmtError> {
     let params: Vec<Real> = (0..template.param_count())
         .map(|i| Real::new_const(format!("theta{i}")))
         .collect();
     let optimize = Optimize::new();
     let mut z3_params = Params::new();
+    z3_params.set_u32("rlimit", options.rlimit);
     z3_params.set_u32("timeout", options.timeout_ms);
     optimize.set_params(&z3_params);
     let bound = real(options.bound);

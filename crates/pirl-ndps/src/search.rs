@@ -1,0 +1,342 @@
+//! The search itself: the paper's Algorithm 1.
+//!
+//! ```text
+//! H <- create_histories(oracle)            e <- initialize(oracle, H, sketch)    R <- reward(e)
+//! repeat
+//!     (e_prev, R_prev) <- (e, R)
+//!     H <- update_histories(e, oracle, H)  # run e, label what it saw with the oracle
+//!     E <- neighbourhood_pool(e)           # templates one regenerated subtree away, θ fitted
+//!     e <- argmin over E of distance(e', oracle) on H
+//!     R <- reward(e)
+//! until R_prev >= R
+//! return e_prev
+//! ```
+//! Initialisation fits the sketch's smallest templates and keeps, of the closest few, the one
+//! with the highest reward. Rewards are measured on the same seeded episodes every time, so
+//! the acceptance test compares like with like. Fits within a pool run in parallel; each is
+//! seeded by its place in the pool, so results do not depend on the thread count.
+
+use crate::distance::Weighting;
+use crate::fit::{fit, FitError, FitOptions, Fitter};
+use crate::histories::{HistoryError, LabelledHistories};
+use crate::{BayesConfig, MaxSmtOptions};
+use pirl_core::{episode_seed, rollout, ActionSpace, Env, EnvError, ReturnStats};
+use pirl_envs::EnvSpec;
+use pirl_lang::{BindError, Expr, Header, Output, Program, ProgramPolicy, Sketch, Template, TemplateError};
+use pirl_neural::NeuralPolicy;
+use rayon::prelude::*;
+use thiserror::Error;
+
+/// Why a search failed.
+#[derive(Debug, Error)]
+pub enum SearchError {
+    /// The sketch has no templates for this environment, or cannot be enumerated for it.
+    #[error(transparent)]
+    Template(#[from] TemplateError),
+    /// Histories could not be collected.
+    #[error(transparent)]
+    History(#[from] HistoryError),
+    /// A fit failed.
+    #[error(transparent)]
+    Fit(#[from] FitError),
+    /// A program could not drive the environment.
+    #[error(transparent)]
+    Bind(#[from] BindError),
+    /// The environment refused a step.
+    #[error(transparent)]
+    Env(#[from] EnvError),
+    /// The sketch derives no template within its bounds.
+    #[error("the sketch derives no template within its bounds")]
+    NoTemplates,
+}
+
+/// A search's budget and choices.
+#[derive(Clone, Debug)]
+pub struct SearchConfig {
+    /// The space of programs.
+    pub sketch: Sketch,
+    /// The history window programs read (and folds sum over).
+    pub window: usize,
+    /// Labelled histories kept at most.
+    pub capacity: usize,
+    /// Oracle episodes that create the first histories.
+    pub create_episodes: usize,
+    /// Program episodes that add histories at each iteration.
+    pub update_episodes: usize,
+    /// Episodes a program's reward is averaged over (the same seeded ones each time).
+    pub reward_episodes: usize,
+    /// How many of the smallest templates initialisation fits.
+    pub initial_templates: usize,
+    /// How many of the closest of those it simulates to pick the start.
+    pub initial_simulated: usize,
+    /// Neighbours fitted per iteration (shortest regenerated subtrees first).
+    pub pool_size: usize,
+    /// Iterations at most.
+    pub max_iterations: usize,
+    /// How θ is fitted.
+    pub fitter: Fitter,
+    /// How discrete mismatches are weighed.
+    pub weighting: Weighting,
+    /// Every parameter is searched within ±this, by either fitter.
+    pub bound: f64,
+    /// The seed of histories, rewards and fits.
+    pub seed: u64,
+}
+
+/// A template with fitted parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Candidate {
+    /// The template.
+    pub template: Template,
+    /// Its parameters.
+    pub theta: Vec<f64>,
+    /// Its imitation distance on the histories it was fitted on.
+    pub distance: f64,
+}
+
+impl Candidate {
+    /// The program: the template with θ filled in.
+    pub fn program(&self) -> Expr {
+        self.template.expr.instantiate(&self.theta)
+    }
+}
+
+/// What one step of the search did, for logs and progress.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Iteration {
+    /// 0 for the initialisation.
+    pub iteration: usize,
+    /// Labelled histories at this point.
+    pub histories: usize,
+    /// Candidates fitted.
+    pub candidates: usize,
+    /// The chosen candidate's distance.
+    pub distance: f64,
+    /// The chosen program, in the paper's notation.
+    pub program: String,
+    /// Its mean reward.
+    pub reward: f64,
+}
+
+/// The search's answer.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Found {
+    /// The best program seen, with its header.
+    pub program: Program,
+    /// Its mean reward on the reward episodes.
+    pub reward: f64,
+    /// Every step.
+    pub log: Vec<Iteration>,
+}
+
+/// Seeds of reward episodes are drawn apart from those of history collection.
+const REWARD_SALT: u64 = 0x5eed_0000_4e3d_0001;
+
+/// Runs NDPS on `spec` imitating `oracle`; `report` sees every step as it happens.
+pub fn search(
+    spec: &EnvSpec,
+    oracle: &NeuralPolicy,
+    config: &SearchConfig,
+    report: &mut dyn FnMut(&Iteration),
+) -> Result<Found, SearchError> {
+    let env = spec.make();
+    let sensors = env.observation_space().names().to_vec();
+    let actions = match env.action_space() {
+        ActionSpace::Discrete { names } => names.len(),
+        ActionSpace::Continuous(_) => 0,
+    };
+    let templates = config.sketch.templates(&sensors, actions)?;
+    if templates.is_empty() {
+        return Err(SearchError::NoTemplates);
+    }
+    let mut set = LabelledHistories::new(spec, config.window, config.capacity);
+    set.create(spec, oracle, config.create_episodes, config.seed)?;
+
+    let initial: Vec<(Template, Vec<f64>)> = templates
+        .iter()
+        .take(config.initial_templates.max(1))
+        .map(|t| (t.clone(), vec![0.0; t.params]))
+        .collect();
+    let mut fitted = fit_pool(&initial, &sensors, &set, config)?;
+    fitted.truncate(config.initial_simulated.max(1));
+    let mut current = None;
+    for candidate in fitted {
+        let reward = reward(spec, &candidate, config)?;
+        if current.as_ref().is_none_or(|(_, best)| reward > *best) {
+            current = Some((candidate, reward));
+        }
+    }
+    let (mut current, mut current_reward) = current.expect("at least one candidate");
+    let mut log = vec![step_log(
+        0,
+        &set,
+        config.initial_templates.min(templates.len()),
+        &current,
+        current_reward,
+    )];
+    report(&log[0]);
+    let (mut best, mut best_reward) = (current.clone(), current_reward);
+
+    for iteration in 1..=config.max_iterations {
+        let mut policy = policy_of(spec, &current, config)?;
+        set.update(
+            spec,
+            &mut policy,
+            oracle,
+            config.update_episodes,
+            episode_seed(config.seed, iteration as u64),
+        )?;
+        let pool = neighbourhood(&current, &templates, config.pool_size);
+        let fitted = fit_pool(&pool, &sensors, &set, config)?;
+        let chosen = fitted
+            .into_iter()
+            .next()
+            .expect("the pool holds the current template");
+        let chosen_reward = reward(spec, &chosen, config)?;
+        let entry = step_log(iteration, &set, pool.len(), &chosen, chosen_reward);
+        report(&entry);
+        log.push(entry);
+        if current_reward >= chosen_reward {
+            break;
+        }
+        if chosen_reward > best_reward {
+            (best, best_reward) = (chosen.clone(), chosen_reward);
+        }
+        (current, current_reward) = (chosen, chosen_reward);
+    }
+    Ok(Found {
+        program: program_of(spec, &best, config),
+        reward: best_reward,
+        log,
+    })
+}
+
+/// The current template refitted from its θ, then the templates one regenerated subtree away
+/// from it, shortest regenerated subtree first.
+fn neighbourhood(current: &Candidate, templates: &[Template], size: usize) -> Vec<(Template, Vec<f64>)> {
+    let shape = current.template.expr.shape();
+    let mut neighbours: Vec<(usize, &Template)> = templates
+        .iter()
+        .filter_map(|t| match shape.one_subtree_apart(&t.expr.shape()) {
+            Some(0) | None => None,
+            Some(regenerated) => Some((regenerated, t)),
+        })
+        .collect();
+    neighbours.sort_by_key(|(regenerated, _)| *regenerated);
+    let mut pool = vec![(current.template.clone(), current.theta.clone())];
+    pool.extend(
+        neighbours
+            .into_iter()
+            .take(size)
+            .map(|(_, t)| (t.clone(), vec![0.0; t.params])),
+    );
+    pool
+}
+
+/// Fits every template of `pool` (in parallel), closest first; ties keep pool order.
+fn fit_pool(
+    pool: &[(Template, Vec<f64>)],
+    sensors: &[String],
+    set: &LabelledHistories,
+    config: &SearchConfig,
+) -> Result<Vec<Candidate>, SearchError> {
+    let mut fitted = pool
+        .par_iter()
+        .enumerate()
+        .map(|(i, (template, start))| {
+            let options = FitOptions {
+                low: vec![-config.bound; template.params],
+                high: vec![config.bound; template.params],
+                fitter: for_pool(&config.fitter, episode_seed(config.seed, i as u64), config.bound),
+                weighting: config.weighting,
+                output: 0,
+                scale: 1.0,
+            };
+            let found = fit(&template.expr, sensors, set, start, &options)?;
+            Ok(Candidate {
+                template: template.clone(),
+                theta: found.theta,
+                distance: found.distance,
+            })
+        })
+        .collect::<Result<Vec<_>, FitError>>()?;
+    fitted.sort_by(|a, b| a.distance.total_cmp(&b.distance));
+    Ok(fitted)
+}
+
+/// The fitter for one fit of a pool: its own seed, and the search's bound on parameters.
+fn for_pool(fitter: &Fitter, seed: u64, bound: f64) -> Fitter {
+    match fitter {
+        Fitter::Bayes(config) => Fitter::Bayes(BayesConfig {
+            seed,
+            ..config.clone()
+        }),
+        Fitter::MaxSmt {
+            options,
+            max_histories,
+            tolerance,
+        } => Fitter::MaxSmt {
+            options: MaxSmtOptions {
+                bound,
+                ..options.clone()
+            },
+            max_histories: *max_histories,
+            tolerance: *tolerance,
+        },
+    }
+}
+
+fn program_of(spec: &EnvSpec, candidate: &Candidate, config: &SearchConfig) -> Program {
+    Program {
+        header: Header {
+            env: Some(spec.id().to_string()),
+            window: Some(config.window),
+        },
+        outputs: vec![Output {
+            name: None,
+            body: candidate.program(),
+        }],
+    }
+}
+
+fn policy_of(
+    spec: &EnvSpec,
+    candidate: &Candidate,
+    config: &SearchConfig,
+) -> Result<ProgramPolicy, BindError> {
+    let env = spec.make();
+    ProgramPolicy::new(
+        &program_of(spec, candidate, config),
+        env.observation_space(),
+        env.action_space(),
+    )
+}
+
+/// The candidate's mean return over the search's reward episodes.
+fn reward(spec: &EnvSpec, candidate: &Candidate, config: &SearchConfig) -> Result<f64, SearchError> {
+    let policy = policy_of(spec, candidate, config)?;
+    let episodes = rollout(
+        || spec.make(),
+        &policy,
+        config.reward_episodes.max(1),
+        config.seed ^ REWARD_SALT,
+    )?;
+    Ok(ReturnStats::of(&episodes).expect("at least one episode").mean)
+}
+
+fn step_log(
+    iteration: usize,
+    set: &LabelledHistories,
+    candidates: usize,
+    chosen: &Candidate,
+    reward: f64,
+) -> Iteration {
+    Iteration {
+        iteration,
+        histories: set.len(),
+        candidates,
+        distance: chosen.distance,
+        program: chosen.program().to_text(pirl_lang::Style::Paper),
+        reward,
+    }
+}

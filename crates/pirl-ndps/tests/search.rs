@@ -1,0 +1,86 @@
+//! NDPS end to end on a tiny budget: better than (or as good as) where it started, and
+//! reproducible.
+
+use pirl_envs::{EnvOptions, EnvSpec};
+use pirl_lang::Sketch;
+use pirl_ndps::{search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, SearchConfig, Weighting};
+use pirl_neural::{train_oracle, NeuralPolicy, OracleConfig, Outcome, Progress, RunOptions};
+
+fn cartpole_oracle() -> NeuralPolicy {
+    let mut config = OracleConfig::default_for("CartPole-v0").unwrap();
+    config.set_total_steps(5_000);
+    let dir = std::env::temp_dir().join(format!("pirl-ndps-search-{}", std::process::id()));
+    let mut go_on = |_: &Progress| true;
+    let options = RunOptions {
+        dir: &dir,
+        checkpoint_every: usize::MAX,
+        final_episodes: 5,
+        progress: &mut go_on,
+    };
+    let Outcome::Trained(trained) = train_oracle(&config, 0, options).unwrap() else {
+        panic!("not interrupted")
+    };
+    std::fs::remove_dir_all(&dir).unwrap();
+    NeuralPolicy::new(trained.network)
+}
+
+fn config(fitter: Fitter) -> SearchConfig {
+    SearchConfig {
+        sketch: Sketch::classic().with_max_size(16).with_max_ifs(1),
+        window: 5,
+        capacity: 5_000,
+        create_episodes: 3,
+        update_episodes: 2,
+        reward_episodes: 20,
+        initial_templates: 40,
+        initial_simulated: 5,
+        pool_size: 20,
+        max_iterations: 3,
+        fitter,
+        weighting: Weighting::Uniform,
+        bound: 2.0,
+        seed: 7,
+    }
+}
+
+fn run(oracle: &NeuralPolicy, config: &SearchConfig) -> (Found, Vec<Iteration>) {
+    let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
+    let mut seen = Vec::new();
+    let found = search(&spec, oracle, config, &mut |step| seen.push(step.clone())).unwrap();
+    (found, seen)
+}
+
+#[test]
+fn the_search_ends_no_worse_than_it_starts_and_repeats_itself() {
+    let oracle = cartpole_oracle();
+    let bayes = Fitter::Bayes(BayesConfig {
+        initial: 6,
+        iterations: 10,
+        candidates: 300,
+        seed: 0,
+    });
+    let maxsmt = Fitter::MaxSmt {
+        options: MaxSmtOptions {
+            rlimit: 200_000,
+            ..MaxSmtOptions::default()
+        },
+        max_histories: 60,
+        tolerance: 0.0,
+    };
+    for fitter in [bayes, maxsmt] {
+        let config = config(fitter);
+        let (found, seen) = run(&oracle, &config);
+        assert_eq!(seen, found.log, "every step is reported as it happens");
+        let initial = found.log[0].reward;
+        assert!(found.reward >= initial, "{} < {initial}", found.reward);
+        assert!(found.log.len() >= 2 && found.log.len() <= config.max_iterations + 1);
+        assert!(found.program.outputs[0].body.if_depth() <= 1);
+        assert_eq!(found.program.header.env.as_deref(), Some("CartPole-v0"));
+        let (again, _) = run(&oracle, &config);
+        assert_eq!(again, found, "the same seed gives the same program");
+        eprintln!(
+            "{:?}: {} -> {} with {}",
+            config.fitter, initial, found.reward, found.program
+        );
+    }
+}
