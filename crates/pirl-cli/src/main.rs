@@ -12,6 +12,7 @@ macro_rules! outln {
 mod bench;
 mod eval;
 mod plot;
+mod search;
 mod show;
 mod train;
 
@@ -37,6 +38,8 @@ enum Command {
     Eval(eval::Args),
     /// Train a neural oracle (dueling double DQN, DDPG or TD3) on an environment.
     TrainOracle(train::Args),
+    /// Search for a program that imitates a trained oracle (NDPS).
+    Search(search::Args),
     /// Measure the speed of pirl's hot paths on this machine.
     Bench(bench::Args),
 }
@@ -71,6 +74,7 @@ fn main() -> ExitCode {
         Command::Show(args) => show::run(&args),
         Command::Eval(args) => eval::run(&args),
         Command::TrainOracle(args) => train::run(&args),
+        Command::Search(args) => search::run(&args),
         Command::Bench(args) => bench::run(&args),
     };
     match result {

@@ -102,7 +102,7 @@ impl Candidate {
 }
 
 /// What one step of the search did, for logs and progress.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Iteration {
     /// 0 for the initialisation.
     pub iteration: usize,

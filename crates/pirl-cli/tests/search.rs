@@ -1,0 +1,103 @@
+//! `pirl search` end to end on a tiny budget: from an oracle trained by `pirl train-oracle`
+//! to a program file that `pirl eval` runs.
+
+mod common;
+
+use common::pirl;
+
+#[test]
+fn a_search_writes_a_program_that_eval_runs() {
+    let dir = std::env::temp_dir().join(format!("pirl-search-cli-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let (oracle, out) = (dir.join("oracle"), dir.join("search"));
+    let trained = pirl(
+        &[
+            "train-oracle",
+            "--env",
+            "CartPole-v0",
+            "--steps",
+            "3000",
+            "--out",
+            oracle.to_str().unwrap(),
+        ],
+        "",
+    );
+    assert!(
+        trained.status.success(),
+        "{}",
+        String::from_utf8_lossy(&trained.stderr)
+    );
+    let sketch = dir.join("small.sketch");
+    std::fs::write(
+        &sketch,
+        "max_size 11\nmax_ifs 1\nE ::= @a | if B then E else E\nB ::= ?b + ?w * peek($s, -1) > 0\n",
+    )
+    .unwrap();
+    let args = [
+        "search",
+        "--oracle",
+        oracle.to_str().unwrap(),
+        "--fitter",
+        "bayes",
+        "--iterations",
+        "1",
+        "--reward-episodes",
+        "5",
+        "--sketch",
+        sketch.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    let searched = pirl(&args, "");
+    assert!(
+        searched.status.success(),
+        "{}",
+        String::from_utf8_lossy(&searched.stderr)
+    );
+    for file in [
+        "program.pirl",
+        "program.json",
+        "search.jsonl",
+        "reward.png",
+        "distance.png",
+    ] {
+        assert!(out.join(file).exists(), "{file}");
+    }
+    let log = std::fs::read_to_string(out.join("search.jsonl")).unwrap();
+    assert!((1..=2).contains(&log.lines().count()), "{log}");
+    for line in log.lines() {
+        let step: serde_json::Value = serde_json::from_str(line).unwrap();
+        assert!(
+            step["program"].as_str().unwrap().starts_with("if ")
+                || step["program"].as_str().unwrap().len() == 1
+        );
+    }
+    let program = out.join("program.pirl");
+    let evaluated = pirl(
+        &["eval", "--policy", program.to_str().unwrap(), "--episodes", "5"],
+        "",
+    );
+    assert!(
+        evaluated.status.success(),
+        "{}",
+        String::from_utf8_lossy(&evaluated.stderr)
+    );
+
+    let refused = pirl(
+        &[
+            "search",
+            "--oracle",
+            oracle.to_str().unwrap(),
+            "--env",
+            "Acrobot-v1",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "",
+    );
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(String::from_utf8(refused.stderr)
+        .unwrap()
+        .contains("trained on CartPole-v0"));
+    std::fs::remove_dir_all(dir).unwrap();
+}
