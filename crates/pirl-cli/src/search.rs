@@ -40,6 +40,9 @@ pub struct Args {
     /// Episodes each program's reward is averaged over.
     #[arg(long, default_value_t = 50)]
     reward_episodes: usize,
+    /// Every template parameter is searched within ±this.
+    #[arg(long, default_value_t = 2.0)]
+    bound: f64,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -59,6 +62,9 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             ))
             .into());
         }
+    }
+    if !(args.bound > 0.0 && args.bound.is_finite()) {
+        return Err(InputError(format!("--bound must be a positive number, not {}", args.bound)).into());
     }
     let spec = env_spec(&manifest.config)?;
     let sketch = match &args.sketch {
@@ -97,7 +103,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         max_iterations: args.iterations,
         fitter,
         weighting: Weighting::QGap,
-        bound: 2.0,
+        bound: args.bound,
         seed: args.seed,
     };
     std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
