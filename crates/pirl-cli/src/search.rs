@@ -100,6 +100,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         initial_templates: 200,
         initial_simulated: 10,
         pool_size: 60,
+        simulated_per_iteration: 1,
         max_iterations: args.iterations,
         fitter,
         weighting: Weighting::QGap,

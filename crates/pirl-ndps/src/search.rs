@@ -71,6 +71,10 @@ pub struct SearchConfig {
     pub initial_simulated: usize,
     /// Neighbours fitted per iteration (shortest regenerated subtrees first).
     pub pool_size: usize,
+    /// Of each pool, how many of the closest candidates are simulated, the best reward being
+    /// chosen: 1 is the paper's argmin of distance; more guards against a close imitation that
+    /// drives worse.
+    pub simulated_per_iteration: usize,
     /// Iterations at most.
     pub max_iterations: usize,
     /// How θ is fitted.
@@ -157,16 +161,8 @@ pub fn search(
         .take(config.initial_templates.max(1))
         .map(|t| (t.clone(), vec![0.0; t.params]))
         .collect();
-    let mut fitted = fit_pool(&initial, &sensors, &set, config)?;
-    fitted.truncate(config.initial_simulated.max(1));
-    let mut current = None;
-    for candidate in fitted {
-        let reward = reward(spec, &candidate, config)?;
-        if current.as_ref().is_none_or(|(_, best)| reward > *best) {
-            current = Some((candidate, reward));
-        }
-    }
-    let (mut current, mut current_reward) = current.expect("at least one candidate");
+    let fitted = fit_pool(&initial, &sensors, &set, config)?;
+    let (mut current, mut current_reward) = best_by_reward(spec, fitted, config.initial_simulated, config)?;
     let mut log = vec![step_log(
         0,
         &set,
@@ -209,6 +205,24 @@ pub fn search(
         reward: best_reward,
         log,
     })
+}
+
+/// Of `fitted` (closest first), the first `count` simulated and the best reward taken; ties go
+/// to the closer.
+fn best_by_reward(
+    spec: &EnvSpec,
+    fitted: Vec<Candidate>,
+    count: usize,
+    config: &SearchConfig,
+) -> Result<(Candidate, f64), SearchError> {
+    let mut best: Option<(Candidate, f64)> = None;
+    for candidate in fitted.into_iter().take(count.max(1)) {
+        let reward = reward(spec, &candidate, config)?;
+        if best.as_ref().is_none_or(|(_, top)| reward > *top) {
+            best = Some((candidate, reward));
+        }
+    }
+    Ok(best.expect("a pool holds at least one candidate"))
 }
 
 /// The current template refitted from its θ, then the templates one regenerated subtree away

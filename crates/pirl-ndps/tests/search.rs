@@ -35,6 +35,7 @@ fn config(fitter: Fitter) -> SearchConfig {
         initial_templates: 40,
         initial_simulated: 5,
         pool_size: 20,
+        simulated_per_iteration: 3,
         max_iterations: 3,
         fitter,
         weighting: Weighting::Uniform,
