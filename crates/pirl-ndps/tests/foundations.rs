@@ -1,4 +1,6 @@
-//! Labelled histories from a trained oracle, and least squares recovering planted gains.
+//! Labelled histories from a trained oracle, and the fitters recovering planted templates.
+
+mod common;
 
 use pirl_core::{History, SplitMix64};
 use pirl_envs::{EnvOptions, EnvSpec};
@@ -7,7 +9,6 @@ use pirl_ndps::{
     discrete_distance, fit, least_squares, linear_params, BayesConfig, FitOptions, Fitter, LabelledHistories,
     Labels, MaxSmtOptions, Weighting,
 };
-use pirl_neural::{train_oracle, NeuralPolicy, OracleConfig, Outcome, Progress, RunOptions};
 
 fn template(text: &str) -> pirl_lang::Expr {
     parse_program(text).unwrap().outputs.remove(0).body
@@ -68,21 +69,7 @@ fn least_squares_recovers_planted_gains_exactly() {
 
 #[test]
 fn histories_come_from_the_oracle_and_then_from_the_program() {
-    let mut config = OracleConfig::default_for("CartPole-v0").unwrap();
-    config.set_total_steps(3_000);
-    let dir = std::env::temp_dir().join(format!("pirl-ndps-foundations-{}", std::process::id()));
-    let mut go_on = |_: &Progress| true;
-    let options = RunOptions {
-        dir: &dir,
-        checkpoint_every: usize::MAX,
-        final_episodes: 5,
-        progress: &mut go_on,
-    };
-    let Outcome::Trained(trained) = train_oracle(&config, 0, options).unwrap() else {
-        panic!("not interrupted")
-    };
-    std::fs::remove_dir_all(&dir).unwrap();
-    let oracle = NeuralPolicy::new(trained.network);
+    let oracle = common::cartpole_oracle(3_000, "foundations");
     let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
 
     let mut set = LabelledHistories::new(&spec, 5, 10_000);

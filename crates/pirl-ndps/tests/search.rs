@@ -1,28 +1,12 @@
 //! NDPS end to end on a tiny budget: better than (or as good as) where it started, and
 //! reproducible.
 
+mod common;
+
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::Sketch;
 use pirl_ndps::{search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, SearchConfig, Weighting};
-use pirl_neural::{train_oracle, NeuralPolicy, OracleConfig, Outcome, Progress, RunOptions};
-
-fn cartpole_oracle() -> NeuralPolicy {
-    let mut config = OracleConfig::default_for("CartPole-v0").unwrap();
-    config.set_total_steps(5_000);
-    let dir = std::env::temp_dir().join(format!("pirl-ndps-search-{}", std::process::id()));
-    let mut go_on = |_: &Progress| true;
-    let options = RunOptions {
-        dir: &dir,
-        checkpoint_every: usize::MAX,
-        final_episodes: 5,
-        progress: &mut go_on,
-    };
-    let Outcome::Trained(trained) = train_oracle(&config, 0, options).unwrap() else {
-        panic!("not interrupted")
-    };
-    std::fs::remove_dir_all(&dir).unwrap();
-    NeuralPolicy::new(trained.network)
-}
+use pirl_neural::NeuralPolicy;
 
 fn config(fitter: Fitter) -> SearchConfig {
     SearchConfig {
@@ -53,7 +37,7 @@ fn run(oracle: &NeuralPolicy, config: &SearchConfig) -> (Found, Vec<Iteration>) 
 
 #[test]
 fn the_search_ends_no_worse_than_it_starts_and_repeats_itself() {
-    let oracle = cartpole_oracle();
+    let oracle = common::cartpole_oracle(5_000, "search");
     let bayes = Fitter::Bayes(BayesConfig {
         initial: 6,
         iterations: 10,
