@@ -4,6 +4,7 @@
 //! For those, the best fit to the oracle's outputs in the squared-error sense is a linear
 //! solve, not a search. The rest (targets, thresholds) are left to a search fitter.
 
+use crate::linalg::{cholesky, solve};
 use pirl_lang::ast::Node;
 use pirl_lang::{BinOp, CompiledExpr, Expr, HistoryBatch, Workspace};
 
@@ -126,44 +127,13 @@ pub fn least_squares(
     for a in 0..k {
         normal[a * k + a] += ridge;
     }
-    let solution = solve_spd(&mut normal, &mut rhs, k);
     let mut fitted = base;
-    for (&i, value) in linear.iter().zip(solution) {
-        fitted[i] = value;
+    // With the ridge the normal matrix is positive definite; should rounding still defeat the
+    // factorisation, the linear parameters stay at zero.
+    if let Some(factor) = cholesky(&normal, k) {
+        for (&i, value) in linear.iter().zip(solve(&factor, k, &rhs)) {
+            fitted[i] = value;
+        }
     }
     fitted
-}
-
-/// Solves `a x = b` for symmetric positive definite `a` (k×k) by Cholesky, in place.
-fn solve_spd(a: &mut [f64], b: &mut [f64], k: usize) -> Vec<f64> {
-    for j in 0..k {
-        let mut d = a[j * k + j];
-        for p in 0..j {
-            d -= a[j * k + p] * a[j * k + p];
-        }
-        let d = d.max(1e-300).sqrt();
-        a[j * k + j] = d;
-        for i in j + 1..k {
-            let mut s = a[i * k + j];
-            for p in 0..j {
-                s -= a[i * k + p] * a[j * k + p];
-            }
-            a[i * k + j] = s / d;
-        }
-    }
-    for i in 0..k {
-        let mut s = b[i];
-        for p in 0..i {
-            s -= a[i * k + p] * b[p];
-        }
-        b[i] = s / a[i * k + i];
-    }
-    for i in (0..k).rev() {
-        let mut s = b[i];
-        for p in i + 1..k {
-            s -= a[p * k + i] * b[p];
-        }
-        b[i] = s / a[i * k + i];
-    }
-    b.to_vec()
 }

@@ -16,6 +16,7 @@ mod distance;
 mod fit;
 mod histories;
 mod least_squares;
+mod linalg;
 mod search;
 
 pub use bayes::{minimize, BayesConfig, Minimum};
