@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Sets up a fresh machine and runs pirl's main job.
 #
-# Today the main job shows the paper's programs, evaluates the appendix's classic-control
-# programs, trains the neural oracles (into out/oracles/), and runs the benchmarks;
-# `pirl reproduce` (the paper's tables) joins it as NDPS lands.
+# The main job reproduces the appendix's Table 6 (oracles, NDPS with both fitters, evaluation)
+# into out/, then shows the paper's programs, evaluates the appendix's classic-control programs,
+# verifies the paper's properties of its racing programs, trains the DDPG-family Pendulum
+# oracle, and runs the benchmarks. The racing tables join it as
+# the racing simulator lands.
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -13,6 +15,8 @@ bash scripts/system-packages.sh
 cargo build --release --locked -p pirl-cli
 pirl=./target/release/pirl
 
+"$pirl" reproduce table6 --out out
+echo
 for program in examples/policies/*.pirl; do
     echo "== $program"
     "$pirl" show --style appendix "$program"
@@ -23,8 +27,16 @@ echo
 "$pirl" eval --policy examples/policies/acrobot.pirl --episodes 100 --max-steps 200
 "$pirl" eval --policy examples/policies/mountaincar.pirl --episodes 100
 echo
-for env in CartPole-v0 Acrobot-v1 MountainCar-v0 Pendulum-v1; do
-    "$pirl" train-oracle --env "$env" --seed 0 --out "out/oracles/$env"
+# The paper's properties (section 5.5) checked on its printed racing programs; a refuted one
+# exits 1 and prints its counterexample, which is a result here, not a failure.
+for program in examples/policies/aalborg.pirl examples/policies/cg-speedway-1.pirl; do
+    for property in bounds accel-smoothness steer-smoothness; do
+        range=--smoothness
+        [ "$property" = bounds ] && range=--bounds
+        "$pirl" verify "$program" --property "examples/properties/$property.prop" "$range" || [ $? -eq 1 ]
+    done
 done
+echo
+"$pirl" train-oracle --env Pendulum-v1 --seed 0 --out out/oracles/Pendulum-v1
 echo
 "$pirl" bench

@@ -35,6 +35,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     environments(budget)?;
     program_episodes(budget)?;
     evaluator(args, budget)?;
+    verification(budget)?;
     if args.oracles {
         oracles()?;
     }
@@ -184,6 +185,58 @@ fn evaluator(args: &Args, budget: Duration) -> anyhow::Result<()> {
             "",
             per_history * batch.len() as f64 * 1e3,
             compiled.nodes() as f64 / per_history
+        );
+    }
+    Ok(())
+}
+
+/// The paper's Aalborg program and its three properties, as shipped in `examples/`.
+const AALBORG: &str = include_str!("../../../examples/policies/aalborg.pirl");
+const PROPERTIES: [(&str, &str); 3] = [
+    ("bounds", include_str!("../../../examples/properties/bounds.prop")),
+    (
+        "accel-smoothness",
+        include_str!("../../../examples/properties/accel-smoothness.prop"),
+    ),
+    (
+        "steer-smoothness",
+        include_str!("../../../examples/properties/steer-smoothness.prop"),
+    ),
+];
+
+/// Seconds per `pirl verify` question on the paper's Aalborg program: each property's goals,
+/// and the tightest bounds or changes under its assumptions.
+fn verification(budget: Duration) -> anyhow::Result<()> {
+    let program = parse_program(AALBORG).context("parsing the shipped Aalborg program")?;
+    let sensors = vec!["TrackPos".to_string(), "RPM".to_string()];
+    let subject = pirl_smt::Subject {
+        program: &program,
+        sensors: &sensors,
+        window: 5,
+    };
+    outln!("verification, the paper's Aalborg program (steer and accel), one core:");
+    for (name, text) in PROPERTIES {
+        let property = pirl_smt::Property::parse(text).context("parsing a shipped property")?;
+        let goals = best_time(budget, || {
+            std::hint::black_box(pirl_smt::prove(&subject, &property, 10_000).ok());
+        });
+        let ranges = best_time(budget, || {
+            let ranges = if name == "bounds" {
+                pirl_smt::bounds(&subject, &property.assumptions, 10_000)
+            } else {
+                pirl_smt::smoothness(&subject, &property.assumptions, 10_000)
+            };
+            std::hint::black_box(ranges.ok());
+        });
+        outln!(
+            "  {name:<18} goals {:>8.1} ms   tightest {} {:>8.1} ms",
+            goals * 1e3,
+            if name == "bounds" {
+                "bounds    "
+            } else {
+                "changes   "
+            },
+            ranges * 1e3
         );
     }
     Ok(())

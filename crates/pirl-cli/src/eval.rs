@@ -1,10 +1,12 @@
 //! `pirl eval`: a program's return over seeded episodes of an environment.
 
 use crate::show::read_source;
+use crate::verify::HistoryFile;
 use crate::InputError;
-use pirl_core::{rollout, ReturnStats};
+use anyhow::Context;
+use pirl_core::{rollout, History, ReturnStats};
 use pirl_envs::{EnvOptions, EnvSpec};
-use pirl_lang::{parse_program, BindError, EvalError, ProgramPolicy};
+use pirl_lang::{parse_program, BindError, EvalError, Program, ProgramPolicy, Scope};
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -25,6 +27,11 @@ pub struct Args {
     /// Truncate episodes after this many steps instead of the environment's own limit.
     #[arg(long)]
     max_steps: Option<usize>,
+    /// Instead of playing episodes, print the program's outputs on this history (as
+    /// `pirl verify --counterexamples` writes them): on its first `window` readings, and at
+    /// the next step too when there is one more.
+    #[arg(long, conflicts_with_all = ["episodes", "seed", "max_steps"])]
+    history: Option<PathBuf>,
     /// Print the result as JSON.
     #[arg(long)]
     json: bool,
@@ -45,6 +52,9 @@ struct Report<'a> {
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let (name, text) = read_source(&args.policy)?;
     let program = parse_program(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
+    if let Some(path) = &args.history {
+        return on_history(&program, path, args.json);
+    }
     let id = match (&args.env, &program.header.env) {
         (Some(id), _) | (None, Some(id)) => id.clone(),
         (None, None) => {
@@ -93,6 +103,91 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             stats.min,
             stats.max
         );
+    }
+    Ok(())
+}
+
+/// The outputs of `program` on the history in `path`, now and at the next step.
+fn on_history(program: &Program, path: &PathBuf, json: bool) -> anyhow::Result<()> {
+    let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let file: HistoryFile =
+        serde_json::from_str(&text).map_err(|e| InputError(format!("{}: {e}", path.display())))?;
+    let window = program.header.window.unwrap_or(pirl_core::DEFAULT_WINDOW);
+    let length = file.readings.first().map_or(0, Vec::len);
+    if file.sensors.len() != file.readings.len() || file.readings.iter().any(|r| r.len() != length) {
+        return Err(InputError(format!(
+            "{}: one row of readings per sensor, all of one length, is needed",
+            path.display()
+        ))
+        .into());
+    }
+    if length < window {
+        return Err(InputError(format!(
+            "{}: {length} readings per sensor, but the program's window is {window}",
+            path.display()
+        ))
+        .into());
+    }
+    let outputs_from = |start: usize| -> anyhow::Result<Vec<f64>> {
+        let mut history = History::new(file.sensors.len(), window);
+        let at = |i: usize| {
+            file.readings
+                .iter()
+                .map(|row| row[start + i])
+                .collect::<Vec<f64>>()
+        };
+        history.reset(&at(0));
+        for i in 1..window {
+            history.push(&at(i));
+        }
+        let scope = Scope {
+            history: &history,
+            sensor_names: &file.sensors,
+            params: &[],
+        };
+        program
+            .outputs
+            .iter()
+            .map(|o| {
+                o.body
+                    .eval(&scope)
+                    .map_err(|e| InputError(format!("{}: {e}", path.display())).into())
+            })
+            .collect()
+    };
+    let now = outputs_from(0)?;
+    let next = if length > window {
+        Some(outputs_from(length - window)?)
+    } else {
+        None
+    };
+    let names: Vec<String> = program
+        .outputs
+        .iter()
+        .map(|o| o.name.clone().unwrap_or_else(|| "out".into()))
+        .collect();
+    if json {
+        let named = |values: &[f64]| -> std::collections::BTreeMap<String, f64> {
+            names.iter().cloned().zip(values.iter().copied()).collect()
+        };
+        let report = serde_json::json!({
+            "outputs": named(&now),
+            "next_outputs": next.as_deref().map(named),
+        });
+        outln!("{report}");
+    } else {
+        let shown = |values: &[f64]| {
+            names
+                .iter()
+                .zip(values)
+                .map(|(n, v)| format!("{n} = {v}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        outln!("now: {}", shown(&now));
+        if let Some(next) = &next {
+            outln!("at the next step: {}", shown(next));
+        }
     }
     Ok(())
 }

@@ -11,10 +11,13 @@ macro_rules! outln {
 
 mod bench;
 mod eval;
+mod interrupt;
 mod plot;
+mod reproduce;
 mod search;
 mod show;
 mod train;
+mod verify;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -40,6 +43,10 @@ enum Command {
     TrainOracle(train::Args),
     /// Search for a program that imitates a trained oracle (NDPS).
     Search(search::Args),
+    /// Re-run one of the paper's tables and print our numbers beside the paper's.
+    Reproduce(reproduce::Args),
+    /// Prove properties of a program, or refute them with a concrete history; bound its outputs.
+    Verify(verify::Args),
     /// Measure the speed of pirl's hot paths on this machine.
     Bench(bench::Args),
 }
@@ -75,12 +82,15 @@ fn main() -> ExitCode {
         Command::Eval(args) => eval::run(&args),
         Command::TrainOracle(args) => train::run(&args),
         Command::Search(args) => search::run(&args),
+        Command::Reproduce(args) => reproduce::run(&args),
+        Command::Verify(args) => verify::run(&args),
         Command::Bench(args) => bench::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) if is_closed_pipe(&error) => ExitCode::SUCCESS,
         Err(error) if error.is::<Interrupted>() => ExitCode::from(130),
+        Err(error) if error.is::<verify::Unproved>() => ExitCode::FAILURE,
         Err(error) => match error.downcast_ref::<InputError>() {
             Some(input) => {
                 eprintln!("{input}");

@@ -6,13 +6,17 @@
 
 use crate::plot::{LineChart, Series};
 use crate::show::read_source;
-use crate::InputError;
+use crate::{interrupt, InputError, Interrupted};
 use anyhow::Context;
+use pirl_envs::EnvSpec;
 use pirl_lang::{Sketch, Style};
-use pirl_ndps::{search, BayesConfig, Fitter, Iteration, MaxSmtOptions, SearchConfig, Weighting};
+use pirl_ndps::{
+    search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, SearchConfig, SearchError, Weighting,
+};
 use pirl_neural::{env_spec, load_oracle, NeuralPolicy};
 use std::io::Write;
-use std::path::PathBuf;
+use std::ops::ControlFlow;
+use std::path::{Path, PathBuf};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -35,20 +39,53 @@ pub struct Args {
     #[arg(long)]
     sketch: Option<PathBuf>,
     /// Iterations at most.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = Budget::default().iterations)]
     iterations: usize,
     /// Episodes each program's reward is averaged over.
-    #[arg(long, default_value_t = 50)]
+    #[arg(long, default_value_t = Budget::default().reward_episodes)]
     reward_episodes: usize,
     /// Every template parameter is searched within ±this.
-    #[arg(long, default_value_t = 2.0)]
+    #[arg(long, default_value_t = Budget::default().bound)]
     bound: f64,
 }
 
+/// The fitter, as the command line names it.
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-enum FitterArg {
+pub enum FitterArg {
+    /// MaxSMT with Z3 (the paper's NDPS-SMT).
     Smt,
+    /// Bayesian optimisation (the paper's NDPS-BOPT).
     Bayes,
+}
+
+impl FitterArg {
+    /// The name in file names and tables.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Smt => "smt",
+            Self::Bayes => "bayes",
+        }
+    }
+}
+
+/// How hard a search tries, beyond the defaults: what `pirl search` lets a user set.
+pub struct Budget {
+    /// Iterations at most.
+    pub iterations: usize,
+    /// Episodes each program's reward is averaged over.
+    pub reward_episodes: usize,
+    /// Every parameter is searched within ±this.
+    pub bound: f64,
+}
+
+impl Default for Budget {
+    fn default() -> Self {
+        Self {
+            iterations: 10,
+            reward_episodes: 500,
+            bound: 2.0,
+        }
+    }
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
@@ -74,63 +111,115 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         }
         None => Sketch::classic(),
     };
-    let fitter = match args.fitter {
+    let budget = Budget {
+        iterations: args.iterations,
+        reward_episodes: args.reward_episodes,
+        bound: args.bound,
+    };
+    let config = classic_config(args.fitter, sketch, args.seed, &budget);
+    let found = search_into(&spec, &NeuralPolicy::new(network), &config, &args.out)?;
+    outln!(
+        "{}: reward {:.2} over {} episodes\n{}",
+        spec.id(),
+        found.reward,
+        config.reward_episodes,
+        found.program.to_text(Style::Paper).trim_end()
+    );
+    Ok(())
+}
+
+/// The search over a discrete-action sketch with the default budget of `fitter`.
+pub fn classic_config(fitter: FitterArg, sketch: Sketch, seed: u64, budget: &Budget) -> SearchConfig {
+    let fitter = match fitter {
         FitterArg::Smt => Fitter::MaxSmt {
             options: MaxSmtOptions {
-                rlimit: 500_000,
+                rlimit: 300_000,
                 ..MaxSmtOptions::default()
             },
-            max_histories: 150,
+            max_histories: 100,
             tolerance: 0.05,
         },
         FitterArg::Bayes => Fitter::Bayes(BayesConfig {
-            initial: 8,
-            iterations: 30,
+            initial: 12,
+            iterations: 60,
             candidates: 1_000,
             seed: 0,
         }),
     };
-    let config = SearchConfig {
+    SearchConfig {
         sketch,
         window: pirl_core::DEFAULT_WINDOW,
         capacity: 20_000,
         create_episodes: 10,
         update_episodes: 5,
-        reward_episodes: args.reward_episodes,
+        reward_episodes: budget.reward_episodes,
         initial_templates: 200,
-        initial_simulated: 10,
+        initial_simulated: 200,
         pool_size: 60,
-        simulated_per_iteration: 1,
-        max_iterations: args.iterations,
+        simulated_per_iteration: 10,
+        max_iterations: budget.iterations,
+        patience: 3,
         fitter,
         weighting: Weighting::QGap,
-        bound: args.bound,
-        seed: args.seed,
-    };
-    std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
-    let log_path = args.out.join("search.jsonl");
+        bound: budget.bound,
+        seed,
+    }
+}
+
+/// Runs the search, logging each iteration to stderr and to `out/search.jsonl` as it happens,
+/// then writes the program and the plots into `out`. Ctrl-C stops it after the iteration under
+/// way, leaving the log of what was done.
+pub fn search_into(
+    spec: &EnvSpec,
+    oracle: &NeuralPolicy,
+    config: &SearchConfig,
+    out: &Path,
+) -> anyhow::Result<Found> {
+    let stop = interrupt::stop_flag()?;
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    let log_path = out.join("search.jsonl");
     let mut log =
         std::fs::File::create(&log_path).with_context(|| format!("writing {}", log_path.display()))?;
     let mut failure = None;
-    let oracle = NeuralPolicy::new(network);
-    let found = search(&spec, &oracle, &config, &mut |step: &Iteration| {
+    let found = search(spec, oracle, config, &mut |step: &Iteration| {
         eprintln!(
-            "iteration {}: {} histories, {} candidates, distance {:.1}, reward {:.2}: {}",
-            step.iteration, step.histories, step.candidates, step.distance, step.reward, step.program
+            "{} iteration {}: {} histories, {} candidates, distance {:.1}, reward {:.2}: {}",
+            spec.id(),
+            step.iteration,
+            step.histories,
+            step.candidates,
+            step.distance,
+            step.reward,
+            step.program
         );
         let line = serde_json::to_string(step).expect("plain data serialises");
         if let Err(e) = writeln!(log, "{line}").and_then(|()| log.flush()) {
             failure.get_or_insert(e);
         }
-    })
-    .map_err(|e| InputError(e.to_string()))?;
+        if interrupt::requested(&stop) {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    });
     if let Some(e) = failure {
         return Err(e).with_context(|| format!("writing {}", log_path.display()));
     }
+    let found = match found {
+        Ok(found) => found,
+        Err(SearchError::Stopped { iteration }) => {
+            eprintln!(
+                "stopped after iteration {iteration}; {} holds its log",
+                log_path.display()
+            );
+            return Err(Interrupted.into());
+        }
+        Err(e) => return Err(InputError(e.to_string()).into()),
+    };
     let text = found.program.to_text(Style::Paper);
-    pirl_core::write_atomically(&args.out.join("program.pirl"), text.as_bytes())?;
+    pirl_core::write_atomically(&out.join("program.pirl"), text.as_bytes())?;
     pirl_core::write_atomically(
-        &args.out.join("program.json"),
+        &out.join("program.json"),
         &serde_json::to_vec_pretty(&found.program)?,
     )?;
     let per_iteration =
@@ -143,7 +232,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         ),
         ("distance.png", "imitation distance", |s: &Iteration| s.distance),
     ] {
-        let title = format!("NDPS on {} ({} seed {})", spec.id(), label, args.seed);
+        let title = format!("NDPS on {} ({} seed {})", spec.id(), label, config.seed);
         LineChart {
             title: &title,
             x_label: "iteration",
@@ -154,14 +243,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
                 points: per_iteration(f),
             }],
         }
-        .write_png(&args.out.join(file))?;
+        .write_png(&out.join(file))?;
     }
-    outln!(
-        "{}: reward {:.2} over {} episodes\n{}",
-        spec.id(),
-        found.reward,
-        config.reward_episodes,
-        text.trim_end()
-    );
-    Ok(())
+    Ok(found)
 }

@@ -6,7 +6,7 @@
 //! after a checkpoint; `--resume` continues the run exactly where it stopped.
 
 use crate::plot::{LineChart, Series};
-use crate::{InputError, Interrupted};
+use crate::{interrupt, InputError, Interrupted};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
 use pirl_neural::{
@@ -14,8 +14,6 @@ use pirl_neural::{
 };
 use serde::Serialize;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Arc;
 use std::time::Instant;
 
 #[derive(clap::Args)]
@@ -70,43 +68,8 @@ struct EvalReport<'a> {
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    let stop = Arc::new(AtomicBool::new(false));
-    let flag = stop.clone();
-    ctrlc::set_handler(move || {
-        if flag.swap(true, Ordering::SeqCst) {
-            std::process::exit(130);
-        }
-        eprintln!("\nstopping at the end of this episode (Ctrl-C again to quit now)");
-    })
-    .context("installing the Ctrl-C handler")?;
-
-    let bar = ProgressBar::new(0);
-    bar.set_style(
-        ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} steps {per_sec} {msg}")
-            .expect("valid template")
-            .progress_chars("=> "),
-    );
-    let mut progress = |p: &Progress| {
-        if p.step % 250 == 0 || p.step == p.total {
-            bar.set_length(p.total as u64);
-            bar.set_position(p.step as u64);
-            let show = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1}"));
-            bar.set_message(format!(
-                "return {} | eval {}",
-                show(p.recent_return),
-                show(p.eval_return)
-            ));
-        }
-        !stop.load(Ordering::SeqCst)
-    };
-    let options = RunOptions {
-        dir: &args.out,
-        checkpoint_every: args.checkpoint_every,
-        final_episodes: 100,
-        progress: &mut progress,
-    };
     let started = Instant::now();
-    let (config, outcome) = if args.resume {
+    let (config, trained) = if args.resume {
         if args.config.is_some() || args.algo.is_some() {
             return Err(InputError(
                 "--resume continues the saved run with its own configuration: drop --config and --algo"
@@ -124,39 +87,89 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             ))
             .into());
         }
-        (config, resume_oracle(options, args.steps)?)
+        let trained = drive(&config, &args.out, args.checkpoint_every, |options| {
+            resume_oracle(options, args.steps)
+        })?;
+        (config, trained)
     } else {
         let config = configuration(args)?;
-        let outcome = train_oracle(&config, args.seed, options)?;
-        (config, outcome)
+        let trained = drive(&config, &args.out, args.checkpoint_every, |options| {
+            train_oracle(&config, args.seed, options)
+        })?;
+        (config, trained)
     };
-    bar.finish_and_clear();
     let seconds = started.elapsed().as_secs_f64();
+    write_record(&args.out, &config, args.seed, seconds, &trained)?;
+    let e = &trained.evaluation;
+    outln!(
+        "{} {} seed {}: {} steps in {seconds:.1} s; greedy over 100 episodes: {:.2} ± {:.2} (min {:.2}, max {:.2})",
+        config.env,
+        config.algo.name(),
+        args.seed,
+        trained.steps,
+        e.mean,
+        e.std,
+        e.min,
+        e.max
+    );
+    Ok(())
+}
+
+/// Trains a fresh oracle per `config` into `dir` and writes its record: what `pirl reproduce`
+/// does for each oracle it lacks.
+pub fn train_and_record(config: &OracleConfig, seed: u64, dir: &Path) -> anyhow::Result<TrainedOracle> {
+    let started = Instant::now();
+    let trained = drive(config, dir, 10_000, |options| train_oracle(config, seed, options))?;
+    write_record(dir, config, seed, started.elapsed().as_secs_f64(), &trained)?;
+    Ok(trained)
+}
+
+/// Runs `start` with a progress bar and Ctrl-C as a request to stop after a checkpoint.
+fn drive(
+    config: &OracleConfig,
+    dir: &Path,
+    checkpoint_every: usize,
+    start: impl FnOnce(RunOptions) -> Result<Outcome, pirl_neural::TrainError>,
+) -> anyhow::Result<TrainedOracle> {
+    let stop = interrupt::stop_flag()?;
+    let bar = ProgressBar::new(0);
+    bar.set_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} steps {per_sec} {msg}")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    let mut progress = |p: &Progress| {
+        if p.step % 250 == 0 || p.step == p.total {
+            bar.set_length(p.total as u64);
+            bar.set_position(p.step as u64);
+            let show = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1}"));
+            bar.set_message(format!(
+                "{} return {} | eval {}",
+                config.env,
+                show(p.recent_return),
+                show(p.eval_return)
+            ));
+        }
+        !interrupt::requested(&stop)
+    };
+    let options = RunOptions {
+        dir,
+        checkpoint_every,
+        final_episodes: 100,
+        progress: &mut progress,
+    };
+    let outcome = start(options)?;
+    bar.finish_and_clear();
     match outcome {
         Outcome::Interrupted { step } => {
-            outln!(
+            eprintln!(
                 "interrupted at step {step}; continue with: pirl train-oracle --env {} --out {} --resume",
                 config.env,
-                args.out.display()
+                dir.display()
             );
             Err(Interrupted.into())
         }
-        Outcome::Trained(trained) => {
-            write_record(&args.out, &config, args.seed, seconds, &trained)?;
-            let e = &trained.evaluation;
-            outln!(
-                "{} {} seed {}: {} steps in {seconds:.1} s; greedy over 100 episodes: {:.2} ± {:.2} (min {:.2}, max {:.2})",
-                config.env,
-                config.algo.name(),
-                args.seed,
-                trained.steps,
-                e.mean,
-                e.std,
-                e.min,
-                e.max
-            );
-            Ok(())
-        }
+        Outcome::Trained(trained) => Ok(*trained),
     }
 }
 

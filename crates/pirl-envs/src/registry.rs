@@ -63,6 +63,13 @@ impl EnvSpec {
         self.max_steps
     }
 
+    /// The highest return any policy can reach, where one is reached in practice: CartPole's
+    /// +1 for each step survived, up to the step limit. `None` where the bound (0 for
+    /// Acrobot's and MountainCar's -1 per step) is out of reach.
+    pub fn max_return(&self) -> Option<f64> {
+        self.id.starts_with("CartPole").then_some(self.max_steps as f64)
+    }
+
     /// A fresh environment, before its first reset.
     pub fn make(&self) -> Box<dyn Env> {
         let limited = |env: Box<dyn Env>| -> Box<dyn Env> {

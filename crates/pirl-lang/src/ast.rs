@@ -309,6 +309,13 @@ impl Expr {
         }
     }
 
+    /// How many `if`s the tree holds, nested or not.
+    pub fn if_count(&self) -> usize {
+        let mut count = 0;
+        self.visit(&mut |node| count += usize::from(matches!(node, Node::Expr(Self::If { .. }))));
+        count
+    }
+
     /// The number of parameters: one more than the largest `?i`, or 0.
     pub fn param_count(&self) -> usize {
         let mut count = 0;

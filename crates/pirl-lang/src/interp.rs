@@ -1,10 +1,13 @@
-//! The reference interpreter: evaluates a tree directly over one [`History`].
+//! The reference interpreter: what programs mean, written once over any [`Arithmetic`] and any
+//! source of [`Readings`].
 //!
-//! It is the definition of what programs mean; the batch evaluator in [`crate::batch`] must
-//! agree with it (a property test holds it to that). Arithmetic is IEEE float64: division by
-//! zero gives an infinity or NaN, and a comparison with NaN is false.
+//! Over float64 ([`Expr::eval`] on one [`History`]) it is the definition the batch evaluator in
+//! [`crate::batch`] must agree with (a property test holds it to that): IEEE arithmetic, so
+//! division by zero gives an infinity or NaN, and a comparison with NaN is false. Over solver
+//! terms (in `pirl-smt`) the same walk is symbolic execution, so the two cannot disagree about
+//! what `peek`, `tl` or `fold` mean.
 
-use crate::ast::{BinOp, Cond, Expr, SensorRef, Seq};
+use crate::ast::{BinOp, CmpOp, Cond, Expr, SensorRef, Seq};
 use pirl_core::History;
 use thiserror::Error;
 
@@ -50,11 +53,7 @@ impl<'a> Scope<'a> {
 
 /// The channel `sensor` names among `sensors` channels called `names` (compared without
 /// regard to ASCII case).
-pub(crate) fn resolve_sensor(
-    sensor: &SensorRef,
-    names: &[String],
-    sensors: usize,
-) -> Result<usize, EvalError> {
+pub fn resolve_sensor(sensor: &SensorRef, names: &[String], sensors: usize) -> Result<usize, EvalError> {
     let index = match sensor {
         SensorRef::Index(i) => Some(*i),
         SensorRef::Name(name) => names.iter().position(|n| n.eq_ignore_ascii_case(name)),
@@ -64,35 +63,152 @@ pub(crate) fn resolve_sensor(
         .ok_or_else(|| EvalError::UnknownSensor(sensor.clone()))
 }
 
+/// The values a program computes with, and the operations on them: float64 to run programs,
+/// solver terms to reason about them.
+pub trait Arithmetic {
+    /// A number.
+    type Num: Clone;
+    /// A truth value.
+    type Bool;
+    /// A constant (also actions and the lengths folds multiply by).
+    fn constant(&self, value: f64) -> Self::Num;
+    /// `a op b`.
+    fn binary(&self, op: BinOp, a: &Self::Num, b: &Self::Num) -> Self::Num;
+    /// `-a`.
+    fn neg(&self, a: &Self::Num) -> Self::Num;
+    /// `a op b`.
+    fn compare(&self, op: CmpOp, a: &Self::Num, b: &Self::Num) -> Self::Bool;
+    /// `a and b`.
+    fn and(&self, a: Self::Bool, b: Self::Bool) -> Self::Bool;
+    /// `a or b`.
+    fn or(&self, a: Self::Bool, b: Self::Bool) -> Self::Bool;
+    /// `not a`.
+    fn not(&self, a: Self::Bool) -> Self::Bool;
+    /// `if c then a else b`.
+    fn select(&self, c: Self::Bool, a: Self::Num, b: Self::Num) -> Self::Num;
+}
+
+/// Where a program's readings and parameters come from, as numbers of type `N`.
+///
+/// Both branches of an `if` and both sides of `and`/`or` are always evaluated, so errors do not
+/// hide behind a branch not taken.
+pub trait Readings<N> {
+    /// The history's window: how many readings of each sensor a sequence holds.
+    fn window(&self) -> usize;
+    /// The channel a sensor reference reads.
+    fn resolve(&self, sensor: &SensorRef) -> Result<usize, EvalError>;
+    /// The reading of `channel` `lag` steps ago (0 the newest).
+    fn reading(&self, channel: usize, lag: usize) -> N;
+    /// Template parameter `?i`.
+    fn param(&self, i: usize) -> Result<N, EvalError>;
+}
+
+/// IEEE float64 arithmetic: what programs mean when they run.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Float64;
+
+impl Arithmetic for Float64 {
+    type Num = f64;
+    type Bool = bool;
+
+    fn constant(&self, value: f64) -> f64 {
+        value
+    }
+
+    fn binary(&self, op: BinOp, a: &f64, b: &f64) -> f64 {
+        op.apply(*a, *b)
+    }
+
+    fn neg(&self, a: &f64) -> f64 {
+        -a
+    }
+
+    fn compare(&self, op: CmpOp, a: &f64, b: &f64) -> bool {
+        op.apply(*a, *b)
+    }
+
+    fn and(&self, a: bool, b: bool) -> bool {
+        a & b
+    }
+
+    fn or(&self, a: bool, b: bool) -> bool {
+        a | b
+    }
+
+    fn not(&self, a: bool) -> bool {
+        !a
+    }
+
+    fn select(&self, c: bool, a: f64, b: f64) -> f64 {
+        if c {
+            a
+        } else {
+            b
+        }
+    }
+}
+
+impl Readings<f64> for Scope<'_> {
+    fn window(&self) -> usize {
+        self.history.window()
+    }
+
+    fn resolve(&self, sensor: &SensorRef) -> Result<usize, EvalError> {
+        Scope::resolve(self, sensor)
+    }
+
+    fn reading(&self, channel: usize, lag: usize) -> f64 {
+        self.history.get(channel, lag)
+    }
+
+    fn param(&self, i: usize) -> Result<f64, EvalError> {
+        self.params.get(i).copied().ok_or(EvalError::MissingParam(i))
+    }
+}
+
 impl Expr {
     /// The value of the expression on `scope`'s history.
     pub fn eval(&self, scope: &Scope<'_>) -> Result<f64, EvalError> {
+        self.eval_in(&Float64, scope)
+    }
+
+    /// The value of the expression in `arithmetic` over `readings`.
+    pub fn eval_in<A: Arithmetic, R: Readings<A::Num>>(
+        &self,
+        arithmetic: &A,
+        readings: &R,
+    ) -> Result<A::Num, EvalError> {
         Ok(match self {
-            Expr::Const(v) => *v,
-            Expr::Param(i) => *scope.params.get(*i).ok_or(EvalError::MissingParam(*i))?,
-            Expr::Action(k) => *k as f64,
+            Expr::Const(v) => arithmetic.constant(*v),
+            Expr::Param(i) => readings.param(*i)?,
+            Expr::Action(k) => arithmetic.constant(*k as f64),
             Expr::Peek { seq, index } => {
-                let values = seq.eval(scope)?;
+                let mut values = seq.eval_in(arithmetic, readings)?;
                 let len = values.len();
                 let at = if *index < 0 { len as i64 + index } else { *index };
-                *usize::try_from(at)
-                    .ok()
-                    .and_then(|at| values.get(at))
-                    .ok_or(EvalError::IndexOutOfRange { index: *index, len })?
+                match usize::try_from(at) {
+                    Ok(at) if at < len => values.swap_remove(at),
+                    _ => return Err(EvalError::IndexOutOfRange { index: *index, len }),
+                }
             }
-            Expr::Fold(seq) => fold(seq, 0, scope)?,
-            Expr::Binary { op, lhs, rhs } => op.apply(lhs.eval(scope)?, rhs.eval(scope)?),
-            Expr::Neg(inner) => -inner.eval(scope)?,
+            Expr::Fold(seq) => fold(seq, 0, arithmetic, readings)?,
+            Expr::Binary { op, lhs, rhs } => arithmetic.binary(
+                *op,
+                &lhs.eval_in(arithmetic, readings)?,
+                &rhs.eval_in(arithmetic, readings)?,
+            ),
+            Expr::Neg(inner) => arithmetic.neg(&inner.eval_in(arithmetic, readings)?),
             Expr::If {
                 cond,
                 then,
                 otherwise,
             } => {
-                if cond.eval(scope)? {
-                    then.eval(scope)?
-                } else {
-                    otherwise.eval(scope)?
-                }
+                let c = cond.eval_in(arithmetic, readings)?;
+                arithmetic.select(
+                    c,
+                    then.eval_in(arithmetic, readings)?,
+                    otherwise.eval_in(arithmetic, readings)?,
+                )
             }
         })
     }
@@ -105,38 +221,45 @@ impl Expr {
 /// `fold(+, s) / c` (L the length). In real arithmetic that is the plain sum; in float64 it is
 /// one rounding instead of L, and it is what the batch evaluator computes, to the bit. Only
 /// `(c / s)` is summed element by element. Plain sums add the oldest element first.
-fn fold(seq: &Seq, tails: usize, scope: &Scope<'_>) -> Result<f64, EvalError> {
+fn fold<A: Arithmetic, R: Readings<A::Num>>(
+    seq: &Seq,
+    tails: usize,
+    arithmetic: &A,
+    readings: &R,
+) -> Result<A::Num, EvalError> {
     match seq {
-        Seq::Tail(inner) => fold(inner, tails + 1, scope),
+        Seq::Tail(inner) => fold(inner, tails + 1, arithmetic, readings),
         Seq::Map {
             op,
             scalar,
             seq: inner,
             scalar_left,
         } if !(*op == BinOp::Div && *scalar_left) => {
-            let len = inner.len(scope.history.window()).saturating_sub(tails);
+            let len = inner.len(readings.window()).saturating_sub(tails);
             if len == 0 {
                 return Err(EvalError::EmptySequence);
             }
-            let c = scalar.eval(scope)?;
-            let sum = fold(inner, tails, scope)?;
-            let scaled = c * len as f64;
+            let c = scalar.eval_in(arithmetic, readings)?;
+            let sum = fold(inner, tails, arithmetic, readings)?;
+            let scaled = arithmetic.binary(BinOp::Mul, &c, &arithmetic.constant(len as f64));
             Ok(match (op, scalar_left) {
-                (BinOp::Add, _) => scaled + sum,
-                (BinOp::Sub, true) => scaled - sum,
-                (BinOp::Sub, false) => sum - scaled,
-                (BinOp::Mul, true) => c * sum,
-                (BinOp::Mul, false) => sum * c,
-                _ => sum / c,
+                (BinOp::Add, _) => arithmetic.binary(BinOp::Add, &scaled, &sum),
+                (BinOp::Sub, true) => arithmetic.binary(BinOp::Sub, &scaled, &sum),
+                (BinOp::Sub, false) => arithmetic.binary(BinOp::Sub, &sum, &scaled),
+                (BinOp::Mul, true) => arithmetic.binary(BinOp::Mul, &c, &sum),
+                (BinOp::Mul, false) => arithmetic.binary(BinOp::Mul, &sum, &c),
+                _ => arithmetic.binary(BinOp::Div, &sum, &c),
             })
         }
         _ => {
-            let mut values = seq.eval(scope)?;
+            let mut values = seq.eval_in(arithmetic, readings)?;
             values.truncate(values.len().saturating_sub(tails));
             if values.is_empty() {
                 return Err(EvalError::EmptySequence);
             }
-            Ok(values.iter().fold(0.0, |sum, v| sum + v))
+            Ok(values.iter().fold(arithmetic.constant(0.0), |sum, v| {
+                arithmetic.binary(BinOp::Add, &sum, v)
+            }))
         }
     }
 }
@@ -144,12 +267,30 @@ fn fold(seq: &Seq, tails: usize, scope: &Scope<'_>) -> Result<f64, EvalError> {
 impl Cond {
     /// Whether the condition holds on `scope`'s history.
     pub fn eval(&self, scope: &Scope<'_>) -> Result<bool, EvalError> {
+        self.eval_in(&Float64, scope)
+    }
+
+    /// The condition's truth value in `arithmetic` over `readings`.
+    pub fn eval_in<A: Arithmetic, R: Readings<A::Num>>(
+        &self,
+        arithmetic: &A,
+        readings: &R,
+    ) -> Result<A::Bool, EvalError> {
         Ok(match self {
-            Cond::Cmp { op, lhs, rhs } => op.apply(lhs.eval(scope)?, rhs.eval(scope)?),
-            // Both sides are evaluated, so that errors do not hide behind short-circuiting.
-            Cond::And(a, b) => a.eval(scope)? & b.eval(scope)?,
-            Cond::Or(a, b) => a.eval(scope)? | b.eval(scope)?,
-            Cond::Not(c) => !c.eval(scope)?,
+            Cond::Cmp { op, lhs, rhs } => arithmetic.compare(
+                *op,
+                &lhs.eval_in(arithmetic, readings)?,
+                &rhs.eval_in(arithmetic, readings)?,
+            ),
+            Cond::And(a, b) => {
+                let a = a.eval_in(arithmetic, readings)?;
+                arithmetic.and(a, b.eval_in(arithmetic, readings)?)
+            }
+            Cond::Or(a, b) => {
+                let a = a.eval_in(arithmetic, readings)?;
+                arithmetic.or(a, b.eval_in(arithmetic, readings)?)
+            }
+            Cond::Not(c) => arithmetic.not(c.eval_in(arithmetic, readings)?),
         })
     }
 }
@@ -157,17 +298,25 @@ impl Cond {
 impl Seq {
     /// The sequence's elements on `scope`'s history, oldest first.
     pub fn eval(&self, scope: &Scope<'_>) -> Result<Vec<f64>, EvalError> {
+        self.eval_in(&Float64, scope)
+    }
+
+    /// The sequence's elements in `arithmetic` over `readings`, oldest first.
+    pub fn eval_in<A: Arithmetic, R: Readings<A::Num>>(
+        &self,
+        arithmetic: &A,
+        readings: &R,
+    ) -> Result<Vec<A::Num>, EvalError> {
         let values = match self {
             Seq::Sensor(sensor) => {
-                let channel = scope.resolve(sensor)?;
-                let window = scope.history.window();
-                (0..window)
+                let channel = readings.resolve(sensor)?;
+                (0..readings.window())
                     .rev()
-                    .map(|lag| scope.history.get(channel, lag))
+                    .map(|lag| readings.reading(channel, lag))
                     .collect()
             }
             Seq::Tail(inner) => {
-                let mut values = inner.eval(scope)?;
+                let mut values = inner.eval_in(arithmetic, readings)?;
                 values.pop();
                 values
             }
@@ -177,16 +326,18 @@ impl Seq {
                 seq,
                 scalar_left,
             } => {
-                let c = scalar.eval(scope)?;
-                let mut values = seq.eval(scope)?;
-                for v in &mut values {
-                    *v = if *scalar_left {
-                        op.apply(c, *v)
-                    } else {
-                        op.apply(*v, c)
-                    };
-                }
+                let c = scalar.eval_in(arithmetic, readings)?;
+                let values = seq.eval_in(arithmetic, readings)?;
                 values
+                    .iter()
+                    .map(|v| {
+                        if *scalar_left {
+                            arithmetic.binary(*op, &c, v)
+                        } else {
+                            arithmetic.binary(*op, v, &c)
+                        }
+                    })
+                    .collect()
             }
         };
         if values.is_empty() {

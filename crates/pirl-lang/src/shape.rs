@@ -39,6 +39,25 @@ impl Shape {
     }
 }
 
+/// Walks two indexed shapes together while they agree, copying `theta[j]` of each parameter
+/// `?j` of `from` into `into[i]` of the parameter `?i` at the same place of `to`.
+fn inherit(to: &Shape, from: &Shape, theta: &[f64], into: &mut [f64]) {
+    let index = |label: &str| label.strip_prefix('?').and_then(|i| i.parse::<usize>().ok());
+    match (index(&to.label), index(&from.label)) {
+        (Some(i), Some(j)) => {
+            if let (Some(slot), Some(value)) = (into.get_mut(i), theta.get(j)) {
+                *slot = *value;
+            }
+        }
+        (None, None) if to.label == from.label && to.children.len() == from.children.len() => {
+            for (a, b) in to.children.iter().zip(&from.children) {
+                inherit(a, b, theta, into);
+            }
+        }
+        _ => {}
+    }
+}
+
 fn node(label: impl Into<String>, children: Vec<Shape>) -> Shape {
     Shape {
         label: label.into(),
@@ -46,22 +65,60 @@ fn node(label: impl Into<String>, children: Vec<Shape>) -> Shape {
     }
 }
 
+/// How a shape labels a parameter: `?` alone to compare templates, `?i` to align their θ.
+type ParamLabel = fn(usize) -> String;
+
+fn anonymous(_: usize) -> String {
+    "?".into()
+}
+
+fn indexed(i: usize) -> String {
+    format!("?{i}")
+}
+
 impl Expr {
     /// The expression's shape.
     pub fn shape(&self) -> Shape {
+        self.shape_with(anonymous)
+    }
+
+    /// θ for this template that keeps the values `from`'s parameters have in `theta` wherever
+    /// the two trees agree, top down: what a neighbour one subtree apart inherits from the
+    /// template it was regenerated from. Parameters of the regenerated part start at 0.
+    pub fn inherit_theta(&self, from: &Expr, theta: &[f64]) -> Vec<f64> {
+        let mut inherited = vec![0.0; self.param_count()];
+        inherit(
+            &self.shape_with(indexed),
+            &from.shape_with(indexed),
+            theta,
+            &mut inherited,
+        );
+        inherited
+    }
+
+    fn shape_with(&self, param: ParamLabel) -> Shape {
         match self {
             Expr::Const(v) => node(format!("{v:?}"), vec![]),
-            Expr::Param(_) => node("?", vec![]),
+            Expr::Param(i) => node(param(*i), vec![]),
             Expr::Action(k) => node(format!("@{k}"), vec![]),
-            Expr::Peek { seq, index } => node(format!("peek{index}"), vec![seq.shape()]),
-            Expr::Fold(seq) => node("fold", vec![seq.shape()]),
-            Expr::Binary { op, lhs, rhs } => node(op.symbol(), vec![lhs.shape(), rhs.shape()]),
-            Expr::Neg(inner) => node("neg", vec![inner.shape()]),
+            Expr::Peek { seq, index } => node(format!("peek{index}"), vec![seq.shape_with(param)]),
+            Expr::Fold(seq) => node("fold", vec![seq.shape_with(param)]),
+            Expr::Binary { op, lhs, rhs } => {
+                node(op.symbol(), vec![lhs.shape_with(param), rhs.shape_with(param)])
+            }
+            Expr::Neg(inner) => node("neg", vec![inner.shape_with(param)]),
             Expr::If {
                 cond,
                 then,
                 otherwise,
-            } => node("if", vec![cond.shape(), then.shape(), otherwise.shape()]),
+            } => node(
+                "if",
+                vec![
+                    cond.shape_with(param),
+                    then.shape_with(param),
+                    otherwise.shape_with(param),
+                ],
+            ),
         }
     }
 
@@ -101,11 +158,17 @@ impl Expr {
 impl Cond {
     /// The condition's shape.
     pub fn shape(&self) -> Shape {
+        self.shape_with(anonymous)
+    }
+
+    fn shape_with(&self, param: ParamLabel) -> Shape {
         match self {
-            Cond::Cmp { op, lhs, rhs } => node(op.symbol(), vec![lhs.shape(), rhs.shape()]),
-            Cond::And(a, b) => node("and", vec![a.shape(), b.shape()]),
-            Cond::Or(a, b) => node("or", vec![a.shape(), b.shape()]),
-            Cond::Not(c) => node("not", vec![c.shape()]),
+            Cond::Cmp { op, lhs, rhs } => {
+                node(op.symbol(), vec![lhs.shape_with(param), rhs.shape_with(param)])
+            }
+            Cond::And(a, b) => node("and", vec![a.shape_with(param), b.shape_with(param)]),
+            Cond::Or(a, b) => node("or", vec![a.shape_with(param), b.shape_with(param)]),
+            Cond::Not(c) => node("not", vec![c.shape_with(param)]),
         }
     }
 
@@ -126,16 +189,20 @@ impl Cond {
 impl Seq {
     /// The sequence's shape.
     pub fn shape(&self) -> Shape {
+        self.shape_with(anonymous)
+    }
+
+    fn shape_with(&self, param: ParamLabel) -> Shape {
         match self {
             Seq::Sensor(sensor) => node(sensor.to_string().to_ascii_lowercase(), vec![]),
-            Seq::Tail(inner) => node("tl", vec![inner.shape()]),
+            Seq::Tail(inner) => node("tl", vec![inner.shape_with(param)]),
             Seq::Map {
                 op,
                 scalar,
                 seq,
                 scalar_left,
             } => {
-                let (a, b) = (scalar.shape(), seq.shape());
+                let (a, b) = (scalar.shape_with(param), seq.shape_with(param));
                 let children = if *scalar_left { vec![a, b] } else { vec![b, a] };
                 node(format!("map{}", op.symbol()), children)
             }
@@ -187,6 +254,19 @@ mod tests {
             base.one_subtree_apart(&expr("if ?0 + ?1 * hd(h2) > 0 then 1 else 1").shape()),
             None
         );
+    }
+
+    #[test]
+    fn a_neighbour_inherits_the_parameters_outside_its_regenerated_subtree() {
+        let from = expr("if ?0 + ?1 * hd(h0) > 0 then 0 else 1");
+        let grown = expr("if ?1 + ?0 * hd(h0) > 0 then 0 else if ?2 + ?3 * hd(h1) > 0 then 1 else 0");
+        assert_eq!(grown.inherit_theta(&from, &[0.5, -2.0]), [-2.0, 0.5, 0.0, 0.0]);
+        // A regenerated condition keeps nothing of the old one below where they part.
+        let other = expr("if ?0 * hd(h2) > 0 then 0 else 1");
+        assert_eq!(other.inherit_theta(&from, &[0.5, -2.0]), [0.0]);
+        // Where only the sensor changed, the weight in front of it keeps its place and value.
+        let shifted = expr("if ?0 + ?1 * hd(h2) > 0 then 0 else 1");
+        assert_eq!(shifted.inherit_theta(&from, &[0.5, -2.0]), [0.5, -2.0]);
     }
 
     #[test]

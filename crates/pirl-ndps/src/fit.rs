@@ -74,7 +74,8 @@ pub struct FitOptions {
 }
 
 /// Fits `template` (reading sensors `sensor_names`) to the oracle's labels in `set`, from
-/// `start`.
+/// `start`. The answer is never farther than `start` itself: MaxSMT fits a subsample, and
+/// a neighbour's inherited θ may already imitate better than what it finds.
 pub fn fit(
     template: &Expr,
     sensor_names: &[String],
@@ -88,7 +89,7 @@ pub fn fit(
         tolerance,
     } = &options.fitter
     {
-        return fit_maxsmt_on(
+        let found = fit_maxsmt_on(
             template,
             sensor_names,
             set,
@@ -96,7 +97,16 @@ pub fn fit(
             z3,
             *max_histories,
             *tolerance,
-        );
+        )?;
+        let from_start = distance_on_set(template, sensor_names, set, start, options)?;
+        return Ok(if from_start <= found.distance {
+            Fit {
+                theta: start.to_vec(),
+                distance: from_start,
+            }
+        } else {
+            found
+        });
     }
     let compiled = CompiledExpr::new(template, sensor_names, set.batch.window())?;
     let params = compiled.params();

@@ -17,6 +17,7 @@ mod fit;
 mod histories;
 mod least_squares;
 mod linalg;
+mod scale;
 mod search;
 
 pub use bayes::{minimize, BayesConfig, Minimum};
@@ -25,4 +26,5 @@ pub use fit::{fit, Fit, FitError, FitOptions, Fitter};
 pub use histories::{HistoryError, LabelledHistories, Labels};
 pub use least_squares::{least_squares, linear_params};
 pub use pirl_smt::MaxSmtOptions;
+pub use scale::parameter_scales;
 pub use search::{search, Candidate, Found, Iteration, SearchConfig, SearchError};

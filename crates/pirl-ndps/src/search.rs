@@ -13,18 +13,27 @@
 //! ```
 //! Initialisation fits the sketch's smallest templates and keeps, of the closest few, the one
 //! with the highest reward. Rewards are measured on the same seeded episodes every time, so
-//! the acceptance test compares like with like. Fits within a pool run in parallel; each is
-//! seeded by its place in the pool, so results do not depend on the thread count.
+//! the acceptance test compares like with like. Two knobs generalise the paper's rule, which
+//! both reduce to at their defaults: the `k` closest of a pool are simulated and the best reward
+//! taken (`k = 1` is the argmin), and the loop may go on for `patience` iterations without
+//! improving, each restarting from the best program with the histories its rollouts added
+//! (`patience = 0` is `until R_prev >= R`). The search also ends once a program reaches the
+//! environment's maximum return (CartPole's step limit), which nothing can better. Fits within a pool run in parallel; each is seeded
+//! by its place in the pool, so results do not depend on the thread count.
 
 use crate::distance::Weighting;
 use crate::fit::{fit, FitError, FitOptions, Fitter};
 use crate::histories::{HistoryError, LabelledHistories};
+use crate::scale::parameter_scales;
 use crate::{BayesConfig, MaxSmtOptions};
 use pirl_core::{episode_seed, rollout, ActionSpace, Env, EnvError, ReturnStats};
 use pirl_envs::EnvSpec;
-use pirl_lang::{BindError, Expr, Header, Output, Program, ProgramPolicy, Sketch, Template, TemplateError};
+use pirl_lang::{
+    BindError, Expr, Header, Output, Program, ProgramPolicy, Shape, Sketch, Template, TemplateError,
+};
 use pirl_neural::NeuralPolicy;
 use rayon::prelude::*;
+use std::ops::ControlFlow;
 use thiserror::Error;
 
 /// Why a search failed.
@@ -48,6 +57,12 @@ pub enum SearchError {
     /// The sketch derives no template within its bounds.
     #[error("the sketch derives no template within its bounds")]
     NoTemplates,
+    /// The caller's report asked the search to stop.
+    #[error("the search was stopped after iteration {iteration}")]
+    Stopped {
+        /// The last iteration finished.
+        iteration: usize,
+    },
 }
 
 /// A search's budget and choices.
@@ -77,6 +92,10 @@ pub struct SearchConfig {
     pub simulated_per_iteration: usize,
     /// Iterations at most.
     pub max_iterations: usize,
+    /// Iterations in a row that may fail to improve the best reward before the search stops: 0
+    /// is the paper's `until R_prev >= R`. Each iteration starts from the best program so far,
+    /// with the histories grown by its rollouts, so a retry sees a different pool.
+    pub patience: usize,
     /// How θ is fitted.
     pub fitter: Fitter,
     /// How discrete mismatches are weighed.
@@ -136,12 +155,13 @@ pub struct Found {
 /// Seeds of reward episodes are drawn apart from those of history collection.
 const REWARD_SALT: u64 = 0x5eed_0000_4e3d_0001;
 
-/// Runs NDPS on `spec` imitating `oracle`; `report` sees every step as it happens.
+/// Runs NDPS on `spec` imitating `oracle`; `report` sees every step as it happens, and stops
+/// the search by returning [`ControlFlow::Break`].
 pub fn search(
     spec: &EnvSpec,
     oracle: &NeuralPolicy,
     config: &SearchConfig,
-    report: &mut dyn FnMut(&Iteration),
+    report: &mut dyn FnMut(&Iteration) -> ControlFlow<()>,
 ) -> Result<Found, SearchError> {
     let env = spec.make();
     let sensors = env.observation_space().names().to_vec();
@@ -153,6 +173,7 @@ pub fn search(
     if templates.is_empty() {
         return Err(SearchError::NoTemplates);
     }
+    let shapes: Vec<Shape> = templates.iter().map(|t| t.expr.shape()).collect();
     let mut set = LabelledHistories::new(spec, config.window, config.capacity);
     set.create(spec, oracle, config.create_episodes, config.seed)?;
 
@@ -162,19 +183,26 @@ pub fn search(
         .map(|t| (t.clone(), vec![0.0; t.params]))
         .collect();
     let fitted = fit_pool(&initial, &sensors, &set, config)?;
-    let (mut current, mut current_reward) = best_by_reward(spec, fitted, config.initial_simulated, config)?;
+    let (mut best, mut best_reward) = best_by_reward(spec, fitted, config.initial_simulated, config)?;
     let mut log = vec![step_log(
         0,
         &set,
         config.initial_templates.min(templates.len()),
-        &current,
-        current_reward,
+        &best,
+        best_reward,
     )];
-    report(&log[0]);
-    let (mut best, mut best_reward) = (current.clone(), current_reward);
+    if report(&log[0]).is_break() {
+        return Err(SearchError::Stopped { iteration: 0 });
+    }
 
+    let mut stale = 0;
+    // A program at the environment's maximum return cannot be bettered.
+    let unbeatable = |reward: f64| spec.max_return().is_some_and(|top| reward >= top);
     for iteration in 1..=config.max_iterations {
-        let mut policy = policy_of(spec, &current, config)?;
+        if unbeatable(best_reward) {
+            break;
+        }
+        let mut policy = policy_of(spec, &best, config)?;
         set.update(
             spec,
             &mut policy,
@@ -182,23 +210,22 @@ pub fn search(
             config.update_episodes,
             episode_seed(config.seed, iteration as u64),
         )?;
-        let pool = neighbourhood(&current, &templates, config.pool_size);
+        let pool = neighbourhood(&best, &templates, &shapes, config.pool_size);
         let fitted = fit_pool(&pool, &sensors, &set, config)?;
-        let chosen = fitted
-            .into_iter()
-            .next()
-            .expect("the pool holds the current template");
-        let chosen_reward = reward(spec, &chosen, config)?;
+        let (chosen, chosen_reward) = best_by_reward(spec, fitted, config.simulated_per_iteration, config)?;
         let entry = step_log(iteration, &set, pool.len(), &chosen, chosen_reward);
-        report(&entry);
+        if report(&entry).is_break() {
+            return Err(SearchError::Stopped { iteration });
+        }
         log.push(entry);
-        if current_reward >= chosen_reward {
-            break;
-        }
         if chosen_reward > best_reward {
-            (best, best_reward) = (chosen.clone(), chosen_reward);
+            (best, best_reward, stale) = (chosen, chosen_reward, 0);
+        } else {
+            stale += 1;
+            if stale > config.patience {
+                break;
+            }
         }
-        (current, current_reward) = (chosen, chosen_reward);
     }
     Ok(Found {
         program: program_of(spec, &best, config),
@@ -226,24 +253,28 @@ fn best_by_reward(
 }
 
 /// The current template refitted from its θ, then the templates one regenerated subtree away
-/// from it, shortest regenerated subtree first.
-fn neighbourhood(current: &Candidate, templates: &[Template], size: usize) -> Vec<(Template, Vec<f64>)> {
+/// from it, shortest regenerated subtree first, each starting from the θ it inherits.
+fn neighbourhood(
+    current: &Candidate,
+    templates: &[Template],
+    shapes: &[Shape],
+    size: usize,
+) -> Vec<(Template, Vec<f64>)> {
     let shape = current.template.expr.shape();
     let mut neighbours: Vec<(usize, &Template)> = templates
         .iter()
-        .filter_map(|t| match shape.one_subtree_apart(&t.expr.shape()) {
+        .zip(shapes)
+        .filter_map(|(t, other)| match shape.one_subtree_apart(other) {
             Some(0) | None => None,
             Some(regenerated) => Some((regenerated, t)),
         })
         .collect();
     neighbours.sort_by_key(|(regenerated, _)| *regenerated);
     let mut pool = vec![(current.template.clone(), current.theta.clone())];
-    pool.extend(
-        neighbours
-            .into_iter()
-            .take(size)
-            .map(|(_, t)| (t.clone(), vec![0.0; t.params])),
-    );
+    pool.extend(neighbours.into_iter().take(size).map(|(_, t)| {
+        let theta = t.expr.inherit_theta(&current.template.expr, &current.theta);
+        (t.clone(), theta)
+    }));
     pool
 }
 
@@ -258,9 +289,10 @@ fn fit_pool(
         .par_iter()
         .enumerate()
         .map(|(i, (template, start))| {
+            let scales = parameter_scales(&template.expr, sensors, set)?;
             let options = FitOptions {
-                low: vec![-config.bound; template.params],
-                high: vec![config.bound; template.params],
+                low: scales.iter().map(|s| -config.bound * s).collect(),
+                high: scales.iter().map(|s| config.bound * s).collect(),
                 fitter: for_pool(&config.fitter, episode_seed(config.seed, i as u64), config.bound),
                 weighting: config.weighting,
                 output: 0,

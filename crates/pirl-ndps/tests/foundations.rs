@@ -220,3 +220,44 @@ fn maxsmt_reproduces_the_planted_decision_rule_exactly() {
     .unwrap();
     assert_eq!(found.distance, 0.0, "{found:?}");
 }
+
+#[test]
+fn a_maxsmt_fit_on_a_coarse_subsample_keeps_a_better_start() {
+    let (rule, set) = planted_rule();
+    // Three histories cannot pin the threshold down; the planted θ, given as the start, can.
+    let options = rule_options(Fitter::MaxSmt {
+        options: MaxSmtOptions::default(),
+        max_histories: 3,
+        tolerance: 0.0,
+    });
+    let names = ["TrackPos".to_string(), "RPM".to_string()];
+    let found = fit(&rule, &names, &set, &[0.3, -1.0], &options).unwrap();
+    assert_eq!(found.distance, 0.0, "{found:?}");
+}
+
+#[test]
+fn each_weight_is_scaled_by_the_spread_of_the_reading_it_multiplies() {
+    let histories: Vec<History> = (0..4)
+        .map(|i| {
+            let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
+            let mut h = History::new(2, 5);
+            h.reset(&[2.0 * sign, 0.05 * sign]);
+            h
+        })
+        .collect();
+    let labels = Labels::Discrete {
+        actions: vec![0, 1, 0, 1],
+        q: None,
+        n: 2,
+    };
+    let set = LabelledHistories::from_labelled(histories, labels, 10).unwrap();
+    let rule = template("if ?0 + ?1 * hd(h_TrackPos) + hd(h_RPM) * ?2 > 0 then 1 else 0");
+    let names = ["TrackPos".to_string(), "RPM".to_string()];
+    let scales = pirl_ndps::parameter_scales(&rule, &names, &set).unwrap();
+    assert_eq!(scales.len(), 3);
+    assert_eq!(scales[0], 1.0, "a bias multiplies nothing");
+    assert!(
+        (scales[1] - 0.5).abs() < 1e-12 && (scales[2] - 20.0).abs() < 1e-9,
+        "{scales:?}"
+    );
+}

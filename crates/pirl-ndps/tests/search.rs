@@ -7,6 +7,7 @@ use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::Sketch;
 use pirl_ndps::{search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, SearchConfig, Weighting};
 use pirl_neural::NeuralPolicy;
+use std::ops::ControlFlow;
 
 fn config(fitter: Fitter) -> SearchConfig {
     SearchConfig {
@@ -21,6 +22,7 @@ fn config(fitter: Fitter) -> SearchConfig {
         pool_size: 20,
         simulated_per_iteration: 3,
         max_iterations: 3,
+        patience: 1,
         fitter,
         weighting: Weighting::Uniform,
         bound: 2.0,
@@ -31,7 +33,11 @@ fn config(fitter: Fitter) -> SearchConfig {
 fn run(oracle: &NeuralPolicy, config: &SearchConfig) -> (Found, Vec<Iteration>) {
     let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
     let mut seen = Vec::new();
-    let found = search(&spec, oracle, config, &mut |step| seen.push(step.clone())).unwrap();
+    let found = search(&spec, oracle, config, &mut |step| {
+        seen.push(step.clone());
+        ControlFlow::Continue(())
+    })
+    .unwrap();
     (found, seen)
 }
 
@@ -58,14 +64,35 @@ fn the_search_ends_no_worse_than_it_starts_and_repeats_itself() {
         assert_eq!(seen, found.log, "every step is reported as it happens");
         let initial = found.log[0].reward;
         assert!(found.reward >= initial, "{} < {initial}", found.reward);
-        assert!(found.log.len() >= 2 && found.log.len() <= config.max_iterations + 1);
+        assert!(found.log.len() <= config.max_iterations + 1);
+        // Only a start at CartPole's maximum return, which nothing betters, ends at once.
+        assert!(found.log.len() >= 2 || initial == 200.0, "{:?}", found.log);
         assert!(found.program.outputs[0].body.if_depth() <= 1);
         assert_eq!(found.program.header.env.as_deref(), Some("CartPole-v0"));
         let (again, _) = run(&oracle, &config);
         assert_eq!(again, found, "the same seed gives the same program");
+        let best_logged = found.log.iter().map(|s| s.reward).fold(f64::MIN, f64::max);
+        assert_eq!(found.reward, best_logged, "the best program seen is returned");
         eprintln!(
             "{:?}: {} -> {} with {}",
             config.fitter, initial, found.reward, found.program
         );
     }
+}
+
+#[test]
+fn a_report_that_breaks_stops_the_search() {
+    let oracle = common::cartpole_oracle(5_000, "stop");
+    let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
+    let config = config(Fitter::Bayes(BayesConfig {
+        initial: 4,
+        iterations: 2,
+        candidates: 50,
+        seed: 0,
+    }));
+    let stopped = search(&spec, &oracle, &config, &mut |_| ControlFlow::Break(()));
+    assert!(matches!(
+        stopped,
+        Err(pirl_ndps::SearchError::Stopped { iteration: 0 })
+    ));
 }

@@ -1,17 +1,29 @@
-//! Symbolic execution of pirl programs into Z3 terms, and MaxSMT fitting of template
-//! parameters.
+//! Symbolic execution of pirl programs into Z3 terms, MaxSMT fitting of template parameters,
+//! and verification of programs against property files.
 //!
 //! A template evaluated on a concrete history is a term over its parameters θ alone:
 //! [`symbolic`] builds it, with every reading a constant. [`fit_maxsmt`] asks Z3's `Optimize`
 //! for the θ that satisfies the most weight of soft constraints "on history h the template
 //! gives the oracle's action", as the paper's NDPS-SMT does. Z3's context is per thread, so
 //! parallel fits each own their solver.
+//!
+//! A program over unknown readings is a term over them: [`prove`] checks a [`Property`] file's
+//! goals under its assumptions (proved, or refuted by a concrete history replayed through the
+//! interpreter, or unknown), and [`bounds`] and [`smoothness`] compute the tightest range of each
+//! output, and of its change between steps, with Z3's optimiser.
 
 #![warn(missing_docs)]
 
+mod closure;
 mod maxsmt;
 mod number;
+mod optimum;
+mod property;
 mod symbolic;
+mod verify;
 
 pub use maxsmt::{fit_maxsmt, MaxSmtError, MaxSmtFit, MaxSmtOptions, Target};
-pub use symbolic::{symbolic, SymbolicError};
+pub use optimum::{supremum, Extremum};
+pub use property::{Formula, Index, Property, Relation, Statement, Term};
+pub use symbolic::{symbolic, Reals, Terms};
+pub use verify::{bounds, prove, smoothness, Counterexample, Outcome, Range, Subject, Verdict, VerifyError};

@@ -1,9 +1,9 @@
 //! MaxSMT fitting: the θ satisfying the most weight of "the template imitates the oracle here".
 
 use crate::number::real;
-use crate::symbolic::{with_margin, SymbolicError};
+use crate::symbolic::on_history;
 use pirl_core::History;
-use pirl_lang::Expr;
+use pirl_lang::{EvalError, Expr};
 use thiserror::Error;
 use z3::ast::{Bool, Real};
 use z3::{with_z3_config, Config, Optimize, Params, SatResult};
@@ -68,7 +68,7 @@ pub struct MaxSmtFit {
 pub enum MaxSmtError {
     /// The template does not run on the histories.
     #[error(transparent)]
-    Symbolic(#[from] SymbolicError),
+    Eval(#[from] EvalError),
     /// Histories, targets and weights are not one each.
     #[error("{histories} histories, {targets} targets and {weights} weights: one each is needed")]
     Lengths {
@@ -137,7 +137,7 @@ fn solve(
     let mut constraints = Vec::with_capacity(histories.len());
     let mut total = 0u64;
     for (i, history) in histories.iter().enumerate() {
-        let output = with_margin(template, history, sensor_names, &params, Some(options.margin))?;
+        let output = on_history(template, history, sensor_names, &params, Some(options.margin))?;
         let matches = match target {
             Target::Discrete(actions) => output.eq(real(actions[i] as f64)),
             Target::Continuous { values, tolerance } => {

@@ -1,0 +1,82 @@
+//! `pirl reproduce table6` end to end on its smoke budget: every file it promises, a table that
+//! says what it measured, and a second run that reuses the first's work.
+
+mod common;
+
+use common::pirl;
+
+#[test]
+fn table6_runs_end_to_end_and_a_second_run_reuses_the_first() {
+    let dir = std::env::temp_dir().join(format!("pirl-reproduce-cli-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let args = [
+        "reproduce",
+        "table6",
+        "--quick",
+        "--episodes",
+        "3",
+        "--out",
+        dir.to_str().unwrap(),
+    ];
+    let first = pirl(&args, "");
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    let printed = String::from_utf8(first.stdout).unwrap();
+    for row in [
+        "| DRL |",
+        "| NDPS-SMT |",
+        "| NDPS-BOPT |",
+        "(-84.16)",
+        "(183.15)",
+        "(-108.06)",
+    ] {
+        assert!(printed.contains(row), "{row} missing from\n{printed}");
+    }
+    for env in ["Acrobot-v1", "CartPole-v0", "MountainCar-v0"] {
+        assert!(dir.join("oracles").join(env).join("oracle.json").is_file());
+        for fitter in ["smt", "bayes"] {
+            let path = dir.join("programs").join(format!("{env}-{fitter}.pirl"));
+            let text = std::fs::read_to_string(&path).unwrap();
+            assert!(text.starts_with(&format!("#! env={env} window=5\n")), "{text}");
+            assert!(dir
+                .join("search")
+                .join(format!("{env}-{fitter}"))
+                .join("search.jsonl")
+                .is_file());
+        }
+    }
+    let report: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("table6.json")).unwrap()).unwrap();
+    assert_eq!(report["cells"].as_array().unwrap().len(), 9);
+    assert_eq!(
+        std::fs::read_to_string(dir.join("table6.md")).unwrap().trim_end(),
+        printed.trim_end()
+    );
+
+    let second = pirl(&args, "");
+    assert!(
+        second.status.success(),
+        "{}",
+        String::from_utf8_lossy(&second.stderr)
+    );
+    let again: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("table6.json")).unwrap()).unwrap();
+    assert_eq!(
+        again["cells"], report["cells"],
+        "the same programs and oracles, evaluated alike"
+    );
+    let stages = again["stages"].as_array().unwrap();
+    let reused = stages.iter().filter(|s| s["reused"] == true).count();
+    assert_eq!(reused, 9, "3 oracles and 6 searches are reused: {stages:?}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn table6_refuses_zero_episodes() {
+    let out = pirl(&["reproduce", "table6", "--episodes", "0", "--out", "unused"], "");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--episodes must be at least 1"));
+}
