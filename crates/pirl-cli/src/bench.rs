@@ -1,7 +1,7 @@
 //! `pirl bench`: throughput of the hot paths, measured on this machine, one core.
 
 use anyhow::Context;
-use pirl_core::{rollout, Action, ActionSpace, History, SplitMix64};
+use pirl_core::{rollout, Action, ActionSpace, Env, History, SplitMix64};
 use pirl_envs::{make, EnvOptions, EnvSpec, ENV_IDS};
 use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, ProgramPolicy, Scope, Workspace};
 use pirl_neural::{train_oracle, OracleConfig, Outcome, Progress, RunOptions};
@@ -36,6 +36,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     program_episodes(budget)?;
     evaluator(args, budget)?;
     verification(budget)?;
+    racing(budget)?;
     if args.oracles {
         oracles()?;
     }
@@ -187,6 +188,49 @@ fn evaluator(args: &Args, budget: Duration) -> anyhow::Result<()> {
             compiled.nodes() as f64 / per_history
         );
     }
+    Ok(())
+}
+
+/// Control steps per second of `Racing-v0` on CG Speedway number 1 with the 29 paper sensors,
+/// replaying the reference driver's actions over its first lap (the driver's own time apart).
+fn racing(budget: Duration) -> anyhow::Result<()> {
+    use pirl_envs::racing::{car::CarSpec, driver::ReferenceDriver, env, find_track, scr_car, track::Track};
+    let track = std::sync::Arc::new(Track::load(
+        &find_track("g-track-1").context("the shipped CG Speedway")?,
+    )?);
+    let car = std::sync::Arc::new(CarSpec::load(&scr_car())?);
+    let options = env::RacingOptions {
+        laps: 1,
+        ..env::RacingOptions::default()
+    };
+    let mut race = env::Racing::new(track, car, options)?;
+    let mut observation = vec![0.0; race.observation_space().dim()];
+    race.reset(Some(0), &mut observation);
+    let driver = ReferenceDriver::default();
+    let mut actions = Vec::new();
+    loop {
+        let c = driver.controls(&race);
+        let action = Action::Continuous(vec![c.steer, c.accel, c.brake]);
+        let done = race.step(&action, &mut observation)?.done();
+        actions.push(action);
+        if done {
+            break;
+        }
+    }
+    let per_lap = best_time(budget, || {
+        race.reset(Some(0), &mut observation);
+        for action in &actions {
+            std::hint::black_box(race.step(action, &mut observation).ok());
+        }
+    });
+    let rate = actions.len() as f64 / per_lap;
+    outln!("racing, Racing-v0 on CG Speedway number 1, 29 sensors, one core:");
+    outln!(
+        "  {rate:>12.3e} control steps/s  ({:.0}x real time; a lap of {} steps in {:.1} ms)",
+        rate / env::CONTROL_HZ,
+        actions.len(),
+        per_lap * 1e3
+    );
     Ok(())
 }
 

@@ -13,6 +13,7 @@ mod bench;
 mod eval;
 mod interrupt;
 mod plot;
+mod race;
 mod reproduce;
 mod search;
 mod show;
@@ -45,6 +46,8 @@ enum Command {
     Search(search::Args),
     /// Re-run one of the paper's tables and print our numbers beside the paper's.
     Reproduce(reproduce::Args),
+    /// Race on a TORCS track with the reference driver or a program, and report lap times.
+    Race(race::Args),
     /// Prove properties of a program, or refute them with a concrete history; bound its outputs.
     Verify(verify::Args),
     /// Measure the speed of pirl's hot paths on this machine.
@@ -83,6 +86,7 @@ fn main() -> ExitCode {
         Command::TrainOracle(args) => train::run(&args),
         Command::Search(args) => search::run(&args),
         Command::Reproduce(args) => reproduce::run(&args),
+        Command::Race(args) => race::run(&args),
         Command::Verify(args) => verify::run(&args),
         Command::Bench(args) => bench::run(&args),
     };

@@ -9,6 +9,7 @@
 #![warn(missing_docs)]
 
 pub mod classic;
+pub mod racing;
 mod registry;
 
 pub use registry::{make, EnvOptions, EnvSpec, UnknownEnv, ENV_IDS};

@@ -1,0 +1,159 @@
+//! `pirl race`: a race from a standing start on a TORCS track, driven by the reference driver
+//! or by a program, with its lap times and statistics.
+
+use crate::show::read_source;
+use crate::InputError;
+use pirl_core::{Action, Env, History, Policy};
+use pirl_envs::racing::car::CarSpec;
+use pirl_envs::racing::driver::ReferenceDriver;
+use pirl_envs::racing::env::{Racing, RacingOptions, CONTROL_HZ};
+use pirl_envs::racing::track::Track;
+use pirl_envs::racing::{find_track, scr_car};
+use pirl_lang::{parse_program, ProgramPolicy};
+use serde::Serialize;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The track: a name (`g-track-1`, `aalborg`, …) or a TORCS track file.
+    #[arg(long, default_value = "g-track-1")]
+    track: String,
+    /// Who drives: `reference`, or a program file.
+    #[arg(long, default_value = "reference")]
+    driver: String,
+    /// Laps to race.
+    #[arg(long, default_value_t = 3)]
+    laps: usize,
+    /// Give up after this many simulated seconds.
+    #[arg(long, default_value_t = 900.0)]
+    max_seconds: f64,
+    /// The seed (sensor faults are the only randomness).
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Print the result as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Who chooses each action: the race's state is there for the reference driver, the history of
+/// observations for a program.
+type Driver = Box<dyn FnMut(&Racing, &History) -> Action>;
+
+/// What a race gives, as `--json` prints it.
+#[derive(Serialize)]
+pub struct RaceReport {
+    /// The track's name.
+    pub track: String,
+    /// Each completed lap's time (s).
+    pub laps: Vec<f64>,
+    /// Their mean, if every lap was completed.
+    pub avg_lap: Option<f64>,
+    /// Mean reward per step.
+    pub reward_per_step: f64,
+    /// Metres raced.
+    pub distance: f64,
+    /// Whether the race ended early, and where (metres from the start line).
+    pub crashed: bool,
+    /// See `crashed`.
+    pub crashed_at: Option<f64>,
+    /// Population standard deviation of the steering command over the race.
+    pub steer_std: f64,
+}
+
+pub fn run(args: &Args) -> anyhow::Result<()> {
+    let path = find_track(&args.track).ok_or_else(|| {
+        InputError(format!(
+            "no track `{}`: give a track file, a shipped track (g-track-1, aalborg, g-track-2, eroad, alpine-2, ruudskogen) or one of an installed TORCS",
+            args.track
+        ))
+    })?;
+    let track = Arc::new(Track::load(&path).map_err(|e| InputError(e.to_string()))?);
+    let car = Arc::new(CarSpec::load(&scr_car())?);
+    let options = RacingOptions {
+        laps: args.laps,
+        ..RacingOptions::default()
+    };
+    let mut race = Racing::new(track.clone(), car, options).map_err(|e| InputError(e.to_string()))?;
+    let mut driver: Driver = if args.driver == "reference" {
+        let reference = ReferenceDriver::default();
+        Box::new(move |race: &Racing, _: &History| {
+            let c = reference.controls(race);
+            Action::Continuous(vec![c.steer, c.accel, c.brake])
+        })
+    } else {
+        let (name, text) = read_source(&PathBuf::from(&args.driver))?;
+        let program = parse_program(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
+        let mut policy = ProgramPolicy::new(&program, race.observation_space(), race.action_space())
+            .map_err(|e| InputError(format!("{name}: {e}")))?;
+        Box::new(move |_: &Racing, history: &History| policy.act(history))
+    };
+    let report = drive(&mut race, &mut *driver, args.seed, args.max_seconds);
+    if args.json {
+        outln!("{}", serde_json::to_string(&report)?);
+    } else {
+        let laps: Vec<String> = report.laps.iter().map(|t| format!("{t:.2}")).collect();
+        outln!("{}: laps {} s", report.track, laps.join(", "));
+        match report.avg_lap {
+            Some(avg) => outln!("  average lap {avg:.2} s"),
+            None => outln!("  the race was not finished"),
+        }
+        outln!(
+            "  reward per step {:.2}, {:.0} m raced, steering std {:.4}",
+            report.reward_per_step,
+            report.distance,
+            report.steer_std
+        );
+        if let Some(at) = report.crashed_at {
+            outln!("  crashed {at:.0} m from the start line");
+        }
+    }
+    Ok(())
+}
+
+/// Runs a race to its end with `driver` choosing each action.
+pub fn drive(
+    race: &mut Racing,
+    driver: &mut dyn FnMut(&Racing, &History) -> Action,
+    seed: u64,
+    max_seconds: f64,
+) -> RaceReport {
+    let mut observation = vec![0.0; race.observation_space().dim()];
+    race.reset(Some(seed), &mut observation);
+    let mut history = History::new(observation.len(), pirl_core::DEFAULT_WINDOW);
+    history.reset(&observation);
+    let (mut reward, mut steers) = (0.0, Vec::new());
+    let max_steps = (max_seconds * CONTROL_HZ) as usize;
+    for _ in 0..max_steps {
+        let action = driver(race, &history);
+        if let Action::Continuous(values) = &action {
+            steers.push(values.first().copied().unwrap_or(0.0));
+        }
+        let Ok(step) = race.step(&action, &mut observation) else {
+            break;
+        };
+        reward += step.reward;
+        history.push(&observation);
+        if step.done() {
+            break;
+        }
+    }
+    let record = race.record();
+    let mean = steers.iter().sum::<f64>() / steers.len().max(1) as f64;
+    let variance = steers.iter().map(|s| (s - mean).powi(2)).sum::<f64>() / steers.len().max(1) as f64;
+    let finished = record.laps.len() >= race_laps(race);
+    RaceReport {
+        track: race.track().name.clone(),
+        laps: record.laps.clone(),
+        avg_lap: finished.then(|| record.laps.iter().sum::<f64>() / record.laps.len() as f64),
+        reward_per_step: reward / record.steps.max(1) as f64,
+        distance: record.distance,
+        crashed: record.crashed_at.is_some(),
+        crashed_at: record.crashed_at,
+        steer_std: variance.sqrt(),
+    }
+}
+
+fn race_laps(race: &Racing) -> usize {
+    race.options().laps
+}

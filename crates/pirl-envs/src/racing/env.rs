@@ -1,0 +1,426 @@
+//! `Racing-v0`: one car racing alone on a TORCS track, observed through the SCR sensors.
+//!
+//! The race starts from a standing start on the start line; control runs at 50 Hz, physics in
+//! substeps of 2 ms. An episode ends (terminated) when the car has been off the track, or
+//! facing backwards, for too long, or has stopped making progress, and is truncated when it
+//! finishes its laps (or at the time limit). Readings of chosen sensors can fail: with
+//! probability `p` each returns a null reading (0) at a step, as for the paper's Table 3.
+
+use super::car::{CarSpec, CarState, Controls, Ground};
+use super::sensors::{channel_names, sensor, Readings, Units, DEFAULT_TRACK_ANGLES, PAPER_SENSORS, RANGE};
+use super::track::Track;
+use pirl_core::{Action, ActionSpace, BoxSpace, Env, EnvError, SplitMix64, Step};
+use std::f64::consts::PI;
+use std::sync::Arc;
+use thiserror::Error;
+
+/// Control steps per simulated second.
+pub const CONTROL_HZ: f64 = 50.0;
+/// Physics substeps per control step.
+const SUBSTEPS: usize = 10;
+
+/// Why a racing environment could not be built.
+#[derive(Debug, Error, PartialEq, Eq)]
+pub enum RacingError {
+    /// A sensor name that SCR does not have.
+    #[error("unknown sensor `{0}`; the SCR sensors are {1}")]
+    UnknownSensor(String, String),
+    /// A fault probability outside [0, 1].
+    #[error("a sensor fault probability must be in [0, 1], not {0}")]
+    FaultProbability(String),
+}
+
+/// How rewards are computed.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Reward {
+    /// `speedX cos(angle) - |speedX sin(angle)| - speedX |trackPos|` (km/h), the formula used
+    /// with gym_torcs and SPEC.md's default.
+    #[default]
+    Progress,
+    /// gym_torcs's own first form: `speedX cos(angle)`, speed along the track only.
+    AlongTrack,
+    /// Metres gained along the track in the step.
+    Distance,
+}
+
+/// `Racing-v0`'s options.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RacingOptions {
+    /// Laps to race.
+    pub laps: usize,
+    /// The SCR sensors making up the observation, in order.
+    pub sensors: Vec<String>,
+    /// The range finders' angles, degrees from the car's axis, negative to the left.
+    pub track_angles: [f64; 19],
+    /// How observations are scaled.
+    pub units: Units,
+    /// The reward.
+    pub reward: Reward,
+    /// Sensors whose readings fail, and the probability each fails at a step.
+    pub faults: (Vec<String>, f64),
+    /// Terminate after this many steps in a row with the car off the track.
+    pub off_track_steps: usize,
+    /// Terminate after this many steps in a row facing backwards.
+    pub backwards_steps: usize,
+    /// Terminate when, after the first 100 steps, the car is slower than this (km/h) for this
+    /// many steps in a row.
+    pub stalled: (f64, usize),
+}
+
+impl Default for RacingOptions {
+    fn default() -> Self {
+        Self {
+            laps: 3,
+            sensors: PAPER_SENSORS.iter().map(|s| s.to_string()).collect(),
+            track_angles: DEFAULT_TRACK_ANGLES,
+            units: Units::GymTorcs,
+            reward: Reward::Progress,
+            faults: (Vec::new(), 0.0),
+            off_track_steps: 100,
+            backwards_steps: 100,
+            stalled: (5.0, 250),
+        }
+    }
+}
+
+/// What a race has done so far.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RaceRecord {
+    /// Completed laps' times (seconds).
+    pub laps: Vec<f64>,
+    /// Metres raced.
+    pub distance: f64,
+    /// Whether the episode ended before the race did, and where (metres from the start line).
+    pub crashed_at: Option<f64>,
+    /// Steps taken.
+    pub steps: usize,
+}
+
+/// The racing environment.
+#[derive(Clone, Debug)]
+pub struct Racing {
+    track: Arc<Track>,
+    car: Arc<CarSpec>,
+    options: RacingOptions,
+    faulty: Vec<bool>,
+    observation_space: BoxSpace,
+    action_space: ActionSpace,
+    state: CarState,
+    segment: usize,
+    readings: Readings,
+    record: RaceRecord,
+    lap_start: f64,
+    time: f64,
+    counters: [usize; 3],
+    rng: SplitMix64,
+    running: bool,
+}
+
+impl Racing {
+    /// A race of `car` on `track`.
+    pub fn new(track: Arc<Track>, car: Arc<CarSpec>, options: RacingOptions) -> Result<Self, RacingError> {
+        let known = || {
+            super::sensors::SCR_SENSORS
+                .iter()
+                .map(|(n, _)| *n)
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let mut names = Vec::new();
+        for name in &options.sensors {
+            let (canonical, _) =
+                sensor(name).ok_or_else(|| RacingError::UnknownSensor(name.clone(), known()))?;
+            names.push(canonical);
+        }
+        for name in &options.faults.0 {
+            sensor(name).ok_or_else(|| RacingError::UnknownSensor(name.clone(), known()))?;
+        }
+        if !(0.0..=1.0).contains(&options.faults.1) {
+            return Err(RacingError::FaultProbability(options.faults.1.to_string()));
+        }
+        let faulty = names
+            .iter()
+            .map(|n| options.faults.0.iter().any(|f| f.eq_ignore_ascii_case(n)))
+            .collect();
+        let channels = channel_names(&names);
+        let count = channels.len();
+        let observation_space = BoxSpace::new(
+            channels,
+            vec![f64::NEG_INFINITY; count],
+            vec![f64::INFINITY; count],
+        )
+        .expect("SCR channel names are distinct identifiers");
+        let action_space = ActionSpace::Continuous(
+            BoxSpace::new(
+                ["steer", "accel", "brake"],
+                vec![-1.0, 0.0, 0.0],
+                vec![1.0, 1.0, 1.0],
+            )
+            .expect("distinct action names"),
+        );
+        let state = CarState::at_rest(&car, [0.0, 0.0], 0.0);
+        Ok(Self {
+            track,
+            car,
+            options,
+            faulty,
+            observation_space,
+            action_space,
+            state,
+            segment: 0,
+            readings: Readings::default(),
+            record: RaceRecord::default(),
+            lap_start: 0.0,
+            time: 0.0,
+            counters: [0; 3],
+            rng: SplitMix64::new(0),
+            running: false,
+        })
+    }
+
+    /// The track.
+    pub fn track(&self) -> &Track {
+        &self.track
+    }
+
+    /// The race's options.
+    pub fn options(&self) -> &RacingOptions {
+        &self.options
+    }
+
+    /// The car's parameters.
+    pub fn car_spec(&self) -> &CarSpec {
+        &self.car
+    }
+
+    /// The car's state.
+    pub fn car(&self) -> &CarState {
+        &self.state
+    }
+
+    /// Every SCR reading at the current step.
+    pub fn readings(&self) -> &Readings {
+        &self.readings
+    }
+
+    /// The race so far.
+    pub fn record(&self) -> &RaceRecord {
+        &self.record
+    }
+
+    /// Advances one control step with full controls (gear and clutch included), as the SCR
+    /// protocol drives the car.
+    pub fn drive(&mut self, controls: &Controls, observation: &mut [f64]) -> Result<Step, EnvError> {
+        if !self.running {
+            return Err(EnvError::NeedsReset("Racing-v0".into()));
+        }
+        let dt = 1.0 / CONTROL_HZ / SUBSTEPS as f64;
+        let before = self.readings.dist_raced;
+        for _ in 0..SUBSTEPS {
+            let ground = self.ground();
+            self.state.substep(&self.car, controls, &ground, dt);
+            self.segment = self.track.locate(self.state.position, self.segment).segment;
+        }
+        self.time += 1.0 / CONTROL_HZ;
+        self.record.steps += 1;
+        let previous_from_start = self.readings.dist_from_start;
+        self.sense();
+        let length = self.track.length;
+        // Progress along the track, through the start line in either direction.
+        let mut gained = self.readings.dist_from_start - previous_from_start;
+        if gained < -length / 2.0 {
+            gained += length;
+        } else if gained > length / 2.0 {
+            gained -= length;
+        }
+        self.readings.dist_raced = before + gained;
+        self.record.distance = self.readings.dist_raced.max(0.0);
+        let laps_done = self.record.laps.len();
+        if self.readings.dist_raced >= (laps_done + 1) as f64 * length {
+            self.record.laps.push(self.time - self.lap_start);
+            self.readings.last_lap_time = self.time - self.lap_start;
+            self.lap_start = self.time;
+        }
+        self.readings.cur_lap_time = self.time - self.lap_start;
+        let reward = self.reward(gained);
+        let terminated = self.check_termination();
+        let finished = self.record.laps.len() >= self.options.laps;
+        if terminated {
+            self.record.crashed_at = Some(self.readings.dist_from_start);
+        }
+        self.running = !(terminated || finished);
+        self.observe(observation);
+        Ok(Step {
+            reward,
+            terminated,
+            truncated: finished && !terminated,
+        })
+    }
+
+    fn reward(&self, gained: f64) -> f64 {
+        let r = &self.readings;
+        let speed = r.speed[0];
+        match self.options.reward {
+            Reward::Progress => {
+                speed * r.angle.cos() - (speed * r.angle.sin()).abs() - speed * r.track_pos.abs()
+            }
+            Reward::AlongTrack => speed * r.angle.cos(),
+            Reward::Distance => gained,
+        }
+    }
+
+    fn check_termination(&mut self) -> bool {
+        let r = &self.readings;
+        let off = r.track_pos.abs() > 1.0;
+        let backwards = r.angle.cos() < 0.0;
+        let slow = self.record.steps > 100 && r.speed[0] < self.options.stalled.0;
+        for (counter, condition) in self.counters.iter_mut().zip([off, backwards, slow]) {
+            *counter = if condition { *counter + 1 } else { 0 };
+        }
+        self.counters[0] >= self.options.off_track_steps
+            || self.counters[1] >= self.options.backwards_steps
+            || self.counters[2] >= self.options.stalled.1
+    }
+
+    /// The surface under the car and the walls beside it.
+    fn ground(&self) -> Ground {
+        let location = self.track.locate(self.state.position, self.segment);
+        let segment = &self.track.segments[location.segment];
+        let half = self.track.width / 2.0;
+        let (side, width) = if location.to_middle >= 0.0 {
+            (1, segment.sides[0])
+        } else {
+            (2, segment.sides[1])
+        };
+        let off = location.to_middle.abs() > half;
+        let wall_at = half + width;
+        let depth = location.to_middle.abs() - wall_at;
+        let wall = (depth > 0.0).then(|| {
+            // The inward normal: towards the centre line, across the track's direction.
+            let (s, c) = location.heading.sin_cos();
+            let sign = -location.to_middle.signum();
+            ([-s * sign, c * sign], depth)
+        });
+        Ground {
+            friction: if off {
+                segment.friction[side] * 0.8
+            } else {
+                segment.friction[0]
+            },
+            rolling: if off { 0.05 } else { 0.0 },
+            wall,
+        }
+    }
+
+    /// Updates every reading from the car's state.
+    fn sense(&mut self) {
+        let location = self.track.locate(self.state.position, self.segment);
+        self.segment = location.segment;
+        let half = self.track.width / 2.0;
+        let mut angle = location.heading - self.state.yaw;
+        angle = (angle + PI).rem_euclid(2.0 * PI) - PI;
+        let r = &mut self.readings;
+        r.angle = angle;
+        r.dist_from_start = location.from_start;
+        r.track_pos = location.to_middle / half;
+        r.damage = self.state.damage;
+        r.fuel = self.state.fuel;
+        r.gear = f64::from(self.state.gear);
+        r.race_pos = 1.0;
+        r.rpm = self.state.engine * 30.0 / PI;
+        r.speed = [self.state.velocity[0] * 3.6, self.state.velocity[1] * 3.6, 0.0];
+        r.wheel_spin = self.state.wheel_spin;
+        r.z = self.car.cg_height;
+        r.focus = [-1.0; 5];
+        if r.track_pos.abs() > 1.0 {
+            r.track = [-1.0; 19];
+        } else {
+            let absolute: Vec<f64> = self
+                .options
+                .track_angles
+                .iter()
+                .map(|a| self.state.yaw - a.to_radians())
+                .collect();
+            self.track
+                .edge_distances(self.state.position, &absolute, RANGE, &mut r.track);
+        }
+    }
+
+    /// Writes the chosen sensors into `observation`, failing ones as 0.
+    fn observe(&mut self, observation: &mut [f64]) {
+        let mut at = 0;
+        for (name, faulty) in self.options.sensors.iter().zip(&self.faulty) {
+            let values = self
+                .readings
+                .channels(name, self.options.units)
+                .expect("sensors are checked at construction");
+            let fails = *faulty && self.rng.next_f64() < self.options.faults.1;
+            for v in values {
+                observation[at] = if fails { 0.0 } else { v };
+                at += 1;
+            }
+        }
+    }
+}
+
+impl Env for Racing {
+    fn id(&self) -> &str {
+        "Racing-v0"
+    }
+
+    fn observation_space(&self) -> &BoxSpace {
+        &self.observation_space
+    }
+
+    fn action_space(&self) -> &ActionSpace {
+        &self.action_space
+    }
+
+    fn reset(&mut self, seed: Option<u64>, observation: &mut [f64]) {
+        if let Some(seed) = seed {
+            self.rng = SplitMix64::new(seed);
+        }
+        // A standing start a few metres behind the start line, as TORCS's grid places a car.
+        let first = &self.track.segments[0];
+        let start = [
+            first.origin[0] - 5.0 * first.heading.cos(),
+            first.origin[1] - 5.0 * first.heading.sin(),
+        ];
+        self.state = CarState::at_rest(&self.car, start, first.heading);
+        self.segment = self.track.segments.len() - 1;
+        self.record = RaceRecord::default();
+        self.time = 0.0;
+        self.lap_start = 0.0;
+        self.counters = [0; 3];
+        self.readings = Readings::default();
+        self.sense();
+        // The grid is behind the line: the first crossing starts lap one, not ends it.
+        self.readings.dist_raced = self.readings.dist_from_start - self.track.length;
+        self.lap_start = 0.0;
+        self.running = true;
+        self.observe(observation);
+    }
+
+    fn step(&mut self, action: &Action, observation: &mut [f64]) -> Result<Step, EnvError> {
+        let Action::Continuous(values) = action else {
+            return Err(EnvError::InvalidAction {
+                env: "Racing-v0".into(),
+                action: action.clone(),
+            });
+        };
+        if values.len() < 2 || values.len() > 3 || values.iter().any(|v| !v.is_finite()) {
+            return Err(EnvError::InvalidAction {
+                env: "Racing-v0".into(),
+                action: action.clone(),
+            });
+        }
+        let controls = Controls {
+            steer: values[0].clamp(-1.0, 1.0),
+            accel: values[1].clamp(0.0, 1.0),
+            brake: values.get(2).copied().unwrap_or(0.0).clamp(0.0, 1.0),
+            gear: None,
+            clutch: 0.0,
+        };
+        self.drive(&controls, observation)
+    }
+}

@@ -1,0 +1,59 @@
+//! Car racing on TORCS's tracks, observed through the SCR sensors: a fast stand-in for a
+//! patched TORCS, built around its track and car files.
+//!
+//! - [`params`]: TORCS's parameter-file format.
+//! - [`track`]: tracks, their geometry and the queries a car needs.
+//! - [`car`]: the vehicle model and its parameters.
+//! - [`sensors`]: the SCR sensor set and observation scaling.
+//! - [`env`]: `Racing-v0`, the environment.
+//! - [`driver`]: the reference driver.
+//!
+//! The six tracks of the paper and the SCR car ship in the workspace's `data/` folder;
+//! [`find_track`] also looks in an installed TORCS.
+
+pub mod car;
+pub mod driver;
+pub mod env;
+pub mod params;
+pub mod sensors;
+pub mod track;
+
+use std::path::{Path, PathBuf};
+
+/// The folder of the data pirl ships (tracks, the SCR car).
+pub fn data_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data")
+}
+
+/// The file of track `name` (`g-track-1`, `aalborg`…): shipped with pirl, or in an installed
+/// TORCS (`$TORCS_DATA`, then `/usr/share/games/torcs`), under any category; or `name` itself
+/// if it is a path to a file.
+pub fn find_track(name: &str) -> Option<PathBuf> {
+    let as_path = Path::new(name);
+    if as_path.is_file() {
+        return Some(as_path.to_path_buf());
+    }
+    let mut roots = vec![data_dir()];
+    if let Some(dir) = std::env::var_os("TORCS_DATA") {
+        roots.push(PathBuf::from(dir));
+    }
+    roots.push(PathBuf::from("/usr/share/games/torcs"));
+    for root in roots {
+        for category in ["road", "oval", "dirt", "speedway"] {
+            let file = root
+                .join("tracks")
+                .join(category)
+                .join(name)
+                .join(format!("{name}.xml"));
+            if file.is_file() {
+                return Some(file);
+            }
+        }
+    }
+    None
+}
+
+/// The shipped SCR car (TORCS's `car1-trb1`).
+pub fn scr_car() -> PathBuf {
+    data_dir().join("cars/car1-trb1/car1-trb1.xml")
+}

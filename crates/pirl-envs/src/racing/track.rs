@@ -1,0 +1,532 @@
+//! Tracks from TORCS's track files: the centre line built segment by segment as TORCS builds
+//! it, and the queries a car needs (where am I along the track and across it, which way does
+//! it run, how far is its edge along a ray).
+//!
+//! A segment is a straight (`str`, length `lg`) or a curve (`lft`/`rgt`, `radius`, `arc`, and
+//! an optional `end radius`: TORCS builds such a curve as arcs of equal length whose radius
+//! steps from the start radius to the end radius, and so does this, piece for piece). The first segment starts at the origin heading along
+//! +x; the start line is at its beginning. The main track is `width` wide; its sides (verge,
+//! grass, sand: `Left Side` / `Right Side`, per segment or inherited) extend it to the
+//! barriers.
+
+use super::params::{self, ParamsError, Section};
+use std::f64::consts::{PI, TAU};
+use std::path::Path;
+use thiserror::Error;
+
+/// Why a track could not be built.
+#[derive(Debug, Error)]
+pub enum TrackError {
+    /// The file could not be read as a parameter file.
+    #[error(transparent)]
+    Params(#[from] ParamsError),
+    /// The file is a parameter file but not a track TORCS could build.
+    #[error("{path}: {message}")]
+    Invalid {
+        /// The file.
+        path: String,
+        /// What is wrong, and where.
+        message: String,
+    },
+}
+
+/// A piece of the centre line.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shape {
+    /// A straight.
+    Straight,
+    /// A circular arc around `center` of `radius`, turning left or right.
+    Arc {
+        /// The centre of the circle.
+        center: [f64; 2],
+        /// The centre line's radius.
+        radius: f64,
+        /// Whether it turns left (counter-clockwise).
+        left: bool,
+    },
+}
+
+/// One segment of the centre line.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Segment {
+    /// The name of the TORCS segment it belongs to.
+    pub name: String,
+    /// Its shape.
+    pub shape: Shape,
+    /// Distance from the start line to its beginning, along the centre line.
+    pub start: f64,
+    /// Its length along the centre line.
+    pub length: f64,
+    /// Where it begins.
+    pub origin: [f64; 2],
+    /// The direction it begins in (radians, counter-clockwise from +x).
+    pub heading: f64,
+    /// Width of the verge beyond the main track on the left and on the right.
+    pub sides: [f64; 2],
+    /// Friction of the main track's surface and of each side's.
+    pub friction: [f64; 3],
+    /// A circle holding the whole segment with its sides, to skip it quickly.
+    bound: ([f64; 2], f64),
+}
+
+/// Where a point is relative to the track.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Location {
+    /// The segment it is beside.
+    pub segment: usize,
+    /// Distance from the start line along the centre line, in `[0, length)`.
+    pub from_start: f64,
+    /// Signed distance from the centre line, positive to the left.
+    pub to_middle: f64,
+    /// The track's direction there (radians).
+    pub heading: f64,
+}
+
+/// A track.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Track {
+    /// Its name (`Header/name`).
+    pub name: String,
+    /// The main track's width.
+    pub width: f64,
+    /// The centre line.
+    pub segments: Vec<Segment>,
+    /// The length of the centre line.
+    pub length: f64,
+}
+
+/// Friction of a surface not found in the file's surface list: asphalt's.
+const DEFAULT_FRICTION: f64 = 1.0;
+
+impl Track {
+    /// Reads the TORCS track file at `path`.
+    pub fn load(path: &Path) -> Result<Self, TrackError> {
+        let top = params::read(path)?;
+        Self::from_params(&top, &path.display().to_string())
+    }
+
+    /// Builds a track from a parsed parameter file (`path` for messages).
+    pub fn from_params(top: &Section, path: &str) -> Result<Self, TrackError> {
+        let invalid = |message: String| TrackError::Invalid {
+            path: path.to_string(),
+            message,
+        };
+        let main = top
+            .section("Main Track")
+            .ok_or_else(|| invalid("no `Main Track` section".into()))?;
+        let width = main.number("width").filter(|w| *w > 0.0).ok_or_else(|| {
+            invalid(format!(
+                "line {}: `Main Track` has no positive `width`",
+                main.line
+            ))
+        })?;
+        let list = main
+            .section("Track Segments")
+            .or_else(|| main.section("segments"))
+            .ok_or_else(|| {
+                invalid(format!(
+                    "line {}: no `Track Segments` (or `segments`) section",
+                    main.line
+                ))
+            })?;
+        if list.sections.is_empty() {
+            return Err(invalid(format!("line {}: the track has no segments", list.line)));
+        }
+        let surfaces = Surfaces::of(top);
+        let side_width = |section: Option<&Section>, inherited: f64| {
+            section
+                .and_then(|s| s.number("width").or_else(|| s.number("end width")))
+                .unwrap_or(inherited)
+        };
+        let side_surface = |section: Option<&Section>, inherited: f64| {
+            section
+                .and_then(|s| s.string("surface"))
+                .map_or(inherited, |name| surfaces.friction(name))
+        };
+        let mut sides = [
+            side_width(main.section("Left Side"), 0.0),
+            side_width(main.section("Right Side"), 0.0),
+        ];
+        let mut friction = [
+            main.string("surface")
+                .map_or(DEFAULT_FRICTION, |n| surfaces.friction(n)),
+            side_surface(main.section("Left Side"), DEFAULT_FRICTION),
+            side_surface(main.section("Right Side"), DEFAULT_FRICTION),
+        ];
+        let global_step = main.number("profil steps length").unwrap_or(0.0);
+        let mut segments = Vec::new();
+        let (mut origin, mut heading, mut start) = ([0.0, 0.0], 0.0f64, 0.0);
+        for section in &list.sections {
+            let at = |message: &str| {
+                invalid(format!(
+                    "line {}: segment `{}` {message}",
+                    section.line, section.name
+                ))
+            };
+            sides = [
+                side_width(section.section("Left Side"), sides[0]),
+                side_width(section.section("Right Side"), sides[1]),
+            ];
+            friction = [
+                section
+                    .string("surface")
+                    .map_or(friction[0], |n| surfaces.friction(n)),
+                side_surface(section.section("Left Side"), friction[1]),
+                side_surface(section.section("Right Side"), friction[2]),
+            ];
+            let kind = section.string("type").ok_or_else(|| at("has no `type`"))?;
+            // The pieces of this TORCS segment: shape, length, end heading, end point.
+            let mut pieces: Vec<(Shape, f64, f64, [f64; 2])> = Vec::new();
+            match kind {
+                "str" => {
+                    let length = section
+                        .number("lg")
+                        .filter(|l| *l > 0.0)
+                        .ok_or_else(|| at("is a straight without a positive `lg`"))?;
+                    let end = [
+                        origin[0] + length * heading.cos(),
+                        origin[1] + length * heading.sin(),
+                    ];
+                    pieces.push((Shape::Straight, length, heading, end));
+                }
+                "lft" | "rgt" => {
+                    let left = kind == "lft";
+                    let radius = section
+                        .number("radius")
+                        .filter(|r| *r > 0.0)
+                        .ok_or_else(|| at("is a curve without a positive `radius`"))?;
+                    let end_radius = section
+                        .number("end radius")
+                        .filter(|r| *r > 0.0)
+                        .unwrap_or(radius);
+                    let arc = section
+                        .number("arc")
+                        .filter(|a| *a > 0.0)
+                        .ok_or_else(|| at("is a curve without a positive `arc`"))?;
+                    // Pieces of one radius each, as TORCS makes them: their number is the
+                    // segment's elevation-profile steps; they are of equal length, the
+                    // radius moving in equal steps from the start radius to the end radius,
+                    // the length chosen so that together they turn through `arc`.
+                    let length = (radius + end_radius) / 2.0 * arc;
+                    let steps = if end_radius == radius {
+                        1
+                    } else {
+                        profile_steps(section, global_step, length)
+                    };
+                    let (piece, change) = if steps > 1 {
+                        let change = (end_radius - radius) / (steps - 1) as f64;
+                        let turned: f64 = (0..steps)
+                            .map(|k| length / steps as f64 / (radius + k as f64 * change))
+                            .sum();
+                        (length / steps as f64 * arc / turned, change)
+                    } else {
+                        (length, 0.0)
+                    };
+                    let sign = if left { 1.0 } else { -1.0 };
+                    let (mut from, mut towards) = (origin, heading);
+                    for k in 0..steps {
+                        let r = radius + k as f64 * change;
+                        let step_arc = piece / r;
+                        let normal = [-towards.sin() * sign, towards.cos() * sign];
+                        let center = [from[0] + r * normal[0], from[1] + r * normal[1]];
+                        let end_heading = towards + sign * step_arc;
+                        let end = [
+                            center[0] + r * end_heading.sin() * sign,
+                            center[1] - r * end_heading.cos() * sign,
+                        ];
+                        pieces.push((
+                            Shape::Arc {
+                                center,
+                                radius: r,
+                                left,
+                            },
+                            piece,
+                            end_heading,
+                            end,
+                        ));
+                        (from, towards) = (end, end_heading);
+                    }
+                }
+                other => return Err(at(&format!("has the unknown type `{other}` (str, lft or rgt)"))),
+            }
+            for (shape, length, end_heading, end) in pieces {
+                segments.push(Segment {
+                    name: section.name.clone(),
+                    shape,
+                    start,
+                    length,
+                    origin,
+                    heading,
+                    sides,
+                    friction,
+                    bound: ([0.0, 0.0], 0.0),
+                });
+                start += length;
+                (origin, heading) = (end, end_heading);
+            }
+        }
+        let mut track = Track {
+            name: top
+                .at("Header")
+                .and_then(|h| h.string("name"))
+                .unwrap_or(&top.name)
+                .to_string(),
+            width,
+            segments,
+            length: start,
+        };
+        for i in 0..track.segments.len() {
+            track.segments[i].bound = track.bounding_circle(i);
+        }
+        Ok(track)
+    }
+
+    fn bounding_circle(&self, i: usize) -> ([f64; 2], f64) {
+        let segment = &self.segments[i];
+        let reach = self.width / 2.0 + segment.sides[0].max(segment.sides[1]);
+        let middle = self.point(i, segment.length / 2.0, 0.0);
+        let half = segment.length / 2.0;
+        (
+            [middle[0], middle[1]],
+            (half * half + reach * reach).sqrt() + reach,
+        )
+    }
+
+    /// The point `along` metres into segment `i`, `across` metres left of the centre line.
+    pub fn point(&self, i: usize, along: f64, across: f64) -> [f64; 2] {
+        let segment = &self.segments[i];
+        match segment.shape {
+            Shape::Straight => {
+                let (s, c) = segment.heading.sin_cos();
+                [
+                    segment.origin[0] + along * c - across * s,
+                    segment.origin[1] + along * s + across * c,
+                ]
+            }
+            Shape::Arc { center, radius, left } => {
+                let sign = if left { 1.0 } else { -1.0 };
+                let heading = segment.heading + sign * along / radius;
+                let r = radius - sign * across;
+                [
+                    center[0] + r * heading.sin() * sign,
+                    center[1] - r * heading.cos() * sign,
+                ]
+            }
+        }
+    }
+
+    /// The segment holding the point `from_start` metres along the track (wrapped into a lap),
+    /// and how far into it that point is.
+    pub fn segment_at(&self, from_start: f64) -> (usize, f64) {
+        let d = from_start.rem_euclid(self.length);
+        let i = self.segments.partition_point(|s| s.start <= d).saturating_sub(1);
+        (i, (d - self.segments[i].start).min(self.segments[i].length))
+    }
+
+    /// The track's direction `along` metres into segment `i`.
+    pub fn heading_at(&self, i: usize, along: f64) -> f64 {
+        let segment = &self.segments[i];
+        match segment.shape {
+            Shape::Straight => segment.heading,
+            Shape::Arc { radius, left, .. } => {
+                segment.heading + if left { 1.0 } else { -1.0 } * along / radius
+            }
+        }
+    }
+
+    /// Where `p` is, searching from segment `hint` (the last answer, for speed) outwards.
+    pub fn locate(&self, p: [f64; 2], hint: usize) -> Location {
+        let n = self.segments.len();
+        let mut best: Option<(f64, Location)> = None;
+        // Near the hint first: a car moves less than a segment per step.
+        for offset in [0usize, 1, n - 1, 2, n - 2] {
+            let i = (hint + offset) % n;
+            if let Some(found) = self.project(i, p) {
+                let score = found.1;
+                if best.as_ref().is_none_or(|(b, _)| score < *b) {
+                    best = Some((score, found.0));
+                }
+                if score <= self.width / 2.0 {
+                    return found.0;
+                }
+            }
+        }
+        for i in 0..n {
+            if let Some(found) = self.project(i, p) {
+                if best.as_ref().is_none_or(|(b, _)| found.1 < *b) {
+                    best = Some((found.1, found.0));
+                }
+            }
+        }
+        best.map(|(_, l)| l).unwrap_or_else(|| self.nearest_end(p))
+    }
+
+    /// `p` projected on segment `i` if it falls within its length: the location and its
+    /// distance from the centre line.
+    fn project(&self, i: usize, p: [f64; 2]) -> Option<(Location, f64)> {
+        let segment = &self.segments[i];
+        let (along, to_middle) = match segment.shape {
+            Shape::Straight => {
+                let (s, c) = segment.heading.sin_cos();
+                let d = [p[0] - segment.origin[0], p[1] - segment.origin[1]];
+                (d[0] * c + d[1] * s, -d[0] * s + d[1] * c)
+            }
+            Shape::Arc { center, radius, left } => {
+                let sign = if left { 1.0 } else { -1.0 };
+                let d = [p[0] - center[0], p[1] - center[1]];
+                let distance = (d[0] * d[0] + d[1] * d[1]).sqrt();
+                // The angle of the radius to p, from the radius to the segment's origin.
+                let start = [segment.origin[0] - center[0], segment.origin[1] - center[1]];
+                let turned = (start[0] * d[1] - start[1] * d[0]).atan2(start[0] * d[0] + start[1] * d[1]);
+                let mut angle = sign * turned;
+                if angle < -PI / 2.0 {
+                    angle += TAU;
+                }
+                (angle * radius, sign * (radius - distance))
+            }
+        };
+        let slack = 1e-9;
+        if along < -slack || along > segment.length + slack {
+            return None;
+        }
+        let along = along.clamp(0.0, segment.length);
+        let from_start = (segment.start + along).rem_euclid(self.length);
+        Some((
+            Location {
+                segment: i,
+                from_start,
+                to_middle,
+                heading: self.heading_at(i, along),
+            },
+            to_middle.abs(),
+        ))
+    }
+
+    /// For a point beside no segment (outside a corner's joint): the nearest segment end.
+    fn nearest_end(&self, p: [f64; 2]) -> Location {
+        let (mut best, mut best_d) = (0, f64::INFINITY);
+        for (i, segment) in self.segments.iter().enumerate() {
+            let d = (p[0] - segment.origin[0]).hypot(p[1] - segment.origin[1]);
+            if d < best_d {
+                (best, best_d) = (i, d);
+            }
+        }
+        let segment = &self.segments[best];
+        let (s, c) = segment.heading.sin_cos();
+        let d = [p[0] - segment.origin[0], p[1] - segment.origin[1]];
+        Location {
+            segment: best,
+            from_start: segment.start,
+            to_middle: -d[0] * s + d[1] * c,
+            heading: segment.heading,
+        }
+    }
+
+    /// For each direction of `angles` (radians, absolute), the distance from `p` to the main
+    /// track's edge along it, at most `max`, into `out`.
+    pub fn edge_distances(&self, p: [f64; 2], angles: &[f64], max: f64, out: &mut [f64]) {
+        let half = self.width / 2.0;
+        // The segments that could hold an edge within reach, nearest first.
+        let mut near: Vec<(f64, usize)> = self
+            .segments
+            .iter()
+            .enumerate()
+            .filter_map(|(i, segment)| {
+                let (c, r) = segment.bound;
+                let gap = (c[0] - p[0]).hypot(c[1] - p[1]) - r;
+                (gap <= max).then_some((gap.max(0.0), i))
+            })
+            .collect();
+        near.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (angle, out) in angles.iter().zip(out.iter_mut()) {
+            let (dy, dx) = angle.sin_cos();
+            let mut best = max;
+            for &(gap, i) in &near {
+                if gap > best {
+                    break;
+                }
+                for across in [half, -half] {
+                    if let Some(t) = self.ray_hits_edge(i, p, [dx, dy], across) {
+                        best = best.min(t);
+                    }
+                }
+            }
+            *out = best;
+        }
+    }
+
+    /// Where the ray from `p` along unit `d` first crosses the edge `across` metres left of the
+    /// centre line within segment `i`, as a distance along the ray.
+    fn ray_hits_edge(&self, i: usize, p: [f64; 2], d: [f64; 2], across: f64) -> Option<f64> {
+        let segment = &self.segments[i];
+        match segment.shape {
+            Shape::Straight => {
+                let (s, c) = segment.heading.sin_cos();
+                let o = [segment.origin[0] - across * s, segment.origin[1] + across * c];
+                let t_dir = [c, s];
+                // p + t d = o + u t_dir
+                let denominator = d[0] * t_dir[1] - d[1] * t_dir[0];
+                if denominator.abs() < 1e-12 {
+                    return None;
+                }
+                let w = [o[0] - p[0], o[1] - p[1]];
+                let t = (w[0] * t_dir[1] - w[1] * t_dir[0]) / denominator;
+                let u = (w[0] * d[1] - w[1] * d[0]) / denominator;
+                (t > 0.0 && (0.0..=segment.length).contains(&u)).then_some(t)
+            }
+            Shape::Arc { center, radius, left } => {
+                let sign = if left { 1.0 } else { -1.0 };
+                let r = radius - sign * across;
+                let w = [p[0] - center[0], p[1] - center[1]];
+                let b = w[0] * d[0] + w[1] * d[1];
+                let c = w[0] * w[0] + w[1] * w[1] - r * r;
+                let discriminant = b * b - c;
+                if discriminant < 0.0 {
+                    return None;
+                }
+                let root = discriminant.sqrt();
+                [-b - root, -b + root].into_iter().filter(|t| *t > 0.0).find(|t| {
+                    let q = [p[0] + t * d[0], p[1] + t * d[1]];
+                    self.project(i, q).is_some()
+                })
+            }
+        }
+    }
+}
+
+/// How many elevation-profile steps TORCS divides a segment of `length` into: its `profil
+/// steps`, or one per `profil steps length` (its own, or the track's `global`) plus one, for
+/// the default spline profile; one for a linear profile.
+fn profile_steps(section: &Section, global: f64, length: f64) -> usize {
+    if section.string("profil").is_some_and(|p| p != "spline") {
+        return 1;
+    }
+    let steps = section.number("profil steps").map_or(1, |s| s.max(1.0) as usize);
+    if steps != 1 {
+        return steps;
+    }
+    match section.number("profil steps length").unwrap_or(global) {
+        step if step > 0.0 => (length / step) as usize + 1,
+        _ => 1,
+    }
+}
+
+/// The surfaces a track file defines (through `&default-surfaces;`), by name.
+struct Surfaces<'a> {
+    list: Option<&'a Section>,
+}
+
+impl<'a> Surfaces<'a> {
+    fn of(top: &'a Section) -> Self {
+        Self {
+            list: top.section("Surfaces"),
+        }
+    }
+
+    fn friction(&self, name: &str) -> f64 {
+        self.list
+            .and_then(|l| l.section(name))
+            .and_then(|s| s.number("friction"))
+            .unwrap_or(DEFAULT_FRICTION)
+    }
+}

@@ -1,0 +1,129 @@
+//! `Racing-v0` driven end to end: the reference driver finishes a lap, the sensors mean what
+//! SCR says they mean, and a seed fixes an episode, sensor faults included.
+
+use pirl_core::{Action, Env};
+use pirl_envs::racing::car::CarSpec;
+use pirl_envs::racing::driver::ReferenceDriver;
+use pirl_envs::racing::env::{Racing, RacingError, RacingOptions};
+use pirl_envs::racing::track::Track;
+use pirl_envs::racing::{find_track, scr_car};
+use std::sync::Arc;
+
+fn race(options: RacingOptions) -> Racing {
+    let track = Arc::new(Track::load(&find_track("g-track-1").unwrap()).unwrap());
+    let car = Arc::new(CarSpec::load(&scr_car()).unwrap());
+    Racing::new(track, car, options).unwrap()
+}
+
+/// Drives with the reference driver until the episode ends; every observation.
+fn drive(race: &mut Racing, seed: u64, steps: usize) -> Vec<Vec<f64>> {
+    let mut observation = vec![0.0; race.observation_space().dim()];
+    race.reset(Some(seed), &mut observation);
+    let driver = ReferenceDriver::default();
+    let mut seen = vec![observation.clone()];
+    for _ in 0..steps {
+        let c = driver.controls(race);
+        let step = race
+            .step(
+                &Action::Continuous(vec![c.steer, c.accel, c.brake]),
+                &mut observation,
+            )
+            .unwrap();
+        seen.push(observation.clone());
+        if step.done() {
+            break;
+        }
+    }
+    seen
+}
+
+#[test]
+fn the_reference_driver_finishes_a_lap_of_cg_speedway_inside_the_track() {
+    let mut env = race(RacingOptions {
+        laps: 1,
+        ..RacingOptions::default()
+    });
+    let seen = drive(&mut env, 0, 5_000);
+    let record = env.record();
+    assert_eq!(record.laps.len(), 1, "{record:?}");
+    assert!(record.crashed_at.is_none());
+    assert!((40.0..70.0).contains(&record.laps[0]), "{record:?}");
+    // The 29 paper sensors; trackPos is channel 20 (after angle and the 19 range finders).
+    assert_eq!(env.observation_space().dim(), 29);
+    assert_eq!(env.observation_space().names()[20], "trackPos");
+    assert!(
+        seen.iter().all(|o| o[20].abs() <= 1.0),
+        "the car stays on the track"
+    );
+}
+
+#[test]
+fn a_seed_fixes_the_episode_and_faults_blank_their_sensor() {
+    let faulty = || {
+        race(RacingOptions {
+            laps: 1,
+            faults: (vec!["trackPos".into()], 0.3),
+            ..RacingOptions::default()
+        })
+    };
+    let first = drive(&mut faulty(), 7, 400);
+    assert_eq!(first, drive(&mut faulty(), 7, 400), "same seed, same episode");
+    // The reference driver sees the track, not the sensors, so the car moves as without
+    // faults; where trackPos reads 0 instead of its value, the sensor failed.
+    let clean = drive(
+        &mut race(RacingOptions {
+            laps: 1,
+            ..RacingOptions::default()
+        }),
+        7,
+        400,
+    );
+    let readable: Vec<(f64, f64)> = first
+        .iter()
+        .zip(&clean)
+        .filter(|(_, c)| c[20] != 0.0)
+        .map(|(f, c)| (f[20], c[20]))
+        .collect();
+    assert!(
+        readable.iter().all(|(f, c)| f == c || *f == 0.0),
+        "a failed reading is 0"
+    );
+    assert!(
+        first.iter().zip(&clean).all(|(f, c)| f[..20] == c[..20]),
+        "other sensors never fail"
+    );
+    let failed = readable.iter().filter(|(f, _)| *f == 0.0).count() as f64 / readable.len() as f64;
+    assert!(
+        (0.2..0.4).contains(&failed),
+        "about 30% of trackPos readings fail: {failed}"
+    );
+    assert_ne!(first, drive(&mut faulty(), 8, 400), "another seed, other faults");
+}
+
+#[test]
+fn bad_options_and_actions_are_refused() {
+    let track = Arc::new(Track::load(&find_track("g-track-1").unwrap()).unwrap());
+    let car = Arc::new(CarSpec::load(&scr_car()).unwrap());
+    let options = RacingOptions {
+        sensors: vec!["trackPos".into(), "sonar".into()],
+        ..RacingOptions::default()
+    };
+    let Err(RacingError::UnknownSensor(name, known)) = Racing::new(track.clone(), car.clone(), options)
+    else {
+        panic!("refused")
+    };
+    assert_eq!(name, "sonar");
+    assert!(known.contains("trackPos") && known.contains("wheelSpinVel"));
+    let mut env = race(RacingOptions::default());
+    let mut observation = vec![0.0; 29];
+    assert!(
+        env.step(&Action::Continuous(vec![0.0, 1.0]), &mut observation)
+            .is_err(),
+        "before reset"
+    );
+    env.reset(Some(0), &mut observation);
+    assert!(env
+        .step(&Action::Continuous(vec![f64::NAN, 1.0]), &mut observation)
+        .is_err());
+    assert!(env.step(&Action::Discrete(1), &mut observation).is_err());
+}

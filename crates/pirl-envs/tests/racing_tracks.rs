@@ -1,0 +1,141 @@
+//! TORCS's tracks as the simulator builds them: lengths equal TORCS's, geometry answers agree
+//! with hand computation, and every track of an installed TORCS loads or is refused clearly.
+
+use pirl_envs::racing::track::Track;
+use pirl_envs::racing::{find_track, params};
+
+fn shipped(name: &str) -> Track {
+    Track::load(&find_track(name).expect("shipped")).unwrap()
+}
+
+#[test]
+fn track_lengths_are_torcss() {
+    for (name, length) in [("g-track-1", 2057.6), ("aalborg", 2587.5), ("eroad", 3260.4)] {
+        let track = shipped(name);
+        assert!(
+            (track.length - length).abs() < 0.05,
+            "{name}: {} m, TORCS says {length} m",
+            track.length
+        );
+    }
+    for name in ["g-track-2", "alpine-2", "ruudskogen"] {
+        let track = shipped(name);
+        eprintln!("{name}: {:.1} m, {} pieces", track.length, track.segments.len());
+    }
+}
+
+/// A track of one 100 m straight, a left half-circle of radius 50 m, a straight back and a
+/// second half-circle: a stadium 10 m wide.
+fn stadium() -> Track {
+    let text = r#"<params name="stadium">
+  <section name="Header"><attstr name="name" val="Stadium"/></section>
+  <section name="Main Track">
+    <attnum name="width" unit="m" val="10"/>
+    <section name="Track Segments">
+      <section name="s1"><attstr name="type" val="str"/><attnum name="lg" unit="m" val="100"/></section>
+      <section name="c1"><attstr name="type" val="lft"/><attnum name="radius" unit="m" val="50"/><attnum name="arc" unit="deg" val="180"/></section>
+      <section name="s2"><attstr name="type" val="str"/><attnum name="lg" unit="m" val="100"/></section>
+      <section name="c2"><attstr name="type" val="lft"/><attnum name="radius" unit="m" val="50"/><attnum name="arc" unit="deg" val="180"/></section>
+    </section>
+  </section>
+</params>"#;
+    let dir = std::env::temp_dir().join(format!("pirl-stadium-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("stadium.xml");
+    std::fs::write(&file, text).unwrap();
+    let track = Track::load(&file).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    track
+}
+
+#[test]
+fn the_stadium_closes_and_has_the_length_of_its_parts() {
+    let track = stadium();
+    assert!((track.length - (200.0 + 100.0 * std::f64::consts::PI)).abs() < 1e-9);
+    let last = track.segments.len() - 1;
+    let end = track.point(last, track.segments[last].length, 0.0);
+    assert!(
+        end[0].abs() < 1e-9 && end[1].abs() < 1e-9,
+        "the loop closes: {end:?}"
+    );
+}
+
+#[test]
+fn locations_on_the_stadium_are_hand_computable() {
+    let track = stadium();
+    // On the first straight, 30 m in, 5 m left: the left edge.
+    let here = track.locate([30.0, 5.0], 0);
+    assert_eq!(here.segment, 0);
+    assert!((here.from_start - 30.0).abs() < 1e-12 && (here.to_middle / 5.0 - 1.0).abs() < 1e-12);
+    assert!(here.heading.abs() < 1e-12, "along the axis");
+    // At the apex of the first curve (centre (100, 50)), 2 m outside the centre line.
+    let apex = track.locate([152.0, 50.0], 0);
+    assert_eq!(apex.segment, 1);
+    assert!((apex.from_start - (100.0 + 25.0 * std::f64::consts::PI)).abs() < 1e-9);
+    assert!(
+        (apex.to_middle + 2.0).abs() < 1e-9,
+        "right of the centre line: {apex:?}"
+    );
+    assert!((apex.heading - std::f64::consts::FRAC_PI_2).abs() < 1e-9);
+}
+
+#[test]
+fn range_finders_measure_to_the_edges() {
+    let track = stadium();
+    let mut out = [0.0; 4];
+    // From the middle of the first straight: 5 m to either side, 45° to the left 5√2.
+    let angles = [
+        std::f64::consts::FRAC_PI_2,
+        -std::f64::consts::FRAC_PI_2,
+        std::f64::consts::FRAC_PI_4,
+        0.0,
+    ];
+    track.edge_distances([50.0, 0.0], &angles, 200.0, &mut out);
+    assert!(
+        (out[0] - 5.0).abs() < 1e-9 && (out[1] - 5.0).abs() < 1e-9,
+        "{out:?}"
+    );
+    assert!((out[2] - 5.0 * 2f64.sqrt()).abs() < 1e-9, "{out:?}");
+    // Straight ahead the ray leaves the straight into the curve and meets its outer edge,
+    // the circle of radius 55 about (100, 50): at x = 100 + √(55² - 50²).
+    assert!(
+        (out[3] - (50.0 + (55.0f64.powi(2) - 50.0f64.powi(2)).sqrt())).abs() < 1e-9,
+        "{out:?}"
+    );
+    // Inside the curve, towards its centre: to the inner edge, radius 45.
+    let mut inward = [0.0];
+    track.edge_distances(
+        [100.0, 0.0 - 0.0 + 1.0],
+        &[std::f64::consts::FRAC_PI_2],
+        200.0,
+        &mut inward,
+    );
+    assert!((inward[0] - 4.0).abs() < 1e-9, "{inward:?}");
+}
+
+#[test]
+fn every_track_of_the_installed_torcs_loads_or_is_refused_with_a_reason() {
+    let root = std::env::var_os("TORCS_DATA")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| "/usr/share/games/torcs".into());
+    let mut loaded = 0;
+    for category in std::fs::read_dir(root.join("tracks")).expect("torcs-data is installed") {
+        for dir in std::fs::read_dir(category.unwrap().path()).unwrap() {
+            let dir = dir.unwrap().path();
+            let name = dir.file_name().unwrap().to_string_lossy().to_string();
+            let file = dir.join(format!("{name}.xml"));
+            match Track::load(&file) {
+                Ok(track) => {
+                    assert!(track.length > 100.0 && track.width > 3.0, "{name}: {track:?}");
+                    loaded += 1;
+                }
+                Err(e) => {
+                    eprintln!("{name}: refused: {e}");
+                    assert!(!e.to_string().is_empty(), "{name}");
+                }
+            }
+        }
+    }
+    assert!(loaded >= 37, "{loaded} tracks loaded");
+    assert!(params::read(&root.join("tracks/road/nonexistent/nonexistent.xml")).is_err());
+}
