@@ -37,6 +37,13 @@ for program in examples/policies/aalborg.pirl examples/policies/cg-speedway-1.pi
     done
 done
 echo
+# The racing simulator: the reference driver's 3-lap races on the paper's six tracks, and the
+# paper's Aalborg program on Aalborg.
+for track in g-track-1 aalborg g-track-2 eroad alpine-2 ruudskogen; do
+    "$pirl" race --track "$track" --laps 3
+done
+"$pirl" race --track aalborg --driver examples/policies/aalborg.pirl
+echo
 "$pirl" train-oracle --env Pendulum-v1 --seed 0 --out out/oracles/Pendulum-v1
 echo
 "$pirl" bench

@@ -27,6 +27,9 @@ pub struct Args {
     /// Truncate episodes after this many steps instead of the environment's own limit.
     #[arg(long)]
     max_steps: Option<usize>,
+    /// For Racing-v0: the track, by name or file (default g-track-1).
+    #[arg(long)]
+    track: Option<String>,
     /// Instead of playing episodes, print the program's outputs on this history (as
     /// `pirl verify --counterexamples` writes them): on its first `window` readings, and at
     /// the next step too when there is one more.
@@ -69,6 +72,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     }
     let options = EnvOptions {
         max_steps: args.max_steps,
+        track: args.track.clone(),
     };
     let spec = EnvSpec::new(&id, &options).map_err(|e| InputError(e.to_string()))?;
     let probe = spec.make();

@@ -183,59 +183,56 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     }
 }
 
-/// The sensors of the environment, else the ones the program and the property name.
+/// The sensors the program and the property read, in the environment's channel order where
+/// the environment is known (all of its channels if they name one by position), else in the
+/// order they are first named.
 fn sensors(
     env: Option<&str>,
     program: &Program,
     property: &Property,
     name: &str,
 ) -> anyhow::Result<Vec<String>> {
-    let id = env.or(program.header.env.as_deref());
-    if let Some(id) = id {
-        match EnvSpec::new(id, &EnvOptions::default()) {
-            Ok(spec) => return Ok(spec.make().observation_space().names().to_vec()),
-            Err(e) if env.is_some() => return Err(InputError(e.to_string()).into()),
-            // A header naming an environment pirl does not have yet (Racing-v0): the names
-            // the program reads are the sensors.
-            Err(_) => {}
-        }
-    }
-    let mut names: Vec<String> = Vec::new();
-    let mut add = |sensor: &SensorRef| -> Result<(), InputError> {
-        match sensor {
-            SensorRef::Name(n) => {
-                if !names.iter().any(|m| m.eq_ignore_ascii_case(n)) {
-                    names.push(n.clone());
-                }
-                Ok(())
-            }
-            SensorRef::Index(i) => Err(InputError(format!(
-                "{name}: `h{i}` names a sensor by position; say which environment with --env"
-            ))),
-        }
+    let mut named: Vec<String> = Vec::new();
+    let mut by_position = None;
+    let mut note = |sensor: &SensorRef| match sensor {
+        SensorRef::Name(n) if !named.iter().any(|m| m.eq_ignore_ascii_case(n)) => named.push(n.clone()),
+        SensorRef::Name(_) => {}
+        SensorRef::Index(i) => by_position = by_position.or(Some(*i)),
     };
-    let mut failure = None;
     for output in &program.outputs {
         output.body.visit(&mut |node| {
             if let Node::Seq(Seq::Sensor(sensor)) = node {
-                if let Err(e) = add(sensor) {
-                    failure.get_or_insert(e);
-                }
+                note(sensor);
             }
         });
     }
     for statement in property.assumptions.iter().chain(&property.goals) {
         statement.formula.visit_terms(&mut |term| {
             if let Term::Reading { sensor, .. } = term {
-                if let Err(e) = add(sensor) {
-                    failure.get_or_insert(e);
-                }
+                note(sensor);
             }
         });
     }
-    match failure {
-        Some(e) => Err(e.into()),
-        None => Ok(names),
+    let known = match env.or(program.header.env.as_deref()) {
+        Some(id) => match EnvSpec::new(id, &EnvOptions::default()) {
+            Ok(spec) => Some(spec.make().observation_space().names().to_vec()),
+            Err(e) if env.is_some() => return Err(InputError(e.to_string()).into()),
+            // A header naming an environment pirl does not have: the names read are the sensors.
+            Err(_) => None,
+        },
+        None => None,
+    };
+    match (known, by_position) {
+        (Some(all), Some(_)) => Ok(all),
+        (Some(all), None) => Ok(all
+            .into_iter()
+            .filter(|s| named.iter().any(|n| n.eq_ignore_ascii_case(s)))
+            .collect()),
+        (None, Some(i)) => Err(InputError(format!(
+            "{name}: `h{i}` names a sensor by position; say which environment with --env"
+        ))
+        .into()),
+        (None, None) => Ok(named),
     }
 }
 

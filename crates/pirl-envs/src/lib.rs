@@ -4,7 +4,8 @@
 //! the state evolves in float64 with Gymnasium's integration order, clipping, wrapping and
 //! thresholds, and observations are rounded to float32 as Gymnasium returns them. Initial states
 //! come from pirl's own portable generator, so a seed gives the same episode on every machine
-//! (not the episode Gymnasium's NumPy generator would give). [`make`] builds any of them by id.
+//! (not the episode Gymnasium's NumPy generator would give). And `Racing-v0` ([`racing`]), car
+//! racing on TORCS's tracks through the SCR sensors. [`make`] builds any of them by id.
 
 #![warn(missing_docs)]
 
@@ -12,4 +13,4 @@ pub mod classic;
 pub mod racing;
 mod registry;
 
-pub use registry::{make, EnvOptions, EnvSpec, UnknownEnv, ENV_IDS};
+pub use registry::{make, EnvOptions, EnvSpec, SpecError, UnknownEnv, DEFAULT_TRACK, ENV_IDS};

@@ -1,5 +1,10 @@
 use crate::classic::{Acrobot, CartPole, MountainCar, Pendulum};
+use crate::racing::car::CarSpec;
+use crate::racing::env::{Racing, RacingOptions};
+use crate::racing::track::Track;
+use crate::racing::{find_track, scr_car};
 use pirl_core::{Env, TimeLimit};
+use std::sync::Arc;
 use thiserror::Error;
 
 /// The ids [`make`] knows, with Gymnasium's step limits.
@@ -9,7 +14,12 @@ pub const ENV_IDS: &[(&str, usize)] = &[
     ("Acrobot-v1", 500),
     ("MountainCar-v0", 200),
     ("Pendulum-v1", 200),
+    // Ten simulated minutes: three laps of any of the paper's tracks, and more.
+    ("Racing-v0", 30_000),
 ];
+
+/// The track `Racing-v0` races on unless told otherwise: CG Speedway number 1.
+pub const DEFAULT_TRACK: &str = "g-track-1";
 
 /// Options every environment takes.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -17,6 +27,19 @@ pub struct EnvOptions {
     /// Truncate episodes after this many steps instead of the id's own limit (the paper runs
     /// Acrobot-v1 for 200 steps).
     pub max_steps: Option<usize>,
+    /// For `Racing-v0`: the track, by name or file (default [`DEFAULT_TRACK`]).
+    pub track: Option<String>,
+}
+
+/// Why an environment could not be specified.
+#[derive(Clone, Debug, Error, PartialEq, Eq)]
+pub enum SpecError {
+    /// The id is not registered.
+    #[error(transparent)]
+    Unknown(#[from] UnknownEnv),
+    /// `Racing-v0`'s track or car could not be loaded.
+    #[error("{0}")]
+    Racing(String),
 }
 
 /// An id that is not registered.
@@ -31,25 +54,33 @@ pub struct UnknownEnv {
 
 /// A registered environment with its options, checked: building it cannot fail, so it can be
 /// built once per worker thread.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug)]
 pub struct EnvSpec {
     id: &'static str,
     max_steps: usize,
+    /// For `Racing-v0`, a race to copy (the track and car are shared).
+    race: Option<Arc<Racing>>,
 }
 
 impl EnvSpec {
     /// The spec of the environment registered as `id`, with its time limit (or
     /// `options.max_steps`).
-    pub fn new(id: &str, options: &EnvOptions) -> Result<Self, UnknownEnv> {
+    pub fn new(id: &str, options: &EnvOptions) -> Result<Self, SpecError> {
         let Some(&(id, limit)) = ENV_IDS.iter().find(|(known, _)| *known == id) else {
             return Err(UnknownEnv {
                 id: id.to_string(),
                 known: ENV_IDS.iter().map(|(id, _)| *id).collect::<Vec<_>>().join(", "),
-            });
+            }
+            .into());
+        };
+        let race = match id {
+            "Racing-v0" => Some(Arc::new(race(options.track.as_deref().unwrap_or(DEFAULT_TRACK))?)),
+            _ => None,
         };
         Ok(Self {
             id,
             max_steps: options.max_steps.unwrap_or(limit),
+            race,
         })
     }
 
@@ -75,6 +106,9 @@ impl EnvSpec {
         let limited = |env: Box<dyn Env>| -> Box<dyn Env> {
             Box::new(TimeLimit::new(env, self.max_steps).named(self.id))
         };
+        if let Some(race) = &self.race {
+            return limited(Box::new(Racing::clone(race)));
+        }
         match self.id.split('-').next() {
             Some("CartPole") => limited(Box::<CartPole>::default()),
             Some("Acrobot") => limited(Box::<Acrobot>::default()),
@@ -84,7 +118,20 @@ impl EnvSpec {
     }
 }
 
+/// A race of the SCR car on `track` with the default options.
+fn race(track: &str) -> Result<Racing, SpecError> {
+    let path = find_track(track).ok_or_else(|| {
+        SpecError::Racing(format!(
+            "no track `{track}`: give a track file, a shipped track (g-track-1, aalborg, g-track-2, eroad, alpine-2, ruudskogen) or one of an installed TORCS"
+        ))
+    })?;
+    let track = Track::load(&path).map_err(|e| SpecError::Racing(e.to_string()))?;
+    let car = CarSpec::load(&scr_car()).map_err(|e| SpecError::Racing(e.to_string()))?;
+    Racing::new(Arc::new(track), Arc::new(car), RacingOptions::default())
+        .map_err(|e| SpecError::Racing(e.to_string()))
+}
+
 /// The environment registered as `id`, with its time limit (or `options.max_steps`).
-pub fn make(id: &str, options: &EnvOptions) -> Result<Box<dyn Env>, UnknownEnv> {
+pub fn make(id: &str, options: &EnvOptions) -> Result<Box<dyn Env>, SpecError> {
     EnvSpec::new(id, options).map(|spec| spec.make())
 }

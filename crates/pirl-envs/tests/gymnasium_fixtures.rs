@@ -134,7 +134,8 @@ fn pendulum_v1_matches_gymnasium() {
 
 #[test]
 fn registered_time_limits_truncate_where_gymnasium_does() {
-    for (id, limit) in pirl_envs::ENV_IDS {
+    // Gymnasium's ids; `Racing-v0` is tested with the racing simulator.
+    for (id, limit) in pirl_envs::ENV_IDS.iter().filter(|(id, _)| *id != "Racing-v0") {
         let mut env = make(id, &EnvOptions::default()).unwrap();
         assert_eq!(env.id(), *id);
         let mut observation = vec![0.0; env.observation_space().dim()];
@@ -153,7 +154,14 @@ fn registered_time_limits_truncate_where_gymnasium_does() {
             }
         }
     }
-    let capped = make("Acrobot-v1", &EnvOptions { max_steps: Some(200) }).unwrap();
+    let capped = make(
+        "Acrobot-v1",
+        &EnvOptions {
+            max_steps: Some(200),
+            ..EnvOptions::default()
+        },
+    )
+    .unwrap();
     assert_eq!(capped.id(), "Acrobot-v1");
     let Err(unknown) = make("CartPole-v9", &EnvOptions::default()) else {
         panic!("CartPole-v9 is not registered")

@@ -127,3 +127,19 @@ fn bad_options_and_actions_are_refused() {
         .is_err());
     assert!(env.step(&Action::Discrete(1), &mut observation).is_err());
 }
+
+#[test]
+fn racing_is_registered_with_a_track_option() {
+    use pirl_envs::{make, EnvOptions};
+    let options = |track: &str| EnvOptions {
+        track: Some(track.into()),
+        ..EnvOptions::default()
+    };
+    let env = make("Racing-v0", &options("aalborg")).unwrap();
+    assert_eq!(env.id(), "Racing-v0");
+    assert_eq!(env.observation_space().dim(), 29);
+    let Err(error) = make("Racing-v0", &options("monza")) else {
+        panic!("no such track")
+    };
+    assert!(error.to_string().starts_with("no track `monza`"), "{error}");
+}

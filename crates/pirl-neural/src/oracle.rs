@@ -109,6 +109,7 @@ pub fn env_spec(config: &OracleConfig) -> Result<EnvSpec, TrainError> {
         &config.env,
         &EnvOptions {
             max_steps: config.max_steps,
+            ..EnvOptions::default()
         },
     )
     .map_err(|e| TrainError::Unsuitable(e.to_string()))

@@ -18,6 +18,8 @@ use std::path::Path;
 const G: f64 = 9.80665;
 /// Air density.
 const AIR: f64 = 1.225;
+/// Speeds (km/h) above which the automatic gearbox engages 2nd, 3rd, … gear.
+const AUTOMATIC_UPSHIFTS: [f64; 5] = [50.0, 80.0, 110.0, 140.0, 170.0];
 
 /// A car's parameters, in SI units.
 #[derive(Clone, Debug, PartialEq)]
@@ -375,24 +377,18 @@ impl CarState {
         (spec.torque(self.engine) * self.ratio(spec) * spec.efficiency / spec.wheel_radius[1]).abs()
     }
 
-    /// The automatic gearbox's choice, or the driver's.
+    /// The driver's gear, or the automatic gearbox's: gym_torcs's schedule by speed (2nd from
+    /// 50 km/h, then every 30 km/h up to 6th at 170), the one the paper's agents drove with.
     fn shift(&mut self, spec: &CarSpec, controls: &Controls) {
-        match controls.gear {
-            Some(gear) => self.gear = gear.clamp(-1, spec.gears.len() as i32),
+        let top = spec.gears.len() as i32;
+        self.gear = match controls.gear {
+            Some(gear) => gear.clamp(-1, top),
             None => {
-                let top = spec.gears.len() as i32;
-                if self.gear < 1 {
-                    self.gear = 1;
-                }
-                let wheel_omega = self.velocity[0] / spec.wheel_radius[1];
-                let engine_in = |gear: i32| wheel_omega * spec.gears[gear as usize - 1] * spec.final_drive;
-                if self.gear < top && engine_in(self.gear) > 0.96 * spec.limiter {
-                    self.gear += 1;
-                } else if self.gear > 1 && engine_in(self.gear - 1) < 0.78 * spec.limiter {
-                    self.gear -= 1;
-                }
+                let kmh = self.velocity[0] * 3.6;
+                let by_speed = 1 + AUTOMATIC_UPSHIFTS.iter().filter(|&&at| kmh > at).count() as i32;
+                by_speed.min(top)
             }
-        }
+        };
     }
 
     /// The overall ratio from engine to rear wheels in the engaged gear (0 in neutral).
