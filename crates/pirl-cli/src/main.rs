@@ -14,6 +14,7 @@ mod eval;
 mod interrupt;
 mod plot;
 mod race;
+mod render;
 mod reproduce;
 mod search;
 mod show;
@@ -48,6 +49,8 @@ enum Command {
     Reproduce(reproduce::Args),
     /// Race on a TORCS track with the reference driver or a program, and report lap times.
     Race(race::Args),
+    /// Draw a track, and a race driven on it coloured by speed, as SVG.
+    Render(render::Args),
     /// Prove properties of a program, or refute them with a concrete history; bound its outputs.
     Verify(verify::Args),
     /// Measure the speed of pirl's hot paths on this machine.
@@ -87,6 +90,7 @@ fn main() -> ExitCode {
         Command::Search(args) => search::run(&args),
         Command::Reproduce(args) => reproduce::run(&args),
         Command::Race(args) => race::run(&args),
+        Command::Render(args) => render::run(&args),
         Command::Verify(args) => verify::run(&args),
         Command::Bench(args) => bench::run(&args),
     };

@@ -38,7 +38,7 @@ pub struct Args {
 
 /// Who chooses each action: the race's state is there for the reference driver, the history of
 /// observations for a program.
-type Driver = Box<dyn FnMut(&Racing, &History) -> Action>;
+pub type Driver = Box<dyn FnMut(&Racing, &History) -> Action>;
 
 /// What a race gives, as `--json` prints it.
 #[derive(Serialize)]
@@ -62,34 +62,47 @@ pub struct RaceReport {
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    let path = find_track(&args.track).ok_or_else(|| {
+    let mut race = race_on(&args.track, args.laps)?;
+    let mut driver = driver(&args.driver, &race)?;
+    let report = drive(&mut race, &mut *driver, args.seed, args.max_seconds, &mut |_| {});
+    print_report(&report, args.json)
+}
+
+/// The race of `laps` on `track` (a name or a file) with the SCR car.
+pub fn race_on(track: &str, laps: usize) -> anyhow::Result<Racing> {
+    let path = find_track(track).ok_or_else(|| {
         InputError(format!(
-            "no track `{}`: give a track file, a shipped track (g-track-1, aalborg, g-track-2, eroad, alpine-2, ruudskogen) or one of an installed TORCS",
-            args.track
+            "no track `{track}`: give a track file, a shipped track (g-track-1, aalborg, g-track-2, eroad, alpine-2, ruudskogen) or one of an installed TORCS"
         ))
     })?;
     let track = Arc::new(Track::load(&path).map_err(|e| InputError(e.to_string()))?);
     let car = Arc::new(CarSpec::load(&scr_car())?);
     let options = RacingOptions {
-        laps: args.laps,
+        laps,
         ..RacingOptions::default()
     };
-    let mut race = Racing::new(track.clone(), car, options).map_err(|e| InputError(e.to_string()))?;
-    let mut driver: Driver = if args.driver == "reference" {
+    Ok(Racing::new(track, car, options).map_err(|e| InputError(e.to_string()))?)
+}
+
+/// `reference`, or the program in file `who`, bound to the race's sensors and actions.
+pub fn driver(who: &str, race: &Racing) -> anyhow::Result<Driver> {
+    Ok(if who == "reference" {
         let reference = ReferenceDriver::default();
         Box::new(move |race: &Racing, _: &History| {
             let c = reference.controls(race);
             Action::Continuous(vec![c.steer, c.accel, c.brake])
         })
     } else {
-        let (name, text) = read_source(&PathBuf::from(&args.driver))?;
+        let (name, text) = read_source(&PathBuf::from(who))?;
         let program = parse_program(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
         let mut policy = ProgramPolicy::new(&program, race.observation_space(), race.action_space())
             .map_err(|e| InputError(format!("{name}: {e}")))?;
         Box::new(move |_: &Racing, history: &History| policy.act(history))
-    };
-    let report = drive(&mut race, &mut *driver, args.seed, args.max_seconds);
-    if args.json {
+    })
+}
+
+fn print_report(report: &RaceReport, json: bool) -> anyhow::Result<()> {
+    if json {
         outln!("{}", serde_json::to_string(&report)?);
     } else {
         let laps: Vec<String> = report.laps.iter().map(|t| format!("{t:.2}")).collect();
@@ -111,12 +124,14 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Runs a race to its end with `driver` choosing each action.
+/// Runs a race to its end with `driver` choosing each action; `watch` sees the race after every
+/// step.
 pub fn drive(
     race: &mut Racing,
     driver: &mut dyn FnMut(&Racing, &History) -> Action,
     seed: u64,
     max_seconds: f64,
+    watch: &mut dyn FnMut(&Racing),
 ) -> RaceReport {
     let mut observation = vec![0.0; race.observation_space().dim()];
     race.reset(Some(seed), &mut observation);
@@ -134,6 +149,7 @@ pub fn drive(
         };
         reward += step.reward;
         history.push(&observation);
+        watch(race);
         if step.done() {
             break;
         }
