@@ -309,6 +309,37 @@ impl Expr {
         }
     }
 
+    /// The expression with every `if c then e else e` replaced by `e`: the same function, with
+    /// no condition that decides nothing.
+    pub fn without_idle_ifs(&self) -> Expr {
+        let inner = |e: &Expr| Box::new(e.without_idle_ifs());
+        match self {
+            Self::If {
+                cond,
+                then,
+                otherwise,
+            } => {
+                let (then, otherwise) = (then.without_idle_ifs(), otherwise.without_idle_ifs());
+                if then == otherwise {
+                    then
+                } else {
+                    Self::If {
+                        cond: cond.clone(),
+                        then: Box::new(then),
+                        otherwise: Box::new(otherwise),
+                    }
+                }
+            }
+            Self::Binary { op, lhs, rhs } => Self::Binary {
+                op: *op,
+                lhs: inner(lhs),
+                rhs: inner(rhs),
+            },
+            Self::Neg(e) => Self::Neg(inner(e)),
+            _ => self.clone(),
+        }
+    }
+
     /// How many `if`s the tree holds, nested or not.
     pub fn if_count(&self) -> usize {
         let mut count = 0;

@@ -270,6 +270,15 @@ mod tests {
     }
 
     #[test]
+    fn ifs_whose_branches_agree_are_dropped() {
+        let nested = expr("if hd(h0) > 0 then (if hd(h1) > 0 then 1 else 1) else 0");
+        assert_eq!(nested.without_idle_ifs(), expr("if hd(h0) > 0 then 1 else 0"));
+        assert_eq!(expr("if hd(h0) > 0 then 2 else 2").without_idle_ifs(), expr("2"));
+        let busy = expr("if hd(h0) > 0 then 1 else 0");
+        assert_eq!(busy.without_idle_ifs(), busy);
+    }
+
+    #[test]
     fn instantiating_fills_every_parameter() {
         let template = expr("?0 * peek((?1 - h_RPM), -1) + ?2");
         let program = template.instantiate(&[2.0, 0.5, -1.0]);

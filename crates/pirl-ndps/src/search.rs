@@ -332,6 +332,7 @@ fn for_pool(fitter: &Fitter, seed: u64, bound: f64) -> Fitter {
     }
 }
 
+/// The candidate as a program for `spec`, without `if`s whose branches agree.
 fn program_of(spec: &EnvSpec, candidate: &Candidate, config: &SearchConfig) -> Program {
     Program {
         header: Header {
@@ -340,7 +341,7 @@ fn program_of(spec: &EnvSpec, candidate: &Candidate, config: &SearchConfig) -> P
         },
         outputs: vec![Output {
             name: None,
-            body: candidate.program(),
+            body: candidate.program().without_idle_ifs(),
         }],
     }
 }
