@@ -209,18 +209,17 @@ fn racing(budget: Duration) -> anyhow::Result<()> {
     let driver = ReferenceDriver::default();
     let mut actions = Vec::new();
     loop {
-        let c = driver.controls(&race);
-        let action = Action::Continuous(vec![c.steer, c.accel, c.brake]);
-        let done = race.step(&action, &mut observation)?.done();
-        actions.push(action);
+        let controls = driver.controls(&race);
+        let done = race.drive(&controls, &mut observation)?.done();
+        actions.push(controls);
         if done {
             break;
         }
     }
     let per_lap = best_time(budget, || {
         race.reset(Some(0), &mut observation);
-        for action in &actions {
-            std::hint::black_box(race.step(action, &mut observation).ok());
+        for controls in &actions {
+            std::hint::black_box(race.drive(controls, &mut observation).ok());
         }
     });
     let rate = actions.len() as f64 / per_lap;

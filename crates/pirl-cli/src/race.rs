@@ -4,7 +4,7 @@
 use crate::show::read_source;
 use crate::InputError;
 use pirl_core::{Action, Env, History, Policy};
-use pirl_envs::racing::car::CarSpec;
+use pirl_envs::racing::car::{CarSpec, Controls};
 use pirl_envs::racing::driver::ReferenceDriver;
 use pirl_envs::racing::env::{Racing, RacingOptions, CONTROL_HZ};
 use pirl_envs::racing::track::Track;
@@ -38,7 +38,7 @@ pub struct Args {
 
 /// Who chooses each action: the race's state is there for the reference driver, the history of
 /// observations for a program.
-pub type Driver = Box<dyn FnMut(&Racing, &History) -> Action>;
+pub type Driver = Box<dyn FnMut(&Racing, &History) -> Controls>;
 
 /// What a race gives, as `--json` prints it.
 #[derive(Serialize)]
@@ -88,16 +88,16 @@ pub fn race_on(track: &str, laps: usize) -> anyhow::Result<Racing> {
 pub fn driver(who: &str, race: &Racing) -> anyhow::Result<Driver> {
     Ok(if who == "reference" {
         let reference = ReferenceDriver::default();
-        Box::new(move |race: &Racing, _: &History| {
-            let c = reference.controls(race);
-            Action::Continuous(vec![c.steer, c.accel, c.brake])
-        })
+        Box::new(move |race: &Racing, _: &History| reference.controls(race))
     } else {
         let (name, text) = read_source(&PathBuf::from(who))?;
         let program = parse_program(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
         let mut policy = ProgramPolicy::new(&program, race.observation_space(), race.action_space())
             .map_err(|e| InputError(format!("{name}: {e}")))?;
-        Box::new(move |_: &Racing, history: &History| policy.act(history))
+        Box::new(move |_: &Racing, history: &History| match policy.act(history) {
+            Action::Continuous(values) => Controls::from_action(&values).unwrap_or_default(),
+            Action::Discrete(_) => Controls::default(),
+        })
     })
 }
 
@@ -128,7 +128,7 @@ fn print_report(report: &RaceReport, json: bool) -> anyhow::Result<()> {
 /// step.
 pub fn drive(
     race: &mut Racing,
-    driver: &mut dyn FnMut(&Racing, &History) -> Action,
+    driver: &mut dyn FnMut(&Racing, &History) -> Controls,
     seed: u64,
     max_seconds: f64,
     watch: &mut dyn FnMut(&Racing),
@@ -140,11 +140,9 @@ pub fn drive(
     let (mut reward, mut steers) = (0.0, Vec::new());
     let max_steps = (max_seconds * CONTROL_HZ) as usize;
     for _ in 0..max_steps {
-        let action = driver(race, &history);
-        if let Action::Continuous(values) = &action {
-            steers.push(values.first().copied().unwrap_or(0.0));
-        }
-        let Ok(step) = race.step(&action, &mut observation) else {
+        let controls = driver(race, &history);
+        steers.push(controls.steer);
+        let Ok(step) = race.drive(&controls, &mut observation) else {
             break;
         };
         reward += step.reward;

@@ -225,6 +225,24 @@ pub struct Ground {
     pub wall: Option<([f64; 2], f64)>,
 }
 
+impl Controls {
+    /// Controls from an action vector `[steer, accel]` or `[steer, accel, brake]`, clipped to
+    /// their ranges, with the automatic gearbox; `None` for another length or a non-finite
+    /// value.
+    pub fn from_action(values: &[f64]) -> Option<Self> {
+        if !(2..=3).contains(&values.len()) || values.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        Some(Self {
+            steer: values[0].clamp(-1.0, 1.0),
+            accel: values[1].clamp(0.0, 1.0),
+            brake: values.get(2).copied().unwrap_or(0.0).clamp(0.0, 1.0),
+            gear: None,
+            clutch: 0.0,
+        })
+    }
+}
+
 impl CarState {
     /// A car at rest at `position` facing `yaw`, in first gear.
     pub fn at_rest(spec: &CarSpec, position: [f64; 2], yaw: f64) -> Self {

@@ -1,7 +1,7 @@
 //! The reference driver: a scripted controller that sees the track, not just the sensors. It
-//! steers towards a point ahead on the centre line (pure pursuit) and holds the fastest speed
-//! from which it can still brake for every curve ahead, judging a curve's speed by its radius
-//! and the tyres' grip. It calibrates and tests the simulator: its lap times are compared with
+//! steers towards a point ahead on the centre line (pure pursuit), holds the fastest speed from
+//! which it can still brake for every curve ahead, judging a curve's speed by its radius and
+//! the tyres' grip, and shifts by engine speed as TORCS's robots do. It calibrates and tests the simulator: its lap times are compared with
 //! TORCS's own robots'.
 
 use super::car::Controls;
@@ -10,6 +10,8 @@ use super::track::Shape;
 
 /// Gravity, for the cornering-speed rule.
 const G: f64 = 9.80665;
+/// The share of its straight-line deceleration the driver plans with inside a curve.
+const CORNER_BRAKING: f64 = 0.6;
 
 /// The reference driver's settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -27,7 +29,7 @@ impl Default for ReferenceDriver {
         Self {
             grip: 0.85,
             braking: 6.0,
-            lookahead: 0.45,
+            lookahead: 0.6,
         }
     }
 }
@@ -55,8 +57,13 @@ impl ReferenceDriver {
         // Speed: the slowest of what each curve ahead allows from here.
         let grip = self.grip * spec.mu * G;
         let mut allowed = f64::INFINITY;
-        let reach = speed * speed / (2.0 * self.braking) + 50.0;
         let (mut k, _) = track.segment_at(here);
+        // Braking while cornering spends grip the corner needs: plan it gentler there.
+        let braking = match track.segments[k].shape {
+            Shape::Arc { .. } => self.braking * CORNER_BRAKING,
+            Shape::Straight => self.braking,
+        };
+        let reach = speed * speed / (2.0 * braking) + 50.0;
         let mut distance = 0.0;
         while distance < reach {
             let segment = &track.segments[k];
@@ -64,7 +71,7 @@ impl ReferenceDriver {
                 // Downforce adds grip with the square of speed: v² = grip r / (1 - lift r).
                 let lift = self.grip * spec.mu * spec.downforce() / spec.mass;
                 let corner = (grip * radius / (1.0 - (lift * radius).min(0.9))).sqrt();
-                allowed = allowed.min((corner * corner + 2.0 * self.braking * distance).sqrt());
+                allowed = allowed.min((corner * corner + 2.0 * braking * distance).sqrt());
             }
             let into = if distance == 0.0 {
                 track.segment_at(here).1
@@ -93,8 +100,26 @@ impl ReferenceDriver {
             steer,
             accel,
             brake,
-            gear: None,
+            gear: Some(self.gear(race)),
             clutch: 0.0,
+        }
+    }
+
+    /// The gear for the engine's speed: up near the rev limiter, down when the lower gear
+    /// would still be well below it.
+    fn gear(&self, race: &Racing) -> i32 {
+        let spec = race.car_spec();
+        let car = race.car();
+        let top = spec.gears.len() as i32;
+        let gear = car.gear.clamp(1, top);
+        let wheel = car.speed().max(0.0) / spec.wheel_radius[1];
+        let engine_in = |g: i32| wheel * spec.gears[g as usize - 1] * spec.final_drive;
+        if gear < top && engine_in(gear) > 0.96 * spec.limiter {
+            gear + 1
+        } else if gear > 1 && engine_in(gear - 1) < 0.78 * spec.limiter {
+            gear - 1
+        } else {
+            gear
         }
     }
 }

@@ -402,24 +402,15 @@ impl Env for Racing {
     }
 
     fn step(&mut self, action: &Action, observation: &mut [f64]) -> Result<Step, EnvError> {
-        let Action::Continuous(values) = action else {
-            return Err(EnvError::InvalidAction {
-                env: "Racing-v0".into(),
-                action: action.clone(),
-            });
+        let controls = match action {
+            Action::Continuous(values) => Controls::from_action(values),
+            Action::Discrete(_) => None,
         };
-        if values.len() < 2 || values.len() > 3 || values.iter().any(|v| !v.is_finite()) {
+        let Some(controls) = controls else {
             return Err(EnvError::InvalidAction {
                 env: "Racing-v0".into(),
                 action: action.clone(),
             });
-        }
-        let controls = Controls {
-            steer: values[0].clamp(-1.0, 1.0),
-            accel: values[1].clamp(0.0, 1.0),
-            brake: values.get(2).copied().unwrap_or(0.0).clamp(0.0, 1.0),
-            gear: None,
-            clutch: 0.0,
         };
         self.drive(&controls, observation)
     }
