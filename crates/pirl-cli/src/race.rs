@@ -70,6 +70,9 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
 
 /// The race of `laps` on `track` (a name or a file) with the SCR car.
 pub fn race_on(track: &str, laps: usize) -> anyhow::Result<Racing> {
+    if laps == 0 {
+        return Err(InputError("--laps must be at least 1".into()).into());
+    }
     let path = find_track(track).ok_or_else(|| {
         InputError(format!(
             "no track `{track}`: give a track file, a shipped track (g-track-1, aalborg, g-track-2, eroad, alpine-2, ruudskogen) or one of an installed TORCS"

@@ -39,6 +39,9 @@ fn unknown_tracks_and_wrong_outputs_are_refused() {
     assert!(String::from_utf8_lossy(&out.stderr).starts_with("no track `monza`"));
     let out = pirl(&["render", "--track", "aalborg", "--out", "aalborg.png"], "");
     assert_eq!(out.status.code(), Some(2));
+    let out = pirl(&["race", "--laps", "0"], "");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--laps must be at least 1"));
 }
 
 #[test]

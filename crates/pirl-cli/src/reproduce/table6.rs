@@ -153,15 +153,25 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         oracles.push(oracle(&args.out, env, args, &mut stages)?);
     }
     let mut programs = Vec::new();
-    for (spec, oracle) in &oracles {
+    for (spec, oracle, reused) in &oracles {
         for (fitter, _) in METHODS {
-            programs.push(program(&args.out, spec, oracle, fitter, args, &mut stages)?);
+            // A search of an oracle trained in this run is redone: it imitated another one.
+            let reuse = *reused && !args.fresh;
+            programs.push(program(
+                &args.out,
+                spec,
+                oracle,
+                fitter,
+                args,
+                reuse,
+                &mut stages,
+            )?);
         }
     }
     let evaluated = Instant::now();
     let mut cells = Vec::new();
     let mut programs = programs.into_iter();
-    for ((env, paper), (spec, oracle)) in TASKS.into_iter().zip(&oracles) {
+    for ((env, paper), (spec, oracle, _)) in TASKS.into_iter().zip(&oracles) {
         let stats = evaluate(spec, oracle, args.episodes)?;
         cells.push(Cell {
             method: "DRL",
@@ -220,13 +230,13 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
 }
 
 /// The oracle of `env`: reused from `DIR/oracles/<env>` if it was trained there with the default
-/// configuration and this seed, trained otherwise.
+/// configuration and this seed, trained otherwise; and whether it was reused.
 fn oracle(
     out: &Path,
     env: &str,
     args: &Args,
     stages: &mut Vec<Stage>,
-) -> anyhow::Result<(EnvSpec, NeuralPolicy)> {
+) -> anyhow::Result<(EnvSpec, NeuralPolicy, bool)> {
     let config = args.oracle_config(env)?;
     let dir = out.join("oracles").join(env);
     let started = Instant::now();
@@ -249,20 +259,22 @@ fn oracle(
         seconds: started.elapsed().as_secs_f64(),
         reused,
     });
-    Ok((env_spec(&config)?, NeuralPolicy::new(network)))
+    Ok((env_spec(&config)?, NeuralPolicy::new(network), reused))
 }
 
 fn program_path(out: &Path, env: &str, fitter: FitterArg) -> PathBuf {
     out.join("programs").join(format!("{env}-{}.pirl", fitter.name()))
 }
 
-/// The program NDPS finds with `fitter`: reused if an earlier run with this seed finished it.
+/// The program NDPS finds with `fitter`: reused, if `reuse`, when an earlier run with this seed
+/// and budget finished it.
 fn program(
     out: &Path,
     spec: &EnvSpec,
     oracle: &NeuralPolicy,
     fitter: FitterArg,
     args: &Args,
+    reuse: bool,
     stages: &mut Vec<Stage>,
 ) -> anyhow::Result<Program> {
     let env = spec.id();
@@ -270,7 +282,7 @@ fn program(
     let dir = out.join("search").join(format!("{env}-{}", fitter.name()));
     let summary_path = dir.join("summary.json");
     let stage = format!("search {env} {}", fitter.name());
-    if !args.fresh {
+    if reuse {
         if let Some((summary, program)) = finished(&summary_path, &path) {
             let same = summary.seed == args.seed && summary.budget == args.budget();
             if same && program.header.env.as_deref() == Some(env) {
