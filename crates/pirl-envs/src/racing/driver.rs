@@ -116,7 +116,7 @@ impl ReferenceDriver {
         let engine_in = |g: i32| wheel * spec.gears[g as usize - 1] * spec.final_drive;
         if gear < top && engine_in(gear) > 0.96 * spec.limiter {
             gear + 1
-        } else if gear > 1 && engine_in(gear - 1) < 0.78 * spec.limiter {
+        } else if gear > 1 && engine_in(gear - 1) < 0.65 * spec.limiter {
             gear - 1
         } else {
             gear
