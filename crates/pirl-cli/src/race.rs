@@ -10,6 +10,7 @@ use pirl_envs::racing::env::{Racing, RacingOptions, CONTROL_HZ};
 use pirl_envs::racing::track::Track;
 use pirl_envs::racing::{find_track, scr_car};
 use pirl_lang::{parse_program, ProgramPolicy};
+use pirl_neural::{load_oracle, NeuralPolicy};
 use serde::Serialize;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -19,7 +20,7 @@ pub struct Args {
     /// The track: a name (`g-track-1`, `aalborg`, …) or a TORCS track file.
     #[arg(long, default_value = "g-track-1")]
     track: String,
-    /// Who drives: `reference`, or a program file.
+    /// Who drives: `reference`, a program file, or a trained oracle's directory.
     #[arg(long, default_value = "reference")]
     driver: String,
     /// Laps to race.
@@ -87,8 +88,28 @@ pub fn race_on(track: &str, laps: usize) -> anyhow::Result<Racing> {
     Ok(Racing::new(track, car, options).map_err(|e| InputError(e.to_string()))?)
 }
 
-/// `reference`, or the program in file `who`, bound to the race's sensors and actions.
+/// `reference`, a trained oracle's directory, or the program in file `who`, bound to the race's
+/// sensors and actions.
 pub fn driver(who: &str, race: &Racing) -> anyhow::Result<Driver> {
+    let as_actions = |action: Action| match action {
+        Action::Continuous(values) => Controls::from_action(&values).unwrap_or_default(),
+        Action::Discrete(_) => Controls::default(),
+    };
+    if std::path::Path::new(who).is_dir() {
+        let (manifest, network) =
+            load_oracle(std::path::Path::new(who)).map_err(|e| InputError(e.to_string()))?;
+        if manifest.config.env != "Racing-v0" {
+            return Err(InputError(format!(
+                "the oracle in {who} was trained on {}, not Racing-v0",
+                manifest.config.env
+            ))
+            .into());
+        }
+        let mut oracle = NeuralPolicy::new(network);
+        return Ok(Box::new(move |_: &Racing, history: &History| {
+            as_actions(oracle.act(history))
+        }));
+    }
     Ok(if who == "reference" {
         let reference = ReferenceDriver::default();
         Box::new(move |race: &Racing, _: &History| reference.controls(race))
@@ -97,10 +118,7 @@ pub fn driver(who: &str, race: &Racing) -> anyhow::Result<Driver> {
         let program = parse_program(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
         let mut policy = ProgramPolicy::new(&program, race.observation_space(), race.action_space())
             .map_err(|e| InputError(format!("{name}: {e}")))?;
-        Box::new(move |_: &Racing, history: &History| match policy.act(history) {
-            Action::Continuous(values) => Controls::from_action(&values).unwrap_or_default(),
-            Action::Discrete(_) => Controls::default(),
-        })
+        Box::new(move |_: &Racing, history: &History| as_actions(policy.act(history)))
     })
 }
 

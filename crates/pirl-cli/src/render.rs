@@ -11,8 +11,8 @@ pub struct Args {
     /// The track: a name (`g-track-1`, `aalborg`, …) or a TORCS track file.
     #[arg(long, default_value = "g-track-1")]
     track: String,
-    /// Who drives the trajectory drawn: `reference`, a program file, or `none` for the track
-    /// alone.
+    /// Who drives the trajectory drawn: `reference`, a program file, a trained oracle's
+    /// directory, or `none` for the track alone.
     #[arg(long, default_value = "reference")]
     driver: String,
     /// Laps to drive.

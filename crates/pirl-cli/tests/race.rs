@@ -58,3 +58,55 @@ fn render_draws_the_edges_and_the_trajectory() {
     assert!(svg.matches("<line").count() > 500, "a lap of trajectory");
     std::fs::remove_file(&file).unwrap();
 }
+
+#[test]
+fn an_oracle_trained_on_racing_drives_a_race() {
+    let dir = std::env::temp_dir().join(format!("pirl-race-oracle-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let config = dir.join("tiny.toml");
+    std::fs::write(
+        &config,
+        "env = \"Racing-v0\"\nalgo = \"td3\"\nmax_steps = 50\n\n[td3]\ntotal_steps = 200\nactor_hidden = [8]\n\
+         critic_hidden = [8]\nactor_lr = 1e-3\ncritic_lr = 1e-3\ngamma = 0.99\nbatch = 16\nbuffer = 500\n\
+         learning_starts = 50\ntau = 0.005\nnoise = { kind = \"gaussian\", sigma = 0.1 }\ntwin_critics = true\n\
+         policy_delay = 2\ntarget_noise = 0.2\ntarget_noise_clip = 0.5\nmax_grad_norm = 100.0\nnormalize = true\n\n\
+         [eval]\nevery = 100\nepisodes = 1\n",
+    )
+    .unwrap();
+    let oracle = dir.join("oracle");
+    let trained = pirl(
+        &[
+            "train-oracle",
+            "--env",
+            "Racing-v0",
+            "--config",
+            config.to_str().unwrap(),
+            "--out",
+            oracle.to_str().unwrap(),
+        ],
+        "",
+    );
+    assert!(
+        trained.status.success(),
+        "{}",
+        String::from_utf8_lossy(&trained.stderr)
+    );
+    let out = pirl(
+        &[
+            "race",
+            "--driver",
+            oracle.to_str().unwrap(),
+            "--laps",
+            "1",
+            "--max-seconds",
+            "20",
+            "--json",
+        ],
+        "",
+    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(report["distance"].as_f64().is_some(), "{report}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
