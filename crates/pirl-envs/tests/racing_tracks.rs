@@ -139,3 +139,36 @@ fn every_track_of_the_installed_torcs_loads_or_is_refused_with_a_reason() {
     assert!(loaded >= 37, "{loaded} tracks loaded");
     assert!(params::read(&root.join("tracks/road/nonexistent/nonexistent.xml")).is_err());
 }
+
+#[test]
+fn heights_and_banking_are_read_as_torcs_reads_them() {
+    let text = r#"<params name="hill">
+  <section name="Main Track">
+    <attnum name="width" unit="m" val="10"/>
+    <section name="Track Segments">
+      <section name="up"><attstr name="type" val="str"/><attnum name="lg" unit="m" val="100"/><attnum name="z end" unit="m" val="5"/></section>
+      <section name="graded"><attstr name="type" val="str"/><attnum name="lg" unit="m" val="50"/><attnum name="grade" unit="%" val="-2"/></section>
+      <section name="still graded"><attstr name="type" val="str"/><attnum name="lg" unit="m" val="50"/></section>
+      <section name="banked"><attstr name="type" val="lft"/><attnum name="radius" unit="m" val="50"/><attnum name="arc" unit="deg" val="90"/>
+        <attnum name="banking end" unit="deg" val="5"/></section>
+    </section>
+  </section>
+</params>"#;
+    let dir = std::env::temp_dir().join(format!("pirl-hill-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("hill.xml");
+    std::fs::write(&file, text).unwrap();
+    let track = Track::load(&file).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    let z: Vec<[f64; 2]> = track.segments.iter().map(|s| s.z).collect();
+    assert_eq!(z[0], [0.0, 5.0]);
+    assert!(
+        (z[1][1] - 4.0).abs() < 1e-12 && (z[2][1] - 3.0).abs() < 1e-12,
+        "a grade holds on: {z:?}"
+    );
+    let banking = track.segments[3].banking;
+    assert!(
+        banking[0].abs() < 1e-12 && (banking[1] - 5f64.to_radians()).abs() < 1e-12,
+        "{banking:?}"
+    );
+}

@@ -7,7 +7,7 @@
 //! longitudinal force (a friction circle). The engine's torque curve drives the rear axle
 //! through the gearbox and differential; brakes act on both axles in the car's proportion;
 //! air drags as the square of speed. Friction is the track surface's (the main track's, or a
-//! side's off it); beyond the sides are walls, which stop the car's motion into them and do
+//! side's off it), and gravity pulls along slopes and across banking; beyond the sides are walls, which stop the car's motion into them and do
 //! damage in proportion to the impact speed. The state advances in substeps finer than the
 //! 50 Hz control step.
 
@@ -223,6 +223,8 @@ pub struct Ground {
     pub rolling: f64,
     /// If the car is into a wall: the wall's inward normal (unit, world frame) and how deep.
     pub wall: Option<([f64; 2], f64)>,
+    /// The pull of gravity along the surface (slope and banking), world frame (m/s²).
+    pub gravity: [f64; 2],
 }
 
 impl Controls {
@@ -335,13 +337,18 @@ impl CarState {
         let torque = a * (longitudinal[0] * sd + lateral[0] * cd) - b * lateral[1];
         let inertia = spec.mass * a * b;
 
-        let ax = fx / spec.mass;
+        let (sy, cy) = self.yaw.sin_cos();
+        let pull = [
+            ground.gravity[0] * cy + ground.gravity[1] * sy,
+            -ground.gravity[0] * sy + ground.gravity[1] * cy,
+        ];
+        let ax = fx / spec.mass + pull[0];
         let mut new_vx = vx + (ax + self.yaw_rate * vy) * dt;
         // Brakes and rolling resistance stop the car; they do not reverse it.
         if drive == 0.0 && vx != 0.0 && new_vx.signum() != vx.signum() {
             new_vx = 0.0;
         }
-        let new_vy = vy + (fy / spec.mass - self.yaw_rate * vx) * dt;
+        let new_vy = vy + (fy / spec.mass + pull[1] - self.yaw_rate * vx) * dt;
         self.yaw_rate += torque / inertia * dt;
         // At walking pace the tyres do not slide: the car follows its steering.
         if vx.abs() < 1.0 {

@@ -63,6 +63,10 @@ impl ReferenceDriver {
             Shape::Arc { .. } => self.braking * CORNER_BRAKING,
             Shape::Straight => self.braking,
         };
+        // Downhill, gravity takes some of it back; uphill it helps.
+        let here_segment = &track.segments[k];
+        let slope = (here_segment.z[1] - here_segment.z[0]) / here_segment.length;
+        let braking = (braking + G * slope).max(2.0);
         let reach = speed * speed / (2.0 * braking) + 50.0;
         let mut distance = 0.0;
         while distance < reach {

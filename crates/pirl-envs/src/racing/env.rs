@@ -18,6 +18,8 @@ use thiserror::Error;
 pub const CONTROL_HZ: f64 = 50.0;
 /// Physics substeps per control step.
 const SUBSTEPS: usize = 10;
+/// Standard gravity.
+const G: f64 = 9.80665;
 
 /// Why a racing environment could not be built.
 #[derive(Debug, Error, PartialEq, Eq)]
@@ -301,6 +303,13 @@ impl Racing {
             let sign = -location.to_middle.signum();
             ([-s * sign, c * sign], depth)
         });
+        // Downhill along the track, and down the banking across it.
+        let along = (location.from_start - segment.start).rem_euclid(self.track.length);
+        let u = (along / segment.length).clamp(0.0, 1.0);
+        let slope = (segment.z[1] - segment.z[0]) / segment.length;
+        let banking = segment.banking[0] + (segment.banking[1] - segment.banking[0]) * u;
+        let (s, c) = location.heading.sin_cos();
+        let (down, across) = (-G * slope, -G * banking.sin());
         Ground {
             friction: if off {
                 segment.friction[side] * 0.8
@@ -309,6 +318,7 @@ impl Racing {
             },
             rolling: if off { 0.05 } else { 0.0 },
             wall,
+            gravity: [down * c - across * s, down * s + across * c],
         }
     }
 

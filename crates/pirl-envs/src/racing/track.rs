@@ -7,7 +7,9 @@
 //! steps from the start radius to the end radius, and so does this, piece for piece). The first segment starts at the origin heading along
 //! +x; the start line is at its beginning. The main track is `width` wide; its sides (verge,
 //! grass, sand: `Left Side` / `Right Side`, per segment or inherited) extend it to the
-//! barriers.
+//! barriers. Heights and banking are read as TORCS reads them (`z start`/`z end`, per edge or
+//! both, `grade`, `banking start`/`banking end`) and taken as linear along each segment, where
+//! TORCS smooths them with a spline.
 
 use super::params::{self, ParamsError, Section};
 use std::f64::consts::{PI, TAU};
@@ -65,6 +67,10 @@ pub struct Segment {
     pub sides: [f64; 2],
     /// Friction of the main track's surface and of each side's.
     pub friction: [f64; 3],
+    /// Height of the centre line at the beginning and at the end (linear between).
+    pub z: [f64; 2],
+    /// Banking at the beginning and at the end (rad, positive when the left edge is higher).
+    pub banking: [f64; 2],
     /// A circle holding the whole segment with its sides, to skip it quickly.
     bound: ([f64; 2], f64),
 }
@@ -154,6 +160,7 @@ impl Track {
             side_surface(main.section("Right Side"), DEFAULT_FRICTION),
         ];
         let global_step = main.number("profil steps length").unwrap_or(0.0);
+        let mut elevation = Elevation::default();
         let mut segments = Vec::new();
         let (mut origin, mut heading, mut start) = ([0.0, 0.0], 0.0f64, 0.0);
         for section in &list.sections {
@@ -249,8 +256,17 @@ impl Track {
                 }
                 other => return Err(at(&format!("has the unknown type `{other}` (str, lft or rgt)"))),
             }
+            let total: f64 = pieces.iter().map(|p| p.1).sum();
+            let (z, banking) = elevation.next(section, total, width);
+            let mut done = 0.0;
             for (shape, length, end_heading, end) in pieces {
+                let at = |d: f64| d / total.max(f64::MIN_POSITIVE);
+                let lerp = |pair: [f64; 2], u: f64| pair[0] + (pair[1] - pair[0]) * u;
+                let (u0, u1) = (at(done), at(done + length));
+                done += length;
                 segments.push(Segment {
+                    z: [lerp(z, u0), lerp(z, u1)],
+                    banking: [lerp(banking, u0), lerp(banking, u1)],
                     name: section.name.clone(),
                     shape,
                     start,
@@ -491,6 +507,56 @@ impl Track {
                 })
             }
         }
+    }
+}
+
+/// The elevation TORCS carries from segment to segment: each edge's height at the end of the
+/// last one, and the last grade given (a grade, once set, holds for the segments after it).
+#[derive(Default)]
+struct Elevation {
+    left: f64,
+    right: f64,
+    grade: Option<f64>,
+}
+
+impl Elevation {
+    /// The centre line's height and the banking at the start and end of `section`, `length`
+    /// long, as TORCS reads `z start`/`z end` (per edge or both), `grade` and `banking
+    /// start`/`banking end`; then carries the end on.
+    fn next(&mut self, section: &Section, length: f64, width: f64) -> ([f64; 2], [f64; 2]) {
+        let (mut start_left, mut start_right) = (
+            section.number("z start left").unwrap_or(self.left),
+            section.number("z start right").unwrap_or(self.right),
+        );
+        let (mut end_left, mut end_right) = (
+            section.number("z end left").unwrap_or(self.left),
+            section.number("z end right").unwrap_or(self.right),
+        );
+        self.grade = section.number("grade").or(self.grade);
+        let start = match section.number("z start") {
+            Some(z) => {
+                (start_left, start_right) = (z, z);
+                z
+            }
+            None => (start_left + start_right) / 2.0,
+        };
+        let end = match (section.number("z end"), self.grade) {
+            (Some(z), _) => {
+                (end_left, end_right) = (z, z);
+                z
+            }
+            (None, Some(grade)) => start + length * grade,
+            (None, None) => (end_left + end_right) / 2.0,
+        };
+        let banking_start = section
+            .number("banking start")
+            .unwrap_or_else(|| (start_left - start_right).atan2(width));
+        let banking_end = section
+            .number("banking end")
+            .unwrap_or_else(|| (end_left - end_right).atan2(width));
+        let rise = banking_end.tan() * width / 2.0;
+        (self.left, self.right) = (end + rise, end - rise);
+        ([start, end], [banking_start, banking_end])
     }
 }
 
