@@ -355,7 +355,7 @@ impl Track {
         let n = self.segments.len();
         let mut best: Option<(f64, Location)> = None;
         // Near the hint first: a car moves less than a segment per step.
-        for offset in [0usize, 1, n - 1, 2, n - 2] {
+        for offset in [0, 1, n.saturating_sub(1), 2, n.saturating_sub(2)] {
             let i = (hint + offset) % n;
             if let Some(found) = self.project(i, p) {
                 let score = found.1;
