@@ -4,16 +4,13 @@
 use crate::show::read_source;
 use crate::InputError;
 use pirl_core::{Action, Env, History, Policy};
-use pirl_envs::racing::car::{CarSpec, Controls};
+use pirl_envs::racing::car::Controls;
 use pirl_envs::racing::driver::ReferenceDriver;
 use pirl_envs::racing::env::{Racing, RacingOptions, CONTROL_HZ};
-use pirl_envs::racing::track::Track;
-use pirl_envs::racing::{find_track, scr_car};
 use pirl_lang::{parse_program, ProgramPolicy};
 use pirl_neural::{load_oracle, NeuralPolicy};
 use serde::Serialize;
 use std::path::PathBuf;
-use std::sync::Arc;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -74,18 +71,11 @@ pub fn race_on(track: &str, laps: usize) -> anyhow::Result<Racing> {
     if laps == 0 {
         return Err(InputError("--laps must be at least 1".into()).into());
     }
-    let path = find_track(track).ok_or_else(|| {
-        InputError(format!(
-            "no track `{track}`: give a track file, a shipped track (g-track-1, aalborg, g-track-2, eroad, alpine-2, ruudskogen) or one of an installed TORCS"
-        ))
-    })?;
-    let track = Arc::new(Track::load(&path).map_err(|e| InputError(e.to_string()))?);
-    let car = Arc::new(CarSpec::load(&scr_car())?);
     let options = RacingOptions {
         laps,
         ..RacingOptions::default()
     };
-    Ok(Racing::new(track, car, options).map_err(|e| InputError(e.to_string()))?)
+    Ok(pirl_envs::racing::race_on(track, options).map_err(|e| InputError(e.to_string()))?)
 }
 
 /// `reference`, a trained oracle's directory, or the program in file `who`, bound to the race's

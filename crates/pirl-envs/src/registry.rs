@@ -1,8 +1,6 @@
 use crate::classic::{Acrobot, CartPole, MountainCar, Pendulum};
-use crate::racing::car::CarSpec;
 use crate::racing::env::{Racing, RacingOptions};
-use crate::racing::track::Track;
-use crate::racing::{find_track, scr_car};
+use crate::racing::race_on;
 use pirl_core::{Env, TimeLimit};
 use std::sync::Arc;
 use thiserror::Error;
@@ -74,7 +72,12 @@ impl EnvSpec {
             .into());
         };
         let race = match id {
-            "Racing-v0" => Some(Arc::new(race(options.track.as_deref().unwrap_or(DEFAULT_TRACK))?)),
+            "Racing-v0" => {
+                let track = options.track.as_deref().unwrap_or(DEFAULT_TRACK);
+                let race =
+                    race_on(track, RacingOptions::default()).map_err(|e| SpecError::Racing(e.to_string()))?;
+                Some(Arc::new(race))
+            }
             _ => None,
         };
         Ok(Self {
@@ -116,19 +119,6 @@ impl EnvSpec {
             _ => limited(Box::<Pendulum>::default()),
         }
     }
-}
-
-/// A race of the SCR car on `track` with the default options.
-fn race(track: &str) -> Result<Racing, SpecError> {
-    let path = find_track(track).ok_or_else(|| {
-        SpecError::Racing(format!(
-            "no track `{track}`: give a track file, a shipped track (g-track-1, aalborg, g-track-2, eroad, alpine-2, ruudskogen) or one of an installed TORCS"
-        ))
-    })?;
-    let track = Track::load(&path).map_err(|e| SpecError::Racing(e.to_string()))?;
-    let car = CarSpec::load(&scr_car()).map_err(|e| SpecError::Racing(e.to_string()))?;
-    Racing::new(Arc::new(track), Arc::new(car), RacingOptions::default())
-        .map_err(|e| SpecError::Racing(e.to_string()))
 }
 
 /// The environment registered as `id`, with its time limit (or `options.max_steps`).

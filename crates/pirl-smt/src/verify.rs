@@ -160,12 +160,12 @@ pub fn prove(subject: &Subject, property: &Property, timeout_ms: u32) -> Result<
             .map(|goal| {
                 let started = Instant::now();
                 let claim = symbolic_formula(subject, &goal.formula, &encoding, &exact)?;
-                let outcome = match solve(&assumed, &claim, timeout_ms) {
+                let outcome = match find(&assumed, &claim.not(), timeout_ms) {
                     Err(reason) => Outcome::Unknown(reason),
                     Ok(None) => Outcome::Proved,
                     Ok(Some(edge)) => {
                         let robust = symbolic_formula(subject, &goal.formula, &encoding, &beyond)?;
-                        let model = solve(&assumed_inside, &robust, timeout_ms)
+                        let model = find(&assumed_inside, &robust.not(), timeout_ms)
                             .ok()
                             .flatten()
                             .unwrap_or(edge);
@@ -201,17 +201,16 @@ fn margin(m: f64) -> Reals {
     }
 }
 
-/// A model of the assumptions where `claim` fails, `None` if there is none, or why the solver
-/// gave up.
-fn solve(assumed: &[Bool], claim: &Bool, timeout_ms: u32) -> Result<Option<z3::Model>, String> {
+/// A model of `region` where `extra` holds, `None` if there is none, or why the solver gave up.
+fn find(region: &[Bool], extra: &Bool, timeout_ms: u32) -> Result<Option<z3::Model>, String> {
     let solver = Solver::new();
     let mut params = Params::new();
     params.set_u32("timeout", timeout_ms);
     solver.set_params(&params);
-    for a in assumed {
+    for a in region {
         solver.assert(a);
     }
-    solver.assert(claim.not());
+    solver.assert(extra);
     match solver.check() {
         SatResult::Unsat => Ok(None),
         SatResult::Sat => Ok(solver.get_model()),
@@ -303,19 +302,9 @@ struct Check<'a> {
 impl Check<'_> {
     /// Whether some point of the region satisfies `extra`; `None` if the solver gave up.
     fn exists(&self, extra: &Bool) -> Option<bool> {
-        let solver = Solver::new();
-        let mut params = Params::new();
-        params.set_u32("timeout", self.timeout_ms);
-        solver.set_params(&params);
-        for a in self.region {
-            solver.assert(a);
-        }
-        solver.assert(extra);
-        match solver.check() {
-            SatResult::Sat => Some(true),
-            SatResult::Unsat => Some(false),
-            SatResult::Unknown => None,
-        }
+        find(self.region, extra, self.timeout_ms)
+            .ok()
+            .map(|model| model.is_some())
     }
 
     /// The supremum of `objective`, from the optimiser's answer `found` (over the closure)

@@ -8,7 +8,7 @@
 
 use super::car::{CarSpec, CarState, Controls, Ground};
 use super::sensors::{channel_names, sensor, Readings, Units, DEFAULT_TRACK_ANGLES, PAPER_SENSORS, RANGE};
-use super::track::Track;
+use super::track::{Location, Track};
 use pirl_core::{Action, ActionSpace, BoxSpace, Env, EnvError, SplitMix64, Step};
 use std::f64::consts::PI;
 use std::sync::Arc;
@@ -108,7 +108,8 @@ pub struct Racing {
     observation_space: BoxSpace,
     action_space: ActionSpace,
     state: CarState,
-    segment: usize,
+    /// Where the car is on the track, kept up to date after every substep.
+    location: Location,
     readings: Readings,
     record: RaceRecord,
     lap_start: f64,
@@ -161,6 +162,7 @@ impl Racing {
             .expect("distinct action names"),
         );
         let state = CarState::at_rest(&car, [0.0, 0.0], 0.0);
+        let location = track.locate(state.position, 0);
         Ok(Self {
             track,
             car,
@@ -169,7 +171,7 @@ impl Racing {
             observation_space,
             action_space,
             state,
-            segment: 0,
+            location,
             readings: Readings::default(),
             record: RaceRecord::default(),
             lap_start: 0.0,
@@ -221,7 +223,7 @@ impl Racing {
         for _ in 0..SUBSTEPS {
             let ground = self.ground();
             self.state.substep(&self.car, controls, &ground, dt);
-            self.segment = self.track.locate(self.state.position, self.segment).segment;
+            self.location = self.track.locate(self.state.position, self.location.segment);
         }
         self.time += 1.0 / CONTROL_HZ;
         self.record.steps += 1;
@@ -286,7 +288,7 @@ impl Racing {
 
     /// The surface under the car and the walls beside it.
     fn ground(&self) -> Ground {
-        let location = self.track.locate(self.state.position, self.segment);
+        let location = self.location;
         let segment = &self.track.segments[location.segment];
         let half = self.track.width / 2.0;
         let (side, width) = if location.to_middle >= 0.0 {
@@ -324,8 +326,7 @@ impl Racing {
 
     /// Updates every reading from the car's state.
     fn sense(&mut self) {
-        let location = self.track.locate(self.state.position, self.segment);
-        self.segment = location.segment;
+        let location = self.location;
         let half = self.track.width / 2.0;
         let mut angle = location.heading - self.state.yaw;
         angle = (angle + PI).rem_euclid(2.0 * PI) - PI;
@@ -397,7 +398,7 @@ impl Env for Racing {
             first.origin[1] - 5.0 * first.heading.sin(),
         ];
         self.state = CarState::at_rest(&self.car, start, first.heading);
-        self.segment = self.track.segments.len() - 1;
+        self.location = self.track.locate(start, self.track.segments.len() - 1);
         self.record = RaceRecord::default();
         self.time = 0.0;
         self.lap_start = 0.0;

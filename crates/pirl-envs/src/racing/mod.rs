@@ -19,6 +19,33 @@ pub mod sensors;
 pub mod track;
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use thiserror::Error;
+
+/// Why a race could not be set up.
+#[derive(Debug, Error)]
+pub enum SetupError {
+    /// No track file by that name.
+    #[error("no track `{0}`: give a track file, a shipped track (g-track-1, aalborg, g-track-2, eroad, alpine-2, ruudskogen) or one of an installed TORCS")]
+    NoTrack(String),
+    /// The track file is not a track.
+    #[error(transparent)]
+    Track(#[from] track::TrackError),
+    /// The car file could not be read.
+    #[error(transparent)]
+    Car(#[from] params::ParamsError),
+    /// The options are not valid.
+    #[error(transparent)]
+    Options(#[from] env::RacingError),
+}
+
+/// A race of the shipped SCR car on `track` (a name or a file; see [`find_track`]).
+pub fn race_on(track: &str, options: env::RacingOptions) -> Result<env::Racing, SetupError> {
+    let path = find_track(track).ok_or_else(|| SetupError::NoTrack(track.to_string()))?;
+    let track = track::Track::load(&path)?;
+    let car = car::CarSpec::load(&scr_car())?;
+    Ok(env::Racing::new(Arc::new(track), Arc::new(car), options)?)
+}
 
 /// The folder of the data pirl ships (tracks, the SCR car).
 pub fn data_dir() -> PathBuf {
