@@ -206,7 +206,7 @@ fn racing(budget: Duration) -> anyhow::Result<()> {
     let mut race = env::Racing::new(track, car, options)?;
     let mut observation = vec![0.0; race.observation_space().dim()];
     race.reset(Some(0), &mut observation);
-    let driver = ReferenceDriver::default();
+    let driver = ReferenceDriver::new(race.track(), race.car_spec());
     let mut actions = Vec::new();
     loop {
         let controls = driver.controls(&race);

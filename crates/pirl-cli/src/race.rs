@@ -101,7 +101,7 @@ pub fn driver(who: &str, race: &Racing) -> anyhow::Result<Driver> {
         }));
     }
     Ok(if who == "reference" {
-        let reference = ReferenceDriver::default();
+        let reference = ReferenceDriver::new(race.track(), race.car_spec());
         Box::new(move |race: &Racing, _: &History| reference.controls(race))
     } else {
         let (name, text) = read_source(&PathBuf::from(who))?;

@@ -2,7 +2,7 @@
 //! SCR says they mean, and a seed fixes an episode, sensor faults included.
 
 use pirl_core::{Action, Env};
-use pirl_envs::racing::car::CarSpec;
+use pirl_envs::racing::car::{CarSpec, Controls};
 use pirl_envs::racing::driver::ReferenceDriver;
 use pirl_envs::racing::env::{Racing, RacingError, RacingOptions};
 use pirl_envs::racing::track::Track;
@@ -19,7 +19,7 @@ fn race(options: RacingOptions) -> Racing {
 fn drive(race: &mut Racing, seed: u64, steps: usize) -> Vec<Vec<f64>> {
     let mut observation = vec![0.0; race.observation_space().dim()];
     race.reset(Some(seed), &mut observation);
-    let driver = ReferenceDriver::default();
+    let driver = ReferenceDriver::new(race.track(), race.car_spec());
     let mut seen = vec![observation.clone()];
     for _ in 0..steps {
         let c = driver.controls(race);
@@ -142,4 +142,42 @@ fn racing_is_registered_with_a_track_option() {
         panic!("no such track")
     };
     assert!(error.to_string().starts_with("no track `monza`"), "{error}");
+}
+
+#[test]
+fn focus_range_finders_answer_once_a_second_within_ninety_degrees() {
+    let mut env = race(RacingOptions::default());
+    let mut observation = vec![0.0; env.observation_space().dim()];
+    env.reset(Some(0), &mut observation);
+    let ahead = Controls {
+        focus: Some(0.0),
+        ..Controls::default()
+    };
+    env.drive(&ahead, &mut observation).unwrap();
+    let readings = env.readings().clone();
+    // Straight ahead the middle focus ray is the middle track ray (track_9 looks at 0°).
+    assert!(readings.focus[2] > 0.0);
+    assert!(
+        (readings.focus[2] - readings.track[9]).abs() < 1e-9,
+        "{readings:?}"
+    );
+    // Its neighbours look one and two degrees to either side.
+    assert!(readings.focus.iter().all(|&d| d > 0.0 && d <= 200.0));
+    // Asked again within the second: no reading.
+    env.drive(&ahead, &mut observation).unwrap();
+    assert_eq!(env.readings().focus, [-1.0; 5]);
+    for _ in 0..48 {
+        env.drive(&Controls::default(), &mut observation).unwrap();
+    }
+    env.drive(&ahead, &mut observation).unwrap();
+    assert!(env.readings().focus[2] > 0.0, "a second later it answers again");
+    for _ in 0..50 {
+        env.drive(&Controls::default(), &mut observation).unwrap();
+    }
+    let beyond = Controls {
+        focus: Some(120.0),
+        ..Controls::default()
+    };
+    env.drive(&beyond, &mut observation).unwrap();
+    assert_eq!(env.readings().focus, [-1.0; 5], "beyond 90 degrees");
 }

@@ -1,6 +1,7 @@
 //! TORCS's tracks as the simulator builds them: lengths equal TORCS's, geometry answers agree
 //! with hand computation, and every track of an installed TORCS loads or is refused clearly.
 
+use pirl_envs::racing::line::RacingLine;
 use pirl_envs::racing::track::Track;
 use pirl_envs::racing::{find_track, params};
 
@@ -39,7 +40,10 @@ fn stadium() -> Track {
     </section>
   </section>
 </params>"#;
-    let dir = std::env::temp_dir().join(format!("pirl-stadium-{}", std::process::id()));
+    // One file per call: the tests run in parallel threads of one process.
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = std::env::temp_dir().join(format!("pirl-stadium-{}-{call}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("stadium.xml");
     std::fs::write(&file, text).unwrap();
@@ -170,5 +174,33 @@ fn heights_and_banking_are_read_as_torcs_reads_them() {
     assert!(
         banking[0].abs() < 1e-12 && (banking[1] - 5f64.to_radians()).abs() < 1e-12,
         "{banking:?}"
+    );
+}
+
+#[test]
+fn the_racing_line_stays_inside_the_margin_takes_the_apexes_and_is_shorter() {
+    let track = stadium();
+    let margin = 2.0;
+    let line = RacingLine::new(&track, margin);
+    let half = track.width / 2.0 - margin;
+    for i in 0..line.len() {
+        let offset = line.offset_at(line.from_start(i));
+        assert!(offset.abs() <= half + 1e-9, "point {i} at {offset} m");
+    }
+    // Both bends turn left: the line is at the right-hand edge halfway down each straight and
+    // at the left-hand edge at each apex.
+    for straight in [50.0, 307.1] {
+        let offset = line.offset_at(straight);
+        assert!((offset + half).abs() < 0.05, "{offset} m at {straight}");
+    }
+    for apex in [178.5, 435.6] {
+        let offset = line.offset_at(apex);
+        assert!((offset - half).abs() < 0.05, "{offset} m at {apex}");
+    }
+    let length: f64 = (0..line.len()).map(|i| line.step(i)).sum();
+    assert!(
+        length < track.length - 5.0,
+        "{length} m against {} m",
+        track.length
     );
 }

@@ -187,6 +187,9 @@ pub struct Controls {
     pub gear: Option<i32>,
     /// Clutch, 0 (engaged) to 1 (released).
     pub clutch: f64,
+    /// The direction the focus range finders should look in, in degrees from the car's axis
+    /// (positive to the right, as SCR's range-finder angles), or `None` for no focus reading.
+    pub focus: Option<f64>,
 }
 
 /// The car's motion.
@@ -210,7 +213,8 @@ pub struct CarState {
     pub damage: f64,
     /// Fuel left (litres).
     pub fuel: f64,
-    /// Longitudinal acceleration of the last substep, for load transfer.
+    /// Longitudinal force per unit mass from the tyres and the air in the last substep, for
+    /// load transfer.
     pub accel_x: f64,
 }
 
@@ -241,6 +245,7 @@ impl Controls {
             brake: values.get(2).copied().unwrap_or(0.0).clamp(0.0, 1.0),
             gear: None,
             clutch: 0.0,
+            focus: None,
         })
     }
 }
@@ -354,7 +359,9 @@ impl CarState {
         if vx.abs() < 1.0 {
             self.yaw_rate = vx * delta.tan() / wheelbase;
         }
-        self.accel_x = ax;
+        // Load shifts with what the tyres and the air push the car by, not with gravity's pull,
+        // which acts on every part of the car alike.
+        self.accel_x = fx / spec.mass;
         self.velocity = [new_vx, if vx.abs() < 1.0 { 0.0 } else { new_vy }];
         self.yaw += self.yaw_rate * dt;
         let (s, c) = self.yaw.sin_cos();

@@ -1,40 +1,52 @@
 //! The reference driver: a scripted controller that sees the track, not just the sensors. It
-//! steers towards a point ahead on the centre line (pure pursuit), holds the fastest speed from
-//! which it can still brake for every curve ahead, judging a curve's speed by its radius and
-//! the tyres' grip, and shifts by engine speed as TORCS's robots do. It calibrates and tests the simulator: its lap times are compared with
-//! TORCS's own robots'.
+//! steers towards a point ahead on a racing line (pure pursuit), holds the speed of a profile
+//! planned along that line (the fastest each bend's curvature allows with the tyres' grip, and
+//! from which the car can still brake for every bend ahead with the grip the bend leaves), and
+//! shifts by engine speed as TORCS's robots do. It calibrates and tests the simulator: its lap
+//! times are compared with TORCS's own robots'.
 
-use super::car::Controls;
+use super::car::{CarSpec, Controls};
 use super::env::Racing;
-use super::track::Shape;
+use super::line::RacingLine;
+use super::track::Track;
 
 /// Gravity, for the cornering-speed rule.
 const G: f64 = 9.80665;
-/// The share of its straight-line deceleration the driver plans with inside a curve.
-const CORNER_BRAKING: f64 = 0.6;
+/// Steering angle (rad) per rad/s of yaw rate the car has beyond what its bend needs.
+const YAW_DAMPING: f64 = 0.1;
+/// How far inside each edge the racing line stays (m): the car's half width and a little.
+const LINE_MARGIN: f64 = 2.5;
+/// The speed the profile never exceeds (m/s), beyond the car's top speed.
+const TOP_SPEED: f64 = 100.0;
 
-/// The reference driver's settings.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The reference driver: its settings, the line it follows and its speed along it.
+#[derive(Clone, Debug, PartialEq)]
 pub struct ReferenceDriver {
-    /// The share of the tyres' grip it uses in corners.
-    pub grip: f64,
-    /// The deceleration it plans braking with (m/s²).
-    pub braking: f64,
     /// Seconds of travel to the point it steers towards (at least 8 m ahead).
     pub lookahead: f64,
+    /// The line it steers along.
+    line: RacingLine,
+    /// The speed it aims for at each point of the line (m/s).
+    profile: Vec<f64>,
 }
 
-impl Default for ReferenceDriver {
-    fn default() -> Self {
-        Self {
-            grip: 0.85,
-            braking: 6.0,
-            lookahead: 0.6,
-        }
-    }
-}
+/// The share of the tyres' grip the driver plans with.
+const GRIP: f64 = 0.9;
+/// The deceleration it plans braking on the straight with (m/s²).
+const BRAKING: f64 = 6.0;
 
 impl ReferenceDriver {
+    /// The driver for `car` on the racing line of `track`.
+    pub fn new(track: &Track, car: &CarSpec) -> Self {
+        let line = RacingLine::new(track, LINE_MARGIN);
+        let profile = speed_profile(track, car, &line);
+        Self {
+            lookahead: 0.6,
+            line,
+            profile,
+        }
+    }
+
     /// The controls for the race's current state.
     pub fn controls(&self, race: &Racing) -> Controls {
         let track = race.track();
@@ -43,48 +55,22 @@ impl ReferenceDriver {
         let speed = car.speed().max(0.0);
         let here = readings.dist_from_start;
 
-        // Steering: pure pursuit of the centre line.
+        // Steering: pure pursuit of the racing line.
         let ahead = (speed * self.lookahead).max(8.0);
         let (i, along) = track.segment_at(here + ahead);
-        let target = track.point(i, along, 0.0);
+        let target = track.point(i, along, self.line.offset_at(here + ahead));
         let to_target = (target[1] - car.position[1]).atan2(target[0] - car.position[0]);
         let alpha = wrap(to_target - car.yaw);
         let spec = race.car_spec();
         let wheelbase = spec.axles[0] + spec.axles[1];
-        let steer_angle = (2.0 * wheelbase * alpha.sin() / ahead).atan();
+        let bend = 2.0 * alpha.sin() / ahead;
+        // Steer for the bend, and against any yaw rate beyond what the bend needs: that catches
+        // a slide before it becomes a spin.
+        let steer_angle = (wheelbase * bend).atan() + YAW_DAMPING * (bend * speed - car.yaw_rate);
         let steer = (steer_angle / spec.steer_lock).clamp(-1.0, 1.0);
 
-        // Speed: the slowest of what each curve ahead allows from here.
-        let grip = self.grip * spec.mu * G;
-        let mut allowed = f64::INFINITY;
-        let (mut k, _) = track.segment_at(here);
-        // Braking while cornering spends grip the corner needs: plan it gentler there.
-        let braking = match track.segments[k].shape {
-            Shape::Arc { .. } => self.braking * CORNER_BRAKING,
-            Shape::Straight => self.braking,
-        };
-        // Downhill, gravity takes some of it back; uphill it helps.
-        let here_segment = &track.segments[k];
-        let slope = (here_segment.z[1] - here_segment.z[0]) / here_segment.length;
-        let braking = (braking + G * slope).max(2.0);
-        let reach = speed * speed / (2.0 * braking) + 50.0;
-        let mut distance = 0.0;
-        while distance < reach {
-            let segment = &track.segments[k];
-            if let Shape::Arc { radius, .. } = segment.shape {
-                // Downforce adds grip with the square of speed: v² = grip r / (1 - lift r).
-                let lift = self.grip * spec.mu * spec.downforce() / spec.mass;
-                let corner = (grip * radius / (1.0 - (lift * radius).min(0.9))).sqrt();
-                allowed = allowed.min((corner * corner + 2.0 * braking * distance).sqrt());
-            }
-            let into = if distance == 0.0 {
-                track.segment_at(here).1
-            } else {
-                0.0
-            };
-            distance += segment.length - into;
-            k = (k + 1) % track.segments.len();
-        }
+        // Speed: the profile a fraction of a second ahead, so braking starts in time.
+        let allowed = self.profile[self.line.index_at(here + 0.2 * speed) % self.profile.len()];
         // Grip spent turning is not there for braking or driving: use only what is left.
         let cornering = (car.yaw_rate * speed).abs() / (spec.mu * G);
         let reserve = (1.0 - cornering * cornering).max(0.0).sqrt();
@@ -93,10 +79,10 @@ impl ReferenceDriver {
             spec.mu * (spec.mass * G * spec.axles[0] / wheelbase + spec.downforce() / 2.0 * speed * speed);
         let full = car.full_drive(spec).max(1.0);
         let traction = (0.9 * rear_grip * reserve.max(0.3) / full).min(1.0);
-        let (accel, brake) = if speed < allowed - 1.0 {
+        let (accel, brake) = if speed < allowed - 0.5 {
             (traction, 0.0)
-        } else if speed > allowed + 1.0 {
-            (0.0, ((speed - allowed) / 10.0).clamp(0.1, 0.8) * reserve.max(0.3))
+        } else if speed > allowed + 0.5 {
+            (0.0, ((speed - allowed) / 5.0).clamp(0.05, 1.0) * reserve.max(0.3))
         } else {
             (0.3, 0.0)
         };
@@ -106,6 +92,7 @@ impl ReferenceDriver {
             brake,
             gear: Some(self.gear(race)),
             clutch: 0.0,
+            focus: None,
         }
     }
 
@@ -126,6 +113,40 @@ impl ReferenceDriver {
             gear
         }
     }
+}
+
+/// The speed at each point of `line`: no faster than its curvature allows with `GRIP` of the
+/// tyres' grip (downforce adding grip with the square of speed), and no faster than the car
+/// can brake from for what follows, with the grip the bend leaves for braking, gravity helping
+/// uphill and hindering downhill.
+fn speed_profile(track: &Track, car: &CarSpec, line: &RacingLine) -> Vec<f64> {
+    let n = line.len();
+    let grip = GRIP * car.mu * G;
+    let lift = GRIP * car.mu * car.downforce() / car.mass;
+    let cornering = |i: usize| {
+        let bend = line.curvature(i).abs();
+        if bend > lift {
+            (grip / (bend - lift).max(0.1 * bend)).sqrt().min(TOP_SPEED)
+        } else {
+            TOP_SPEED
+        }
+    };
+    let slope = |i: usize| {
+        let (k, _) = track.segment_at(line.from_start(i));
+        let segment = &track.segments[k];
+        (segment.z[1] - segment.z[0]) / segment.length
+    };
+    let mut profile: Vec<f64> = (0..n).map(cornering).collect();
+    // Backwards from each point, twice round so the start line's bends reach the lap's end.
+    for k in (0..2 * n).rev() {
+        let (i, next) = (k % n, (k + 1) % n);
+        let v = profile[next];
+        let available = grip + lift * v * v;
+        let used = (v * v * line.curvature(i).abs() / available).min(1.0);
+        let braking = (BRAKING * (1.0 - used * used).sqrt() + G * slope(i)).max(1.0);
+        profile[i] = profile[i].min((v * v + 2.0 * braking * line.step(i)).sqrt());
+    }
+    profile
 }
 
 fn wrap(angle: f64) -> f64 {

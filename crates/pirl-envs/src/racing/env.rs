@@ -114,6 +114,8 @@ pub struct Racing {
     record: RaceRecord,
     lap_start: f64,
     time: f64,
+    /// When the focus range finders last answered (s of race time).
+    focused_at: f64,
     counters: [usize; 3],
     rng: SplitMix64,
     running: bool,
@@ -176,6 +178,7 @@ impl Racing {
             record: RaceRecord::default(),
             lap_start: 0.0,
             time: 0.0,
+            focused_at: f64::NEG_INFINITY,
             counters: [0; 3],
             rng: SplitMix64::new(0),
             running: false,
@@ -228,7 +231,7 @@ impl Racing {
         self.time += 1.0 / CONTROL_HZ;
         self.record.steps += 1;
         let previous_from_start = self.readings.dist_from_start;
-        self.sense();
+        self.sense(controls.focus);
         let length = self.track.length;
         // Progress along the track, through the start line in either direction.
         let mut gained = self.readings.dist_from_start - previous_from_start;
@@ -324,8 +327,10 @@ impl Racing {
         }
     }
 
-    /// Updates every reading from the car's state.
-    fn sense(&mut self) {
+    /// Updates every reading from the car's state; the focus range finders look towards `focus`
+    /// (degrees from the car's axis) when asked, as SCR's do: at most once a second of race
+    /// time, within ±90° and on the track, and read -1 otherwise.
+    fn sense(&mut self, focus: Option<f64>) {
         let location = self.location;
         let half = self.track.width / 2.0;
         let mut angle = location.heading - self.state.yaw;
@@ -345,15 +350,26 @@ impl Racing {
         r.focus = [-1.0; 5];
         if r.track_pos.abs() > 1.0 {
             r.track = [-1.0; 19];
-        } else {
-            let absolute: Vec<f64> = self
-                .options
-                .track_angles
-                .iter()
-                .map(|a| self.state.yaw - a.to_radians())
-                .collect();
-            self.track
-                .edge_distances(self.state.position, &absolute, RANGE, &mut r.track);
+            return;
+        }
+        let yaw = self.state.yaw;
+        let absolute: Vec<f64> = self
+            .options
+            .track_angles
+            .iter()
+            .map(|a| yaw - a.to_radians())
+            .collect();
+        self.track
+            .edge_distances(self.state.position, &absolute, RANGE, &mut r.track);
+        if let Some(focus) = focus.filter(|f| f.abs() <= 90.0) {
+            if self.time - self.focused_at >= 1.0 - 1e-9 {
+                self.focused_at = self.time;
+                let absolute: Vec<f64> = (-2..=2)
+                    .map(|k| yaw - (focus + f64::from(k)).to_radians())
+                    .collect();
+                self.track
+                    .edge_distances(self.state.position, &absolute, RANGE, &mut r.focus);
+            }
         }
     }
 
@@ -404,7 +420,8 @@ impl Env for Racing {
         self.lap_start = 0.0;
         self.counters = [0; 3];
         self.readings = Readings::default();
-        self.sense();
+        self.focused_at = f64::NEG_INFINITY;
+        self.sense(None);
         // The grid is behind the line: the first crossing starts lap one, not ends it.
         self.readings.dist_raced = self.readings.dist_from_start - self.track.length;
         self.lap_start = 0.0;

@@ -14,6 +14,7 @@
 pub mod car;
 pub mod driver;
 pub mod env;
+pub mod line;
 pub mod params;
 pub mod sensors;
 pub mod track;

@@ -17,7 +17,7 @@
 //! | `trackPos` | 0 on the axis, +1 on the left edge, -1 on the right |
 //! | `wheelSpinVel` | 4 wheels (front right, front left, rear right, rear left), rad/s |
 //! | `z` | height of the car's centre of gravity, metres |
-//! | `focus` | 5 range finders towards the focus direction; -1 when not asked for |
+//! | `focus` | 5 range finders 1° apart around the `focus` action's direction; -1 unless asked for, at most once a second, within ±90° and on the track |
 //!
 //! Observations can be in SCR units or scaled as gym_torcs scales them (the scale the paper's
 //! programs read: `rpm / 10000`, speeds `/ 300`, `track / 200`, `angle / π`, `wheelSpinVel /
@@ -92,7 +92,7 @@ pub struct Readings {
     pub dist_from_start: f64,
     /// Metres raced since the start.
     pub dist_raced: f64,
-    /// The focus range finders (m), -1 when not asked for.
+    /// The focus range finders (m), -1 when they did not answer this step.
     pub focus: [f64; 5],
     /// Fuel left (litres).
     pub fuel: f64,
