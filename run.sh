@@ -3,9 +3,9 @@
 #
 # The main job reproduces the appendix's Table 6 (oracles, NDPS with both fitters, evaluation)
 # into out/, then shows the paper's programs, evaluates the appendix's classic-control programs,
-# verifies the paper's properties of its racing programs, trains the DDPG-family Pendulum
-# oracle, and runs the benchmarks. The racing tables join it as
-# the racing simulator lands.
+# verifies the paper's properties of its racing programs, races on the paper's six tracks
+# (directly and through the SCR protocol), trains the DDPG-family Pendulum oracle, and runs the
+# benchmarks. The racing tables join it as the racing search lands.
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -43,6 +43,19 @@ for track in g-track-1 aalborg g-track-2 eroad alpine-2 ruudskogen; do
     "$pirl" race --track "$track" --laps 3
 done
 "$pirl" race --track aalborg --driver examples/policies/aalborg.pirl
+echo
+# The SCR protocol: the reference driver through pirl's own SCR server on the loopback (a free
+# port, which the server prints first).
+"$pirl" scr-server --track g-track-1 --laps 3 --port 0 --timeout-ms 1000 > out/scr-server.log &
+server_pid=$!
+until grep -q '^listening on' out/scr-server.log 2>/dev/null; do
+    kill -0 "$server_pid" 2>/dev/null || { wait "$server_pid"; exit 1; }
+    sleep 0.1
+done
+address=$(sed -n 's/^listening on \([^ ]*\).*/\1/p' out/scr-server.log)
+"$pirl" drive --scr "$address" --policy reference --track g-track-1 --laps 3
+wait "$server_pid"
+cat out/scr-server.log
 echo
 "$pirl" train-oracle --env Pendulum-v1 --seed 0 --out out/oracles/Pendulum-v1
 echo

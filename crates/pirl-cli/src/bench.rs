@@ -37,6 +37,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     evaluator(args, budget)?;
     verification(budget)?;
     racing(budget)?;
+    scr_loopback()?;
     if args.oracles {
         oracles()?;
     }
@@ -206,10 +207,10 @@ fn racing(budget: Duration) -> anyhow::Result<()> {
     let mut race = env::Racing::new(track, car, options)?;
     let mut observation = vec![0.0; race.observation_space().dim()];
     race.reset(Some(0), &mut observation);
-    let driver = ReferenceDriver::new(race.track(), race.car_spec());
+    let mut driver = ReferenceDriver::new(race.track(), race.car_spec());
     let mut actions = Vec::new();
     loop {
-        let controls = driver.controls(&race);
+        let controls = driver.controls(race.readings());
         let done = race.drive(&controls, &mut observation)?.done();
         actions.push(controls);
         if done {
@@ -229,6 +230,48 @@ fn racing(budget: Duration) -> anyhow::Result<()> {
         rate / env::CONTROL_HZ,
         actions.len(),
         per_lap * 1e3
+    );
+    Ok(())
+}
+
+/// Steps per second through the SCR protocol on the loopback: a server thread serving a lap of
+/// CG Speedway number 1 to a client driving it with the reference driver, both in this process.
+fn scr_loopback() -> anyhow::Result<()> {
+    use pirl_envs::racing::{driver::ReferenceDriver, env::RacingOptions, race_on};
+    use pirl_scr::{client::Client, codec, server};
+    let options = RacingOptions {
+        laps: 1,
+        ..RacingOptions::default()
+    };
+    let race = race_on("g-track-1", options.clone())?;
+    let mut driver = ReferenceDriver::new(race.track(), race.car_spec());
+    let serving = server::ServerOptions {
+        timeout: Duration::from_secs(5),
+        ..server::ServerOptions::default()
+    };
+    let mut server = server::Server::bind("127.0.0.1:0", race, serving)?;
+    let address = server.local_addr()?.to_string();
+    let served = std::thread::spawn(move || server.serve(&|| false, &mut |_| {}));
+    let never = || false;
+    let mut client = Client::new(&address, "SCR", options.track_angles)?;
+    client.handshake(Duration::from_secs(5), &never)?;
+    let started = Instant::now();
+    while let codec::ServerMessage::Sensors(readings) = client.next(&never)? {
+        let c = driver.controls(&readings);
+        client.send(&codec::ScrAction::driving(&c, c.gear.unwrap_or(1)))?;
+    }
+    let seconds = started.elapsed().as_secs_f64();
+    let served = served
+        .join()
+        .map_err(|_| anyhow::anyhow!("the server thread panicked"))??;
+    let rate = served.steps as f64 / seconds;
+    outln!("SCR protocol on the loopback, a lap of CG Speedway number 1, reference driver:");
+    outln!(
+        "  {rate:>12.3e} steps/s  ({:.0}x real time; {} steps in {:.1} ms, {} on the last action)",
+        rate / pirl_envs::racing::env::CONTROL_HZ,
+        served.steps,
+        seconds * 1e3,
+        served.timeouts
     );
     Ok(())
 }

@@ -16,6 +16,7 @@ mod plot;
 mod race;
 mod render;
 mod reproduce;
+mod scr;
 mod search;
 mod show;
 mod train;
@@ -51,6 +52,10 @@ enum Command {
     Race(race::Args),
     /// Draw a track, and a race driven on it coloured by speed, as SVG.
     Render(render::Args),
+    /// Serve the racing simulator to SCR clients over UDP, as a patched TORCS does.
+    ScrServer(scr::ServerArgs),
+    /// Drive an SCR server with the reference driver, a program or an oracle.
+    Drive(scr::DriveArgs),
     /// Prove properties of a program, or refute them with a concrete history; bound its outputs.
     Verify(verify::Args),
     /// Measure the speed of pirl's hot paths on this machine.
@@ -91,6 +96,8 @@ fn main() -> ExitCode {
         Command::Reproduce(args) => reproduce::run(&args),
         Command::Race(args) => race::run(&args),
         Command::Render(args) => render::run(&args),
+        Command::ScrServer(args) => scr::run_server(&args),
+        Command::Drive(args) => scr::run_drive(&args),
         Command::Verify(args) => verify::run(&args),
         Command::Bench(args) => bench::run(&args),
     };

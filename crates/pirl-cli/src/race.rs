@@ -7,6 +7,7 @@ use pirl_core::{Action, Env, History, Policy};
 use pirl_envs::racing::car::Controls;
 use pirl_envs::racing::driver::ReferenceDriver;
 use pirl_envs::racing::env::{Racing, RacingOptions, CONTROL_HZ};
+use pirl_envs::racing::sensors::Readings;
 use pirl_lang::{parse_program, ProgramPolicy};
 use pirl_neural::{load_oracle, NeuralPolicy};
 use serde::Serialize;
@@ -34,9 +35,9 @@ pub struct Args {
     json: bool,
 }
 
-/// Who chooses each action: the race's state is there for the reference driver, the history of
-/// observations for a program.
-pub type Driver = Box<dyn FnMut(&Racing, &History) -> Controls>;
+/// Who chooses each action: the step's readings (SCR units) are there for the reference driver,
+/// the history of observations for a program or an oracle.
+pub type Driver = Box<dyn FnMut(&Readings, &History) -> Controls>;
 
 /// What a race gives, as `--json` prints it.
 #[derive(Serialize)]
@@ -96,23 +97,23 @@ pub fn driver(who: &str, race: &Racing) -> anyhow::Result<Driver> {
             .into());
         }
         let mut oracle = NeuralPolicy::new(network);
-        return Ok(Box::new(move |_: &Racing, history: &History| {
+        return Ok(Box::new(move |_: &Readings, history: &History| {
             as_actions(oracle.act(history))
         }));
     }
     Ok(if who == "reference" {
-        let reference = ReferenceDriver::new(race.track(), race.car_spec());
-        Box::new(move |race: &Racing, _: &History| reference.controls(race))
+        let mut reference = ReferenceDriver::new(race.track(), race.car_spec());
+        Box::new(move |readings: &Readings, _: &History| reference.controls(readings))
     } else {
         let (name, text) = read_source(&PathBuf::from(who))?;
         let program = parse_program(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
         let mut policy = ProgramPolicy::new(&program, race.observation_space(), race.action_space())
             .map_err(|e| InputError(format!("{name}: {e}")))?;
-        Box::new(move |_: &Racing, history: &History| as_actions(policy.act(history)))
+        Box::new(move |_: &Readings, history: &History| as_actions(policy.act(history)))
     })
 }
 
-fn print_report(report: &RaceReport, json: bool) -> anyhow::Result<()> {
+pub fn print_report(report: &RaceReport, json: bool) -> anyhow::Result<()> {
     if json {
         outln!("{}", serde_json::to_string(&report)?);
     } else {
@@ -139,7 +140,7 @@ fn print_report(report: &RaceReport, json: bool) -> anyhow::Result<()> {
 /// step.
 pub fn drive(
     race: &mut Racing,
-    driver: &mut dyn FnMut(&Racing, &History) -> Controls,
+    driver: &mut dyn FnMut(&Readings, &History) -> Controls,
     seed: u64,
     max_seconds: f64,
     watch: &mut dyn FnMut(&Racing),
@@ -148,15 +149,14 @@ pub fn drive(
     race.reset(Some(seed), &mut observation);
     let mut history = History::new(observation.len(), pirl_core::DEFAULT_WINDOW);
     history.reset(&observation);
-    let (mut reward, mut steers) = (0.0, Vec::new());
+    let mut tally = Tally::default();
     let max_steps = (max_seconds * CONTROL_HZ) as usize;
     for _ in 0..max_steps {
-        let controls = driver(race, &history);
-        steers.push(controls.steer);
+        let controls = driver(race.readings(), &history);
         let Ok(step) = race.drive(&controls, &mut observation) else {
             break;
         };
-        reward += step.reward;
+        tally.step(controls.steer, step.reward);
         history.push(&observation);
         watch(race);
         if step.done() {
@@ -164,21 +164,55 @@ pub fn drive(
         }
     }
     let record = race.record();
-    let mean = steers.iter().sum::<f64>() / steers.len().max(1) as f64;
-    let variance = steers.iter().map(|s| (s - mean).powi(2)).sum::<f64>() / steers.len().max(1) as f64;
-    let finished = record.laps.len() >= race_laps(race);
-    RaceReport {
-        track: race.track().name.clone(),
-        laps: record.laps.clone(),
-        avg_lap: finished.then(|| record.laps.iter().sum::<f64>() / record.laps.len() as f64),
-        reward_per_step: reward / record.steps.max(1) as f64,
-        distance: record.distance,
-        crashed: record.crashed_at.is_some(),
-        crashed_at: record.crashed_at,
-        steer_std: variance.sqrt(),
-    }
+    tally.report(
+        &race.track().name,
+        &record.laps,
+        race.options().laps,
+        record.distance,
+        record.crashed_at,
+    )
 }
 
-fn race_laps(race: &Racing) -> usize {
-    race.options().laps
+/// A race's statistics as its steps go by, wherever they are driven.
+#[derive(Default)]
+pub struct Tally {
+    reward: f64,
+    steers: Vec<f64>,
+}
+
+impl Tally {
+    /// One step, driven with `steer`, that earned `reward`.
+    pub fn step(&mut self, steer: f64, reward: f64) {
+        self.steers.push(steer);
+        self.reward += reward;
+    }
+
+    /// The steps counted so far.
+    pub fn steps(&self) -> usize {
+        self.steers.len()
+    }
+
+    /// The report of a race on `track` that completed `laps` of the `wanted`.
+    pub fn report(
+        &self,
+        track: &str,
+        laps: &[f64],
+        wanted: usize,
+        distance: f64,
+        crashed_at: Option<f64>,
+    ) -> RaceReport {
+        let n = self.steers.len().max(1) as f64;
+        let mean = self.steers.iter().sum::<f64>() / n;
+        let variance = self.steers.iter().map(|s| (s - mean).powi(2)).sum::<f64>() / n;
+        RaceReport {
+            track: track.to_string(),
+            laps: laps.to_vec(),
+            avg_lap: (laps.len() >= wanted).then(|| laps.iter().sum::<f64>() / laps.len() as f64),
+            reward_per_step: self.reward / n,
+            distance,
+            crashed: crashed_at.is_some(),
+            crashed_at,
+            steer_std: variance.sqrt(),
+        }
+    }
 }

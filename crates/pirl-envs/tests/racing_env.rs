@@ -19,10 +19,10 @@ fn race(options: RacingOptions) -> Racing {
 fn drive(race: &mut Racing, seed: u64, steps: usize) -> Vec<Vec<f64>> {
     let mut observation = vec![0.0; race.observation_space().dim()];
     race.reset(Some(seed), &mut observation);
-    let driver = ReferenceDriver::new(race.track(), race.car_spec());
+    let mut driver = ReferenceDriver::new(race.track(), race.car_spec());
     let mut seen = vec![observation.clone()];
     for _ in 0..steps {
-        let c = driver.controls(race);
+        let c = driver.controls(race.readings());
         let step = race
             .step(
                 &Action::Continuous(vec![c.steer, c.accel, c.brake]),

@@ -204,3 +204,34 @@ fn the_racing_line_stays_inside_the_margin_takes_the_apexes_and_is_shorter() {
         track.length
     );
 }
+
+#[test]
+fn the_start_line_has_no_gap_where_the_loop_closes() {
+    for name in [
+        "g-track-1",
+        "aalborg",
+        "g-track-2",
+        "eroad",
+        "alpine-2",
+        "ruudskogen",
+    ] {
+        let track = shipped(name);
+        let first = &track.segments[0];
+        let last = track.segments.len() - 1;
+        // Half-millimetre steps: the gap on CG track 2 is 2.6 mm long.
+        for k in -200..=200 {
+            let d = f64::from(k) * 0.0005;
+            let p = [
+                first.origin[0] + d * first.heading.cos(),
+                first.origin[1] + d * first.heading.sin(),
+            ];
+            let found = track.locate(p, last);
+            let along =
+                (found.from_start - d + track.length / 2.0).rem_euclid(track.length) - track.length / 2.0;
+            assert!(
+                found.to_middle.abs() < 0.1 && along.abs() < 0.1,
+                "{name}, {d} m from the line: {found:?}"
+            );
+        }
+    }
+}

@@ -162,6 +162,27 @@ impl CarSpec {
         AIR * (self.downforce_area[0] + self.downforce_area[1])
     }
 
+    /// The overall ratio from engine to rear wheels in `gear` (0 in neutral).
+    pub fn ratio(&self, gear: i32) -> f64 {
+        match gear {
+            0 => 0.0,
+            g if g < 0 => self.reverse * self.final_drive,
+            g => self.gears[(g as usize - 1).min(self.gears.len() - 1)] * self.final_drive,
+        }
+    }
+
+    /// The force full throttle puts on the rear tyres at engine speed `engine` (rad/s) in `gear`.
+    pub fn full_drive(&self, engine: f64, gear: i32) -> f64 {
+        (self.torque(engine) * self.ratio(gear) * self.efficiency / self.wheel_radius[1]).abs()
+    }
+
+    /// The automatic gearbox's gear at `kmh`: gym_torcs's schedule by speed (2nd from 50 km/h,
+    /// then every 30 km/h up to 6th at 170), the one the paper's agents drove with.
+    pub fn automatic_gear(&self, kmh: f64) -> i32 {
+        let by_speed = 1 + AUTOMATIC_UPSHIFTS.iter().filter(|&&at| kmh > at).count() as i32;
+        by_speed.min(self.gears.len() as i32)
+    }
+
     /// Engine torque at engine speed `omega` (rad/s), interpolated in the curve.
     pub fn torque(&self, omega: f64) -> f64 {
         let curve = &self.torque_curve;
@@ -288,7 +309,7 @@ impl CarState {
         ];
 
         self.shift(spec, controls);
-        let ratio = self.ratio(spec);
+        let ratio = spec.ratio(self.gear);
         let wheel_omega = vx / spec.wheel_radius[1];
         // The clutch slips below idle, so a standing car still gets the engine's torque.
         let coupled = (wheel_omega * ratio).abs();
@@ -404,31 +425,12 @@ impl CarState {
         self.position[1] += normal[1] * depth;
     }
 
-    /// The force full throttle would put on the rear tyres now, in the engaged gear.
-    pub fn full_drive(&self, spec: &CarSpec) -> f64 {
-        (spec.torque(self.engine) * self.ratio(spec) * spec.efficiency / spec.wheel_radius[1]).abs()
-    }
-
-    /// The driver's gear, or the automatic gearbox's: gym_torcs's schedule by speed (2nd from
-    /// 50 km/h, then every 30 km/h up to 6th at 170), the one the paper's agents drove with.
+    /// The driver's gear, or the automatic gearbox's (`CarSpec::automatic_gear`).
     fn shift(&mut self, spec: &CarSpec, controls: &Controls) {
         let top = spec.gears.len() as i32;
         self.gear = match controls.gear {
             Some(gear) => gear.clamp(-1, top),
-            None => {
-                let kmh = self.velocity[0] * 3.6;
-                let by_speed = 1 + AUTOMATIC_UPSHIFTS.iter().filter(|&&at| kmh > at).count() as i32;
-                by_speed.min(top)
-            }
+            None => spec.automatic_gear(self.velocity[0] * 3.6),
         };
-    }
-
-    /// The overall ratio from engine to rear wheels in the engaged gear (0 in neutral).
-    fn ratio(&self, spec: &CarSpec) -> f64 {
-        match self.gear {
-            0 => 0.0,
-            -1 => spec.reverse * spec.final_drive,
-            g => spec.gears[(g as usize - 1).min(spec.gears.len() - 1)] * spec.final_drive,
-        }
     }
 }

@@ -6,9 +6,11 @@
 //! times are compared with TORCS's own robots'.
 
 use super::car::{CarSpec, Controls};
-use super::env::Racing;
+use super::env::CONTROL_HZ;
 use super::line::RacingLine;
+use super::sensors::Readings;
 use super::track::Track;
+use std::f64::consts::PI;
 
 /// Gravity, for the cornering-speed rule.
 const G: f64 = 9.80665;
@@ -20,14 +22,23 @@ const LINE_MARGIN: f64 = 2.5;
 const TOP_SPEED: f64 = 100.0;
 
 /// The reference driver: its settings, the line it follows and its speed along it.
+///
+/// It reads only what SCR's sensors tell (where the car is along and across the track, its
+/// angle to it, speed, engine speed and gear) besides the track and the car's specification, so
+/// it drives the same through the SCR protocol as in the simulator. It keeps the last step's
+/// heading to know the yaw rate: use one driver per race.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ReferenceDriver {
     /// Seconds of travel to the point it steers towards (at least 8 m ahead).
     pub lookahead: f64,
+    track: Track,
+    car: CarSpec,
     /// The line it steers along.
     line: RacingLine,
     /// The speed it aims for at each point of the line (m/s).
     profile: Vec<f64>,
+    /// The car's heading at the last step (rad), once there was one.
+    last_yaw: Option<f64>,
 }
 
 /// The share of the tyres' grip the driver plans with.
@@ -42,42 +53,48 @@ impl ReferenceDriver {
         let profile = speed_profile(track, car, &line);
         Self {
             lookahead: 0.6,
+            track: track.clone(),
+            car: car.clone(),
             line,
             profile,
+            last_yaw: None,
         }
     }
 
-    /// The controls for the race's current state.
-    pub fn controls(&self, race: &Racing) -> Controls {
-        let track = race.track();
-        let car = race.car();
-        let readings = race.readings();
-        let speed = car.speed().max(0.0);
+    /// The controls for the step that follows `readings` (in SCR units).
+    pub fn controls(&mut self, readings: &Readings) -> Controls {
+        let (track, spec) = (&self.track, &self.car);
+        let speed = (readings.speed[0] / 3.6).max(0.0);
         let here = readings.dist_from_start;
+        let (k, along) = track.segment_at(here);
+        let position = track.point(k, along, readings.track_pos * track.width / 2.0);
+        let yaw = track.heading_at(k, along) - readings.angle;
+        let yaw_rate = self.last_yaw.map_or(0.0, |last| wrap(yaw - last) * CONTROL_HZ);
+        self.last_yaw = Some(yaw);
 
         // Steering: pure pursuit of the racing line.
         let ahead = (speed * self.lookahead).max(8.0);
         let (i, along) = track.segment_at(here + ahead);
         let target = track.point(i, along, self.line.offset_at(here + ahead));
-        let to_target = (target[1] - car.position[1]).atan2(target[0] - car.position[0]);
-        let alpha = wrap(to_target - car.yaw);
-        let spec = race.car_spec();
+        let to_target = (target[1] - position[1]).atan2(target[0] - position[0]);
+        let alpha = wrap(to_target - yaw);
         let wheelbase = spec.axles[0] + spec.axles[1];
         let bend = 2.0 * alpha.sin() / ahead;
         // Steer for the bend, and against any yaw rate beyond what the bend needs: that catches
         // a slide before it becomes a spin.
-        let steer_angle = (wheelbase * bend).atan() + YAW_DAMPING * (bend * speed - car.yaw_rate);
+        let steer_angle = (wheelbase * bend).atan() + YAW_DAMPING * (bend * speed - yaw_rate);
         let steer = (steer_angle / spec.steer_lock).clamp(-1.0, 1.0);
 
         // Speed: the profile a fraction of a second ahead, so braking starts in time.
         let allowed = self.profile[self.line.index_at(here + 0.2 * speed) % self.profile.len()];
         // Grip spent turning is not there for braking or driving: use only what is left.
-        let cornering = (car.yaw_rate * speed).abs() / (spec.mu * G);
+        let cornering = (yaw_rate * speed).abs() / (spec.mu * G);
         let reserve = (1.0 - cornering * cornering).max(0.0).sqrt();
         // Traction control: no more throttle than the rear tyres can put down.
         let rear_grip =
             spec.mu * (spec.mass * G * spec.axles[0] / wheelbase + spec.downforce() / 2.0 * speed * speed);
-        let full = car.full_drive(spec).max(1.0);
+        let gear = readings.gear as i32;
+        let full = spec.full_drive(readings.rpm * PI / 30.0, gear).max(1.0);
         let traction = (0.9 * rear_grip * reserve.max(0.3) / full).min(1.0);
         let (accel, brake) = if speed < allowed - 0.5 {
             (traction, 0.0)
@@ -90,7 +107,7 @@ impl ReferenceDriver {
             steer,
             accel,
             brake,
-            gear: Some(self.gear(race)),
+            gear: Some(self.gear(gear, speed)),
             clutch: 0.0,
             focus: None,
         }
@@ -98,13 +115,12 @@ impl ReferenceDriver {
 
     /// The gear for the engine's speed: up near the rev limiter, down when the lower gear
     /// would still be well below it.
-    fn gear(&self, race: &Racing) -> i32 {
-        let spec = race.car_spec();
-        let car = race.car();
+    fn gear(&self, engaged: i32, speed: f64) -> i32 {
+        let spec = &self.car;
         let top = spec.gears.len() as i32;
-        let gear = car.gear.clamp(1, top);
-        let wheel = car.speed().max(0.0) / spec.wheel_radius[1];
-        let engine_in = |g: i32| wheel * spec.gears[g as usize - 1] * spec.final_drive;
+        let gear = engaged.clamp(1, top);
+        let wheel = speed / spec.wheel_radius[1];
+        let engine_in = |g: i32| wheel * spec.ratio(g);
         if gear < top && engine_in(gear) > 0.96 * spec.limiter {
             gear + 1
         } else if gear > 1 && engine_in(gear - 1) < 0.65 * spec.limiter {
@@ -150,5 +166,5 @@ fn speed_profile(track: &Track, car: &CarSpec, line: &RacingLine) -> Vec<f64> {
 }
 
 fn wrap(angle: f64) -> f64 {
-    (angle + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+    (angle + PI).rem_euclid(std::f64::consts::TAU) - PI
 }

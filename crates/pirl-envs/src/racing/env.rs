@@ -45,6 +45,20 @@ pub enum Reward {
     Distance,
 }
 
+impl Reward {
+    /// The reward of a step that ended at `r` and gained `gained` metres along the track.
+    pub fn value(self, r: &Readings, gained: f64) -> f64 {
+        let speed = r.speed[0];
+        match self {
+            Reward::Progress => {
+                speed * r.angle.cos() - (speed * r.angle.sin()).abs() - speed * r.track_pos.abs()
+            }
+            Reward::AlongTrack => speed * r.angle.cos(),
+            Reward::Distance => gained,
+        }
+    }
+}
+
 /// `Racing-v0`'s options.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RacingOptions {
@@ -185,6 +199,12 @@ impl Racing {
         })
     }
 
+    /// Points the 19 range finders at `angles` (degrees from the car's axis, positive to the
+    /// right), from the next reading on, as an SCR client's handshake does.
+    pub fn set_track_angles(&mut self, angles: [f64; 19]) {
+        self.options.track_angles = angles;
+    }
+
     /// The track.
     pub fn track(&self) -> &Track {
         &self.track
@@ -223,13 +243,24 @@ impl Racing {
         }
         let dt = 1.0 / CONTROL_HZ / SUBSTEPS as f64;
         let before = self.readings.dist_raced;
+        // The automatic gearbox shifts by the speed the driver saw, once a step, as gym_torcs's
+        // client does: a driver across the SCR protocol can then reproduce it exactly.
+        let controls = Controls {
+            gear: Some(
+                controls
+                    .gear
+                    .unwrap_or_else(|| self.car.automatic_gear(self.readings.speed[0])),
+            ),
+            ..*controls
+        };
         for _ in 0..SUBSTEPS {
             let ground = self.ground();
-            self.state.substep(&self.car, controls, &ground, dt);
+            self.state.substep(&self.car, &controls, &ground, dt);
             self.location = self.track.locate(self.state.position, self.location.segment);
         }
-        self.time += 1.0 / CONTROL_HZ;
         self.record.steps += 1;
+        // Counted, not summed, so that lap times are whole steps without rounding drift.
+        self.time = self.record.steps as f64 / CONTROL_HZ;
         let previous_from_start = self.readings.dist_from_start;
         self.sense(controls.focus);
         let length = self.track.length;
@@ -249,7 +280,7 @@ impl Racing {
             self.lap_start = self.time;
         }
         self.readings.cur_lap_time = self.time - self.lap_start;
-        let reward = self.reward(gained);
+        let reward = self.options.reward.value(&self.readings, gained);
         let terminated = self.check_termination();
         let finished = self.record.laps.len() >= self.options.laps;
         if terminated {
@@ -262,18 +293,6 @@ impl Racing {
             terminated,
             truncated: finished && !terminated,
         })
-    }
-
-    fn reward(&self, gained: f64) -> f64 {
-        let r = &self.readings;
-        let speed = r.speed[0];
-        match self.options.reward {
-            Reward::Progress => {
-                speed * r.angle.cos() - (speed * r.angle.sin()).abs() - speed * r.track_pos.abs()
-            }
-            Reward::AlongTrack => speed * r.angle.cos(),
-            Reward::Distance => gained,
-        }
     }
 
     fn check_termination(&mut self) -> bool {

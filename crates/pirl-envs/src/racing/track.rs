@@ -101,6 +101,10 @@ pub struct Track {
     pub length: f64,
 }
 
+/// How far beyond its ends a segment still answers for a point (m): more than the largest gap
+/// where a TORCS track's loop closes (0.08 m over Debian's tracks).
+const CLOSURE_SLACK: f64 = 0.1;
+
 /// Friction of a surface not found in the file's surface list: asphalt's.
 const DEFAULT_FRICTION: f64 = 1.0;
 
@@ -401,11 +405,11 @@ impl Track {
                 (angle * radius, sign * (radius - distance))
             }
         };
-        let slack = 1e-9;
-        if along < -slack || along > segment.length + slack {
+        // The loop closes within centimetres, not exactly: a point in the gap between the last
+        // segment's end and the first one's start must still belong to one of them.
+        if along < -CLOSURE_SLACK || along > segment.length + CLOSURE_SLACK {
             return None;
         }
-        let along = along.clamp(0.0, segment.length);
         let from_start = (segment.start + along).rem_euclid(self.length);
         Some((
             Location {
