@@ -73,6 +73,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let options = EnvOptions {
         max_steps: args.max_steps,
         track: args.track.clone(),
+        ..EnvOptions::default()
     };
     let spec = EnvSpec::new(&id, &options).map_err(|e| InputError(e.to_string()))?;
     let probe = spec.make();

@@ -8,7 +8,7 @@ use pirl_envs::racing::car::Controls;
 use pirl_envs::racing::driver::ReferenceDriver;
 use pirl_envs::racing::env::{Racing, RacingOptions, CONTROL_HZ};
 use pirl_envs::racing::sensors::Readings;
-use pirl_lang::{parse_program, ProgramPolicy};
+use pirl_lang::{parse_program, BindError, Program, ProgramPolicy};
 use pirl_neural::{load_oracle, NeuralPolicy};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -82,10 +82,6 @@ pub fn race_on(track: &str, laps: usize) -> anyhow::Result<Racing> {
 /// `reference`, a trained oracle's directory, or the program in file `who`, bound to the race's
 /// sensors and actions.
 pub fn driver(who: &str, race: &Racing) -> anyhow::Result<Driver> {
-    let as_actions = |action: Action| match action {
-        Action::Continuous(values) => Controls::from_action(&values).unwrap_or_default(),
-        Action::Discrete(_) => Controls::default(),
-    };
     if std::path::Path::new(who).is_dir() {
         let (manifest, network) =
             load_oracle(std::path::Path::new(who)).map_err(|e| InputError(e.to_string()))?;
@@ -96,21 +92,37 @@ pub fn driver(who: &str, race: &Racing) -> anyhow::Result<Driver> {
             ))
             .into());
         }
-        let mut oracle = NeuralPolicy::new(network);
-        return Ok(Box::new(move |_: &Readings, history: &History| {
-            as_actions(oracle.act(history))
+        return Ok(oracle_driver(NeuralPolicy::new(network)));
+    }
+    if who == "reference" {
+        let mut reference = ReferenceDriver::new(race.track(), race.car_spec());
+        return Ok(Box::new(move |readings: &Readings, _: &History| {
+            reference.controls(readings)
         }));
     }
-    Ok(if who == "reference" {
-        let mut reference = ReferenceDriver::new(race.track(), race.car_spec());
-        Box::new(move |readings: &Readings, _: &History| reference.controls(readings))
-    } else {
-        let (name, text) = read_source(&PathBuf::from(who))?;
-        let program = parse_program(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
-        let mut policy = ProgramPolicy::new(&program, race.observation_space(), race.action_space())
-            .map_err(|e| InputError(format!("{name}: {e}")))?;
-        Box::new(move |_: &Readings, history: &History| as_actions(policy.act(history)))
-    })
+    let (name, text) = read_source(&PathBuf::from(who))?;
+    let program = parse_program(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
+    program_driver(&program, race).map_err(|e| InputError(format!("{name}: {e}")).into())
+}
+
+/// A trained oracle as a driver.
+pub fn oracle_driver(mut oracle: NeuralPolicy) -> Driver {
+    Box::new(move |_: &Readings, history: &History| as_controls(oracle.act(history)))
+}
+
+/// A program as a driver of `race`.
+pub fn program_driver(program: &Program, race: &Racing) -> Result<Driver, BindError> {
+    let mut policy = ProgramPolicy::new(program, race.observation_space(), race.action_space())?;
+    Ok(Box::new(move |_: &Readings, history: &History| {
+        as_controls(policy.act(history))
+    }))
+}
+
+fn as_controls(action: Action) -> Controls {
+    match action {
+        Action::Continuous(values) => Controls::from_action(&values).unwrap_or_default(),
+        Action::Discrete(_) => Controls::default(),
+    }
 }
 
 pub fn print_report(report: &RaceReport, json: bool) -> anyhow::Result<()> {

@@ -11,7 +11,8 @@ use anyhow::Context;
 use pirl_envs::EnvSpec;
 use pirl_lang::{Sketch, Style};
 use pirl_ndps::{
-    search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, SearchConfig, SearchError, Weighting,
+    search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, Objective, SearchConfig, SearchError,
+    Weighting,
 };
 use pirl_neural::{env_spec, load_oracle, NeuralPolicy};
 use std::io::Write;
@@ -162,6 +163,8 @@ pub fn classic_config(fitter: FitterArg, sketch: Sketch, seed: u64, budget: &Bud
         fitter,
         weighting: Weighting::QGap,
         bound: budget.bound,
+        objective: Objective::MeanReturn,
+        ridge: 0.0,
         seed,
     }
 }
@@ -175,13 +178,31 @@ pub fn search_into(
     config: &SearchConfig,
     out: &Path,
 ) -> anyhow::Result<Found> {
+    record_search(spec, config, out, &mut |report| {
+        search(spec, oracle, config, report)
+    })
+}
+
+/// What runs a search, given where to report each iteration.
+pub type Run<'a> =
+    dyn FnMut(&mut dyn FnMut(&Iteration) -> ControlFlow<()>) -> Result<Found, SearchError> + 'a;
+
+/// Runs `run` as [`search_into`] runs NDPS: each iteration logged to stderr and to
+/// `out/search.jsonl`, Ctrl-C stopping it after the iteration under way, the program and the
+/// plots written into `out` at the end.
+pub fn record_search(
+    spec: &EnvSpec,
+    config: &SearchConfig,
+    out: &Path,
+    run: &mut Run,
+) -> anyhow::Result<Found> {
     let stop = interrupt::stop_flag()?;
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     let log_path = out.join("search.jsonl");
     let mut log =
         std::fs::File::create(&log_path).with_context(|| format!("writing {}", log_path.display()))?;
     let mut failure = None;
-    let found = search(spec, oracle, config, &mut |step: &Iteration| {
+    let found = run(&mut |step: &Iteration| {
         eprintln!(
             "{} iteration {}: {} histories, {} candidates, distance {:.1}, reward {:.2}: {}",
             spec.id(),

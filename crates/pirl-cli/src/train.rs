@@ -36,6 +36,9 @@ pub struct Args {
     /// Override the step budget.
     #[arg(long)]
     steps: Option<usize>,
+    /// For Racing-v0: the track to train on, instead of the configuration's.
+    #[arg(long)]
+    track: Option<String>,
     /// Continue the run checkpointed in --out.
     #[arg(long)]
     resume: bool,
@@ -210,6 +213,9 @@ fn configuration(args: &Args) -> anyhow::Result<OracleConfig> {
             AlgoArg::Td3 => Algo::Td3,
         };
         config = config.with_algo(algo).map_err(|e| InputError(e.to_string()))?;
+    }
+    if args.track.is_some() {
+        config.track = args.track.clone();
     }
     if let Some(steps) = args.steps {
         config.set_total_steps(steps);

@@ -80,3 +80,98 @@ fn table6_refuses_zero_episodes() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--episodes must be at least 1"));
 }
+
+/// Each line of a search's log.
+fn search_log(dir: &std::path::Path, name: &str) -> Vec<serde_json::Value> {
+    std::fs::read_to_string(dir.join("search").join(name).join("search.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|line| serde_json::from_str(line).unwrap())
+        .collect()
+}
+
+#[test]
+fn racing_runs_end_to_end_and_its_ablations_search_differently() {
+    let dir = std::env::temp_dir().join(format!("pirl-reproduce-racing-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let args = ["reproduce", "racing", "--quick", "--out", dir.to_str().unwrap()];
+    let first = pirl(&args, "");
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    let printed = String::from_utf8(first.stdout).unwrap();
+    for row in [
+        "| DRL |",
+        "| Naive |",
+        "| NoAug |",
+        "| NoSketch |",
+        "| NoIF |",
+        "| NDPS |",
+        "(1:01.56 / 115.32)",
+        "(0.2483)",
+    ] {
+        assert!(printed.contains(row), "{row} missing from\n{printed}");
+    }
+    for track in ["g-track-1", "aalborg"] {
+        assert!(dir
+            .join("oracles")
+            .join(format!("Racing-{track}"))
+            .join("oracle.json")
+            .is_file());
+        for figure in ["figure3", "figure4"] {
+            assert!(dir.join(format!("{figure}-{track}.png")).is_file());
+        }
+        for variant in ["naive", "noaug", "nosketch", "noif", "ndps"] {
+            let text = std::fs::read_to_string(dir.join("programs").join(format!("{track}-{variant}.pirl")))
+                .unwrap();
+            assert!(text.starts_with("#! env=Racing-v0 window=5\nsteer = "), "{text}");
+            assert!(text.contains("\naccel = "), "{text}");
+            if variant == "noif" {
+                assert!(!text.contains("if "), "NoIF found a conditional: {text}");
+            }
+        }
+        // NoAug never adds histories; NDPS adds its program's race; Naive has none at all.
+        let noaug = search_log(&dir, &format!("{track}-noaug"));
+        assert!(
+            noaug.iter().all(|s| s["histories"] == noaug[0]["histories"]),
+            "{noaug:?}"
+        );
+        let ndps = search_log(&dir, &format!("{track}-ndps"));
+        assert!(
+            ndps.last().unwrap()["histories"].as_u64() > ndps[0]["histories"].as_u64(),
+            "{ndps:?}"
+        );
+        assert!(search_log(&dir, &format!("{track}-naive"))
+            .iter()
+            .all(|s| s["histories"] == 0));
+        // NoSketch searches the unrestricted grammar, which has no PID terms `peek((?t - h), -1)`.
+        let nosketch =
+            std::fs::read_to_string(dir.join("programs").join(format!("{track}-nosketch.pirl"))).unwrap();
+        assert!(!nosketch.contains("peek(("), "{nosketch}");
+    }
+    let report: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("racing.json")).unwrap()).unwrap();
+    assert_eq!(report["table1"].as_array().unwrap().len(), 12);
+    assert_eq!(report["table3"].as_array().unwrap().len(), 8);
+    assert_eq!(report["transfer"].as_array().unwrap().len(), 8);
+
+    let second = pirl(&args, "");
+    assert!(
+        second.status.success(),
+        "{}",
+        String::from_utf8_lossy(&second.stderr)
+    );
+    let again: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("racing.json")).unwrap()).unwrap();
+    assert_eq!(again["table1"], report["table1"], "the same drivers, raced alike");
+    let reused = again["stages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|s| s["reused"] == true)
+        .count();
+    assert_eq!(reused, 12, "2 oracles and 10 searches are reused");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -27,6 +27,14 @@ pub struct EnvOptions {
     pub max_steps: Option<usize>,
     /// For `Racing-v0`: the track, by name or file (default [`DEFAULT_TRACK`]).
     pub track: Option<String>,
+    /// For `Racing-v0`: whether the brake is an action besides steering and throttle (default
+    /// yes).
+    pub brake: Option<bool>,
+    /// For `Racing-v0`: whether episodes start at random places along the track (default
+    /// no: on the grid).
+    pub random_start: Option<bool>,
+    /// For `Racing-v0`: the laps of a race (default 3).
+    pub laps: Option<usize>,
 }
 
 /// Why an environment could not be specified.
@@ -74,8 +82,13 @@ impl EnvSpec {
         let race = match id {
             "Racing-v0" => {
                 let track = options.track.as_deref().unwrap_or(DEFAULT_TRACK);
-                let race =
-                    race_on(track, RacingOptions::default()).map_err(|e| SpecError::Racing(e.to_string()))?;
+                let racing = RacingOptions {
+                    brake: options.brake.unwrap_or(true),
+                    random_start: options.random_start.unwrap_or(false),
+                    laps: options.laps.unwrap_or(3),
+                    ..RacingOptions::default()
+                };
+                let race = race_on(track, racing).map_err(|e| SpecError::Racing(e.to_string()))?;
                 Some(Arc::new(race))
             }
             _ => None,

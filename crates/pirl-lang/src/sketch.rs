@@ -42,6 +42,9 @@ pub const PID_SKETCH: &str = include_str!("../sketches/pid.sketch");
 /// The classic-control sketch: decision trees over the discrete actions.
 pub const CLASSIC_SKETCH: &str = include_str!("../sketches/classic.sketch");
 
+/// The unrestricted grammar, size-bounded, for searches without a sketch's guidance.
+pub const UNRESTRICTED_SKETCH: &str = include_str!("../sketches/unrestricted.sketch");
+
 /// A parsed and checked sketch.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sketch {
@@ -65,6 +68,11 @@ impl Sketch {
     /// The built-in classic-control sketch.
     pub fn classic() -> Self {
         Self::parse(CLASSIC_SKETCH).expect("the built-in classic-control sketch parses")
+    }
+
+    /// The built-in unrestricted grammar (SPEC section 2), bounded in size.
+    pub fn unrestricted() -> Self {
+        Self::parse(UNRESTRICTED_SKETCH).expect("the built-in unrestricted sketch parses")
     }
 
     /// The largest template size enumerated.

@@ -51,6 +51,46 @@ fn reordered_sums_are_one_template() {
 }
 
 #[test]
+fn pid_programs_evaluate_as_the_hand_computed_pid_formula_over_a_window_of_five() {
+    let sensors = names(&["TrackPos", "RPM"]);
+    let templates = Sketch::pid().with_max_size(21).templates(&sensors, 0).unwrap();
+    let (kp, target, ki, kd) = (0.7, 0.25, -0.03, 2.5);
+    // TrackPos then RPM, oldest first; the window holds five steps.
+    let steps = [
+        [0.1, 0.5],
+        [-0.2, 0.52],
+        [0.05, 0.6],
+        [0.3, 0.58],
+        [-0.15, 0.61],
+        [0.4, 0.7],
+    ];
+    let mut history = pirl_core::History::new(2, 5);
+    history.reset(&steps[0]);
+    for step in &steps[1..] {
+        history.push(step);
+    }
+    let window = &steps[1..];
+    for (channel, template) in templates.iter().enumerate() {
+        let program = template.expr.instantiate(&[kp, target, ki, kd]);
+        let got = program
+            .eval(&pirl_lang::Scope {
+                history: &history,
+                sensor_names: &sensors,
+                params: &[],
+            })
+            .unwrap();
+        let h = |back: usize| window[window.len() - back][channel];
+        let integral: f64 = window.iter().map(|s| target - s[channel]).sum();
+        let by_hand = kp * (target - h(1)) + ki * integral + kd * (h(2) - h(1));
+        assert!(
+            (got - by_hand).abs() < 1e-12,
+            "{}: {got} against {by_hand}",
+            sensors[channel]
+        );
+    }
+}
+
+#[test]
 fn the_pid_sketch_starts_with_plain_pid_controllers() {
     let pid = Sketch::pid();
     let templates = pid
@@ -153,4 +193,20 @@ fn enumeration_errors_name_the_culprit() {
         cycle.templates(&[], 0),
         Err(TemplateError::UnitCycle(_))
     ));
+}
+
+#[test]
+fn the_unrestricted_sketch_reaches_every_sensor_within_its_bounds() {
+    let sensors: Vec<String> = (0..29).map(|i| format!("s{i}")).collect();
+    let sketch = Sketch::unrestricted();
+    let all = sketch.templates(&sensors, 0).unwrap();
+    assert!(all.len() > 10_000, "{} templates", all.len());
+    assert!(all
+        .iter()
+        .all(|t| t.expr.size() <= sketch.max_size() && t.expr.if_depth() <= sketch.max_ifs()));
+    let texts: Vec<String> = all.iter().map(|t| t.expr.to_text(Style::Paper)).collect();
+    for sensor in &sensors {
+        let read = format!("h_{sensor})");
+        assert!(texts.iter().any(|t| t.contains(&read)), "nothing reads {sensor}");
+    }
 }

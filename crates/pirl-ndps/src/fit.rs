@@ -71,6 +71,9 @@ pub struct FitOptions {
     pub output: usize,
     /// See `output`.
     pub scale: f64,
+    /// Least squares' ridge on the linear gains, relative to each gain's curvature: 0 solves
+    /// exactly; a little keeps nearly collinear gains from cancelling at huge values.
+    pub ridge: f64,
 }
 
 /// Fits `template` (reading sensors `sensor_names`) to the oracle's labels in `set`, from
@@ -136,7 +139,15 @@ pub fn fit(
             let mut best_theta = start[..params].to_vec();
             let mut best = f64::INFINITY;
             let mut distance = |theta: &[f64]| {
-                let theta = least_squares(&compiled, &set.batch, targets, theta, &linear, &mut workspace);
+                let theta = least_squares(
+                    &compiled,
+                    &set.batch,
+                    targets,
+                    theta,
+                    &linear,
+                    options.ridge,
+                    &mut workspace,
+                );
                 compiled.eval(&set.batch, &theta, &mut workspace, &mut outputs);
                 let d = continuous_distance(&[&outputs], &[targets], &[options.scale]);
                 if d < best {

@@ -78,8 +78,11 @@ fn nonlinear(linear: &mut [bool]) -> impl FnMut(Node<'_>) + '_ {
 }
 
 /// `theta` with its `linear` parameters replaced by their least-squares values for matching
-/// `targets` on `batch` (the others held fixed). A tiny ridge keeps parameters that do not
-/// affect the outputs at zero instead of undefined.
+/// `targets` on `batch` (the others held fixed), with a ridge of `ridge` times each
+/// parameter's own curvature (0 for the exact solution). Nearly collinear terms (a P and an I term over a window in which
+/// the reading hardly moves) would otherwise take huge gains of opposite signs that cancel on
+/// the histories and blow up anywhere else; the relative ridge leaves well-determined gains as
+/// they are, whatever their scale, and keeps parameters that do not affect the outputs at zero.
 ///
 /// # Panics
 /// If `targets.len() != batch.len()` or `theta` is shorter than the template's parameters.
@@ -89,6 +92,7 @@ pub fn least_squares(
     targets: &[f64],
     theta: &[f64],
     linear: &[usize],
+    ridge: f64,
     workspace: &mut Workspace,
 ) -> Vec<f64> {
     let n = batch.len();
@@ -123,9 +127,9 @@ pub fn least_squares(
             .sum();
     }
     let trace: f64 = (0..k).map(|a| normal[a * k + a]).sum();
-    let ridge = 1e-12 * trace.max(1e-300) / k.max(1) as f64;
+    let floor = 1e-12 * trace.max(1e-300) / k.max(1) as f64;
     for a in 0..k {
-        normal[a * k + a] += ridge;
+        normal[a * k + a] += ridge * normal[a * k + a] + floor;
     }
     let mut fitted = base;
     // With the ridge the normal matrix is positive definite; should rounding still defeat the

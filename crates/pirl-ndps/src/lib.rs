@@ -17,6 +17,7 @@ mod fit;
 mod histories;
 mod least_squares;
 mod linalg;
+mod naive;
 mod scale;
 mod search;
 
@@ -25,6 +26,7 @@ pub use distance::{continuous_distance, discrete_distance, Weighting};
 pub use fit::{fit, Fit, FitError, FitOptions, Fitter};
 pub use histories::{HistoryError, LabelledHistories, Labels};
 pub use least_squares::{least_squares, linear_params};
+pub use naive::naive_search;
 pub use pirl_smt::MaxSmtOptions;
 pub use scale::parameter_scales;
-pub use search::{search, Candidate, Found, Iteration, SearchConfig, SearchError};
+pub use search::{search, Candidate, Found, Iteration, Objective, Part, SearchConfig, SearchError};

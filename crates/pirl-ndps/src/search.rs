@@ -27,6 +27,7 @@ use crate::histories::{HistoryError, LabelledHistories};
 use crate::scale::parameter_scales;
 use crate::{BayesConfig, MaxSmtOptions};
 use pirl_core::{episode_seed, rollout, ActionSpace, Env, EnvError, ReturnStats};
+use pirl_envs::racing::env::CONTROL_HZ;
 use pirl_envs::EnvSpec;
 use pirl_lang::{
     BindError, Expr, Header, Output, Program, ProgramPolicy, Shape, Sketch, Template, TemplateError,
@@ -102,13 +103,36 @@ pub struct SearchConfig {
     pub weighting: Weighting,
     /// Every parameter is searched within ±this, by either fitter.
     pub bound: f64,
+    /// What "better" means.
+    pub objective: Objective,
+    /// Least squares' relative ridge on linear gains (0: exact).
+    pub ridge: f64,
     /// The seed of histories, rewards and fits.
     pub seed: u64,
 }
 
-/// A template with fitted parameters.
+/// What the search maximises.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Objective {
+    /// The mean return over the reward episodes.
+    #[default]
+    MeanReturn,
+    /// A race's pace, for episodes that are races of this many laps: a finished race scores
+    /// minus its average lap in seconds, any crash less than any finish (and a longer drive
+    /// more than a shorter one). Of two races within a second a lap of each other, the one
+    /// with fewer `if`s is preferred, as the paper prefers it.
+    LapTime {
+        /// Laps in an episode.
+        laps: usize,
+    },
+}
+
+/// Scores at or below this are crashes (under [`Objective::LapTime`]).
+const CRASHED: f64 = -1e5;
+
+/// A template with fitted parameters, for one action output.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Candidate {
+pub struct Part {
     /// The template.
     pub template: Template,
     /// Its parameters.
@@ -117,10 +141,36 @@ pub struct Candidate {
     pub distance: f64,
 }
 
-impl Candidate {
-    /// The program: the template with θ filled in.
-    pub fn program(&self) -> Expr {
+impl Part {
+    /// The expression: the template with θ filled in.
+    pub fn expr(&self) -> Expr {
         self.template.expr.instantiate(&self.theta)
+    }
+}
+
+/// A candidate program: one fitted template per action output (one for discrete actions).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Candidate {
+    /// The outputs' parts, in the action space's order.
+    pub parts: Vec<Part>,
+}
+
+impl Candidate {
+    /// The summed imitation distance of its parts.
+    pub fn distance(&self) -> f64 {
+        self.parts.iter().map(|p| p.distance).sum()
+    }
+
+    /// How many `if`s it has.
+    pub fn ifs(&self) -> usize {
+        self.parts.iter().map(|p| p.expr().if_count()).sum()
+    }
+
+    /// The candidate with part `j` replaced.
+    fn with(&self, j: usize, part: Part) -> Self {
+        let mut parts = self.parts.clone();
+        parts[j] = part;
+        Self { parts }
     }
 }
 
@@ -163,31 +213,17 @@ pub fn search(
     config: &SearchConfig,
     report: &mut dyn FnMut(&Iteration) -> ControlFlow<()>,
 ) -> Result<Found, SearchError> {
-    let env = spec.make();
-    let sensors = env.observation_space().names().to_vec();
-    let actions = match env.action_space() {
-        ActionSpace::Discrete { names } => names.len(),
-        ActionSpace::Continuous(_) => 0,
-    };
-    let templates = config.sketch.templates(&sensors, actions)?;
-    if templates.is_empty() {
-        return Err(SearchError::NoTemplates);
-    }
+    let (sensors, outputs, templates) = templates_for(spec, config)?;
     let shapes: Vec<Shape> = templates.iter().map(|t| t.expr.shape()).collect();
     let mut set = LabelledHistories::new(spec, config.window, config.capacity);
     set.create(spec, oracle, config.create_episodes, config.seed)?;
 
-    let initial: Vec<(Template, Vec<f64>)> = templates
-        .iter()
-        .take(config.initial_templates.max(1))
-        .map(|t| (t.clone(), vec![0.0; t.params]))
-        .collect();
-    let fitted = fit_pool(&initial, &sensors, &set, config)?;
-    let (mut best, mut best_reward) = best_by_reward(spec, fitted, config.initial_simulated, config)?;
+    let initial = initial_candidates(&templates, outputs, &sensors, &set, config)?;
+    let (mut best, mut best_reward) = best_by_score(spec, initial, config.initial_simulated, config)?;
     let mut log = vec![step_log(
         0,
         &set,
-        config.initial_templates.min(templates.len()),
+        config.initial_templates.min(templates.len()) * outputs,
         &best,
         best_reward,
     )];
@@ -210,15 +246,14 @@ pub fn search(
             config.update_episodes,
             episode_seed(config.seed, iteration as u64),
         )?;
-        let pool = neighbourhood(&best, &templates, &shapes, config.pool_size);
-        let fitted = fit_pool(&pool, &sensors, &set, config)?;
-        let (chosen, chosen_reward) = best_by_reward(spec, fitted, config.simulated_per_iteration, config)?;
-        let entry = step_log(iteration, &set, pool.len(), &chosen, chosen_reward);
+        let (pool, fitted) = neighbourhood_pool(&best, &templates, &shapes, &sensors, &set, config)?;
+        let (chosen, chosen_reward) = best_by_score(spec, fitted, config.simulated_per_iteration, config)?;
+        let entry = step_log(iteration, &set, pool, &chosen, chosen_reward);
         if report(&entry).is_break() {
             return Err(SearchError::Stopped { iteration });
         }
         log.push(entry);
-        if chosen_reward > best_reward {
+        if better(config.objective, (&chosen, chosen_reward), (&best, best_reward)) {
             (best, best_reward, stale) = (chosen, chosen_reward, 0);
         } else {
             stale += 1;
@@ -234,9 +269,93 @@ pub fn search(
     })
 }
 
-/// Of `fitted` (closest first), the first `count` simulated and the best reward taken; ties go
-/// to the closer.
-fn best_by_reward(
+/// The environment's sensor names, how many action outputs a program has (one for discrete
+/// actions), and the sketch's templates for it, smallest first.
+pub(crate) fn templates_for(
+    spec: &EnvSpec,
+    config: &SearchConfig,
+) -> Result<(Vec<String>, usize, Vec<Template>), SearchError> {
+    let env = spec.make();
+    let sensors = env.observation_space().names().to_vec();
+    let (actions, outputs) = match env.action_space() {
+        ActionSpace::Discrete { names } => (names.len(), 1),
+        ActionSpace::Continuous(space) => (0, space.dim()),
+    };
+    let templates = config.sketch.templates(&sensors, actions)?;
+    if templates.is_empty() {
+        return Err(SearchError::NoTemplates);
+    }
+    Ok((sensors, outputs, templates))
+}
+
+/// The smallest templates fitted for each output, combined closest first: every output's `k`
+/// closest with each other's, `k` the smallest for which that makes `initial_simulated`
+/// programs (for one output, simply its fitted templates, closest first).
+fn initial_candidates(
+    templates: &[Template],
+    outputs: usize,
+    sensors: &[String],
+    set: &LabelledHistories,
+    config: &SearchConfig,
+) -> Result<Vec<Candidate>, SearchError> {
+    let initial: Vec<(Template, Vec<f64>)> = templates
+        .iter()
+        .take(config.initial_templates.max(1))
+        .map(|t| (t.clone(), vec![0.0; t.params]))
+        .collect();
+    let mut per_output = Vec::with_capacity(outputs);
+    for j in 0..outputs {
+        let entries: Vec<(usize, Template, Vec<f64>)> = initial
+            .iter()
+            .map(|(t, start)| (j, t.clone(), start.clone()))
+            .collect();
+        let mut parts = fit_parts(&entries, sensors, set, config)?;
+        parts.sort_by(|a, b| a.distance.total_cmp(&b.distance));
+        per_output.push(parts);
+    }
+    if outputs == 1 {
+        let parts = per_output.pop().expect("one output");
+        return Ok(parts.into_iter().map(|p| Candidate { parts: vec![p] }).collect());
+    }
+    let mut k: usize = 1;
+    while k.pow(outputs as u32) < config.initial_simulated.max(1) && k < initial.len() {
+        k += 1;
+    }
+    let mut combos: Vec<Candidate> = vec![Candidate { parts: Vec::new() }];
+    for parts in &per_output {
+        combos = combos
+            .iter()
+            .flat_map(|c| {
+                parts.iter().take(k).map(move |p| {
+                    let mut next = c.clone();
+                    next.parts.push(p.clone());
+                    next
+                })
+            })
+            .collect();
+    }
+    combos.sort_by(|a, b| a.distance().total_cmp(&b.distance()));
+    Ok(combos)
+}
+
+/// Whether `a` (a candidate and its score) is better than `b` under `objective`.
+pub(crate) fn better(objective: Objective, a: (&Candidate, f64), b: (&Candidate, f64)) -> bool {
+    match objective {
+        Objective::MeanReturn => a.1 > b.1,
+        Objective::LapTime { .. } => {
+            let both_finished = a.1 > CRASHED && b.1 > CRASHED;
+            if both_finished && (a.1 - b.1).abs() < 1.0 && a.0.ifs() != b.0.ifs() {
+                a.0.ifs() < b.0.ifs()
+            } else {
+                a.1 > b.1
+            }
+        }
+    }
+}
+
+/// Of `fitted` (closest first), the first `count` simulated and the best taken; ties go to the
+/// closer.
+fn best_by_score(
     spec: &EnvSpec,
     fitted: Vec<Candidate>,
     count: usize,
@@ -244,70 +363,99 @@ fn best_by_reward(
 ) -> Result<(Candidate, f64), SearchError> {
     let mut best: Option<(Candidate, f64)> = None;
     for candidate in fitted.into_iter().take(count.max(1)) {
-        let reward = reward(spec, &candidate, config)?;
-        if best.as_ref().is_none_or(|(_, top)| reward > *top) {
+        let reward = score(spec, &candidate, config)?;
+        let wins = match &best {
+            None => true,
+            Some((top, top_reward)) => better(config.objective, (&candidate, reward), (top, *top_reward)),
+        };
+        if wins {
             best = Some((candidate, reward));
         }
     }
     Ok(best.expect("a pool holds at least one candidate"))
 }
 
-/// The current template refitted from its θ, then the templates one regenerated subtree away
-/// from it, shortest regenerated subtree first, each starting from the θ it inherits.
-fn neighbourhood(
+/// The current candidate refitted from its θ, then, for each output in turn, the candidates
+/// whose template for that output is one regenerated subtree away from the current one,
+/// shortest regenerated subtree first, each starting from the θ it inherits: fitted, closest
+/// first, with how many templates were fitted.
+fn neighbourhood_pool(
     current: &Candidate,
     templates: &[Template],
     shapes: &[Shape],
-    size: usize,
-) -> Vec<(Template, Vec<f64>)> {
-    let shape = current.template.expr.shape();
-    let mut neighbours: Vec<(usize, &Template)> = templates
-        .iter()
-        .zip(shapes)
-        .filter_map(|(t, other)| match shape.one_subtree_apart(other) {
-            Some(0) | None => None,
-            Some(regenerated) => Some((regenerated, t)),
-        })
-        .collect();
-    neighbours.sort_by_key(|(regenerated, _)| *regenerated);
-    let mut pool = vec![(current.template.clone(), current.theta.clone())];
-    pool.extend(neighbours.into_iter().take(size).map(|(_, t)| {
-        let theta = t.expr.inherit_theta(&current.template.expr, &current.theta);
-        (t.clone(), theta)
-    }));
-    pool
-}
-
-/// Fits every template of `pool` (in parallel), closest first; ties keep pool order.
-fn fit_pool(
-    pool: &[(Template, Vec<f64>)],
     sensors: &[String],
     set: &LabelledHistories,
     config: &SearchConfig,
-) -> Result<Vec<Candidate>, SearchError> {
-    let mut fitted = pool
+) -> Result<(usize, Vec<Candidate>), SearchError> {
+    let outputs = current.parts.len();
+    let per_output = (config.pool_size / outputs).max(1);
+    // Entries: each output's current template first, then the neighbours output by output.
+    let mut entries: Vec<(usize, Template, Vec<f64>)> = current
+        .parts
+        .iter()
+        .enumerate()
+        .map(|(j, p)| (j, p.template.clone(), p.theta.clone()))
+        .collect();
+    for (j, part) in current.parts.iter().enumerate() {
+        let shape = part.template.expr.shape();
+        let mut neighbours: Vec<(usize, &Template)> = templates
+            .iter()
+            .zip(shapes)
+            .filter_map(|(t, other)| match shape.one_subtree_apart(other) {
+                Some(0) | None => None,
+                Some(regenerated) => Some((regenerated, t)),
+            })
+            .collect();
+        neighbours.sort_by_key(|(regenerated, _)| *regenerated);
+        entries.extend(neighbours.into_iter().take(per_output).map(|(_, t)| {
+            let theta = t.expr.inherit_theta(&part.template.expr, &part.theta);
+            (j, t.clone(), theta)
+        }));
+    }
+    let fitted = fit_parts(&entries, sensors, set, config)?;
+    let refit = Candidate {
+        parts: fitted[..outputs].to_vec(),
+    };
+    let mut pool = vec![refit.clone()];
+    pool.extend(
+        entries[outputs..]
+            .iter()
+            .zip(&fitted[outputs..])
+            .map(|((j, _, _), part)| refit.with(*j, part.clone())),
+    );
+    pool.sort_by(|a, b| a.distance().total_cmp(&b.distance()));
+    Ok((entries.len(), pool))
+}
+
+/// Fits every `(output, template, start)` entry (in parallel), in the entries' order.
+fn fit_parts(
+    entries: &[(usize, Template, Vec<f64>)],
+    sensors: &[String],
+    set: &LabelledHistories,
+    config: &SearchConfig,
+) -> Result<Vec<Part>, SearchError> {
+    Ok(entries
         .par_iter()
         .enumerate()
-        .map(|(i, (template, start))| {
+        .map(|(i, (output, template, start))| {
             let scales = parameter_scales(&template.expr, sensors, set)?;
             let options = FitOptions {
                 low: scales.iter().map(|s| -config.bound * s).collect(),
                 high: scales.iter().map(|s| config.bound * s).collect(),
                 fitter: for_pool(&config.fitter, episode_seed(config.seed, i as u64), config.bound),
                 weighting: config.weighting,
-                output: 0,
+                output: *output,
                 scale: 1.0,
+                ridge: config.ridge,
             };
             let found = fit(&template.expr, sensors, set, start, &options)?;
-            Ok(Candidate {
+            Ok(Part {
                 template: template.clone(),
                 theta: found.theta,
                 distance: found.distance,
             })
         })
-        .collect::<Result<Vec<_>, FitError>>()?;
-    fitted.sort_by(|a, b| a.distance.total_cmp(&b.distance));
-    Ok(fitted)
+        .collect::<Result<Vec<_>, FitError>>()?)
 }
 
 /// The fitter for one fit of a pool: its own seed, and the search's bound on parameters.
@@ -332,17 +480,28 @@ fn for_pool(fitter: &Fitter, seed: u64, bound: f64) -> Fitter {
     }
 }
 
-/// The candidate as a program for `spec`, without `if`s whose branches agree.
-fn program_of(spec: &EnvSpec, candidate: &Candidate, config: &SearchConfig) -> Program {
+/// The candidate as a program for `spec`, without `if`s whose branches agree; with several
+/// outputs, each is named after its action.
+pub(crate) fn program_of(spec: &EnvSpec, candidate: &Candidate, config: &SearchConfig) -> Program {
+    let env = spec.make();
+    let names = match env.action_space() {
+        ActionSpace::Continuous(space) if candidate.parts.len() > 1 => space.names().to_vec(),
+        _ => Vec::new(),
+    };
     Program {
         header: Header {
             env: Some(spec.id().to_string()),
             window: Some(config.window),
         },
-        outputs: vec![Output {
-            name: None,
-            body: candidate.program().without_idle_ifs(),
-        }],
+        outputs: candidate
+            .parts
+            .iter()
+            .enumerate()
+            .map(|(j, part)| Output {
+                name: names.get(j).cloned(),
+                body: part.expr().without_idle_ifs(),
+            })
+            .collect(),
     }
 }
 
@@ -359,8 +518,14 @@ fn policy_of(
     )
 }
 
-/// The candidate's mean return over the search's reward episodes.
-fn reward(spec: &EnvSpec, candidate: &Candidate, config: &SearchConfig) -> Result<f64, SearchError> {
+/// The candidate's score over the search's reward episodes: their mean return, or under
+/// [`Objective::LapTime`] the mean of each race's minus average lap (a crash: [`CRASHED`] plus
+/// a little for each metre's reward).
+pub(crate) fn score(
+    spec: &EnvSpec,
+    candidate: &Candidate,
+    config: &SearchConfig,
+) -> Result<f64, SearchError> {
     let policy = policy_of(spec, candidate, config)?;
     let episodes = rollout(
         || spec.make(),
@@ -368,7 +533,19 @@ fn reward(spec: &EnvSpec, candidate: &Candidate, config: &SearchConfig) -> Resul
         config.reward_episodes.max(1),
         config.seed ^ REWARD_SALT,
     )?;
-    Ok(ReturnStats::of(&episodes).expect("at least one episode").mean)
+    Ok(match config.objective {
+        Objective::MeanReturn => ReturnStats::of(&episodes).expect("at least one episode").mean,
+        Objective::LapTime { laps } => {
+            let each = episodes.iter().map(|e| {
+                if e.terminated {
+                    CRASHED + e.total_reward.max(0.0) * 1e-6
+                } else {
+                    -(e.length as f64) / CONTROL_HZ / laps.max(1) as f64
+                }
+            });
+            each.sum::<f64>() / episodes.len() as f64
+        }
+    })
 }
 
 fn step_log(
@@ -382,8 +559,13 @@ fn step_log(
         iteration,
         histories: set.len(),
         candidates,
-        distance: chosen.distance,
-        program: chosen.program().to_text(pirl_lang::Style::Paper),
+        distance: chosen.distance(),
+        program: chosen
+            .parts
+            .iter()
+            .map(|p| p.expr().to_text(pirl_lang::Style::Paper))
+            .collect::<Vec<_>>()
+            .join("; "),
         reward,
     }
 }

@@ -60,6 +60,7 @@ fn least_squares_recovers_planted_gains_exactly() {
         &targets,
         &start,
         &linear_params(&pid),
+        0.0,
         &mut workspace,
     );
     for (got, want) in fitted.iter().zip(planted) {
@@ -144,6 +145,7 @@ fn bayesian_optimisation_with_least_squares_recovers_a_planted_pid_controller() 
         weighting: Weighting::Uniform,
         output: 0,
         scale: 1.0,
+        ridge: 0.0,
     };
     let found = fit(&pid, &names, &set, &[0.0, 0.0, 0.0, 0.0], &options).unwrap();
     // Only the target is searched; the gains follow exactly from it.
@@ -181,6 +183,7 @@ fn rule_options(fitter: Fitter) -> FitOptions {
         weighting: Weighting::Uniform,
         output: 0,
         scale: 1.0,
+        ridge: 0.0,
     }
 }
 

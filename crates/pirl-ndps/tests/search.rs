@@ -5,7 +5,9 @@ mod common;
 
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::Sketch;
-use pirl_ndps::{search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, SearchConfig, Weighting};
+use pirl_ndps::{
+    search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, Objective, SearchConfig, Weighting,
+};
 use pirl_neural::NeuralPolicy;
 use std::ops::ControlFlow;
 
@@ -26,6 +28,8 @@ fn config(fitter: Fitter) -> SearchConfig {
         fitter,
         weighting: Weighting::Uniform,
         bound: 2.0,
+        objective: Objective::MeanReturn,
+        ridge: 0.0,
         seed: 7,
     }
 }

@@ -12,6 +12,7 @@ const DEFAULTS: &[(&str, &str)] = &[
     ("Acrobot-v1", include_str!("../configs/Acrobot-v1.toml")),
     ("MountainCar-v0", include_str!("../configs/MountainCar-v0.toml")),
     ("Pendulum-v1", include_str!("../configs/Pendulum-v1.toml")),
+    ("Racing-v0", include_str!("../configs/Racing-v0.toml")),
 ];
 
 /// Which algorithm trains the oracle.
@@ -47,6 +48,16 @@ pub struct OracleConfig {
     /// Truncate episodes at this many steps instead of the environment's own limit.
     #[serde(default)]
     pub max_steps: Option<usize>,
+    /// For `Racing-v0`: the track to train on (the registry's default if not given).
+    #[serde(default)]
+    pub track: Option<String>,
+    /// For `Racing-v0`: whether the brake is an action (it is unless told otherwise).
+    #[serde(default)]
+    pub brake: Option<bool>,
+    /// For `Racing-v0`: whether training episodes start at random places along the track.
+    /// Evaluations race from the grid.
+    #[serde(default)]
+    pub random_start: Option<bool>,
     /// The algorithm.
     pub algo: Algo,
     /// DQN's hyperparameters (with `algo = "dqn"`).

@@ -194,6 +194,7 @@ impl Agent for DqnAgent {
             n_step: c.n_step,
             gamma: c.gamma,
             normalize: c.normalize,
+            reward_scale: 1.0,
         }
     }
 

@@ -103,13 +103,25 @@ pub struct RunOptions<'a> {
     pub progress: &'a mut dyn FnMut(&Progress) -> bool,
 }
 
-/// The environment a configuration trains on.
+/// The environment a configuration's oracle is evaluated on and acts in.
 pub fn env_spec(config: &OracleConfig) -> Result<EnvSpec, TrainError> {
+    spec_of(config, false)
+}
+
+/// The environment it trains on: the same, with random starts if the configuration asks.
+fn training_spec(config: &OracleConfig) -> Result<EnvSpec, TrainError> {
+    spec_of(config, config.random_start.unwrap_or(false))
+}
+
+fn spec_of(config: &OracleConfig, random_start: bool) -> Result<EnvSpec, TrainError> {
     EnvSpec::new(
         &config.env,
         &EnvOptions {
             max_steps: config.max_steps,
-            ..EnvOptions::default()
+            track: config.track.clone(),
+            brake: config.brake,
+            random_start: random_start.then_some(true),
+            laps: None,
         },
     )
     .map_err(|e| TrainError::Unsuitable(e.to_string()))
@@ -224,7 +236,14 @@ fn drive<A: Agent>(
         checkpoint_every: options.checkpoint_every,
         checkpoint: &mut checkpoint,
     };
-    let finish = run(spec, &mut agent, seed, &mut evaluator, &mut control, resume)?;
+    let finish = run(
+        &training_spec(config)?,
+        &mut agent,
+        seed,
+        &mut evaluator,
+        &mut control,
+        resume,
+    )?;
     if let Finish::Interrupted { step } = finish {
         return Ok(Outcome::Interrupted { step });
     }

@@ -77,10 +77,22 @@ pub struct ActorCriticConfig {
     pub max_grad_norm: f32,
     /// Whether to normalise observations (fitted on the first `learning_starts` steps).
     pub normalize: bool,
+    /// Rewards are learned from multiplied by this: racing's are speeds in km/h, and critics
+    /// learn better with returns of order one.
+    #[serde(default = "unscaled")]
+    pub reward_scale: f64,
+    /// Added to the actor's output biases at initialisation, one per action (before the tanh):
+    /// a racing oracle with a brake starts with it released instead of half on.
+    #[serde(default)]
+    pub output_bias: Vec<f32>,
 }
 
 fn one() -> usize {
     1
+}
+
+fn unscaled() -> f64 {
+    1.0
 }
 
 /// A trained actor and what it needs to act.
@@ -164,8 +176,13 @@ impl Td3Agent {
     ) -> Self {
         let act_dim = low.len();
         let layers = |input, hidden: &[usize], output| [vec![input], hidden.to_vec(), vec![output]].concat();
+        let mut net = Mlp::new(&layers(obs_dim, &config.actor_hidden, act_dim), Output::Tanh, rng);
+        let biases = net.params.len() - act_dim;
+        for (b, shift) in net.params[biases..].iter_mut().zip(&config.output_bias) {
+            *b += shift;
+        }
         let actor = Actor {
-            net: Mlp::new(&layers(obs_dim, &config.actor_hidden, act_dim), Output::Tanh, rng),
+            net,
             normalizer: Normalizer::identity(obs_dim),
             low,
             high,
@@ -213,6 +230,7 @@ impl Agent for Td3Agent {
             n_step: c.n_step,
             gamma: c.gamma,
             normalize: c.normalize,
+            reward_scale: c.reward_scale,
         }
     }
 

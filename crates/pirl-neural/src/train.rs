@@ -82,6 +82,9 @@ pub(crate) struct LoopConfig {
     pub n_step: usize,
     pub gamma: f32,
     pub normalize: bool,
+    /// Rewards are multiplied by this before they are learned from (returns are reported
+    /// unscaled).
+    pub reward_scale: f64,
 }
 
 /// A trained model: a network kind the evaluator can roll out and checkpoints can hold.
@@ -201,7 +204,11 @@ pub(crate) fn run<A: Agent>(
         let outcome = env.step(&action, &mut raw)?;
         to_f32(&raw, &mut next);
         episode_return += outcome.reward;
-        nstep.push(&mut replay, &obs, &stored, &next, outcome);
+        let learned = pirl_core::Step {
+            reward: outcome.reward * schedule.reward_scale,
+            ..outcome
+        };
+        nstep.push(&mut replay, &obs, &stored, &next, learned);
         step += 1;
         if step == schedule.learning_starts && schedule.normalize {
             agent.set_normalizer(Normalizer::fit(replay.observations(), obs_dim));

@@ -11,15 +11,14 @@
 //!   episodes, which neither training nor the searches saw, beside the paper's figures, and the
 //!   time each stage took.
 
+use super::{finished, oracle_in, save_search, Stage};
 use crate::search::{classic_config, search_into, Budget, FitterArg};
-use crate::train::train_and_record;
 use crate::InputError;
-use anyhow::Context;
 use pirl_core::{rollout, Policy, ReturnStats};
 use pirl_envs::EnvSpec;
-use pirl_lang::{parse_program, Program, ProgramPolicy, Sketch, Style};
+use pirl_lang::{Program, ProgramPolicy, Sketch, Style};
 use pirl_ndps::{Fitter, SearchConfig};
-use pirl_neural::{env_spec, load_oracle, NeuralPolicy, OracleConfig};
+use pirl_neural::{env_spec, NeuralPolicy, OracleConfig};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -119,14 +118,6 @@ struct Cell {
     /// For programs: how many `if`s, and the program.
     ifs: Option<usize>,
     program: Option<String>,
-}
-
-/// How long one stage took, and whether it was reused from an earlier run.
-#[derive(Serialize)]
-struct Stage {
-    stage: String,
-    seconds: f64,
-    reused: bool,
 }
 
 /// What `table6.json` holds.
@@ -239,26 +230,8 @@ fn oracle(
 ) -> anyhow::Result<(EnvSpec, NeuralPolicy, bool)> {
     let config = args.oracle_config(env)?;
     let dir = out.join("oracles").join(env);
-    let started = Instant::now();
-    let reusable = match load_oracle(&dir) {
-        Ok((manifest, network)) if !args.fresh && manifest.config == config && manifest.seed == args.seed => {
-            Some(network)
-        }
-        _ => None,
-    };
-    let reused = reusable.is_some();
-    let network = match reusable {
-        Some(network) => network,
-        None => {
-            eprintln!("training the {env} oracle into {}", dir.display());
-            train_and_record(&config, args.seed, &dir)?.network
-        }
-    };
-    stages.push(Stage {
-        stage: format!("oracle {env} ({})", config.algo.name()),
-        seconds: started.elapsed().as_secs_f64(),
-        reused,
-    });
+    let name = format!("oracle {env} ({})", config.algo.name());
+    let (network, reused) = oracle_in(&dir, &config, args.seed, args.fresh, name, stages)?;
     Ok((env_spec(&config)?, NeuralPolicy::new(network), reused))
 }
 
@@ -283,7 +256,7 @@ fn program(
     let summary_path = dir.join("summary.json");
     let stage = format!("search {env} {}", fitter.name());
     if reuse {
-        if let Some((summary, program)) = finished(&summary_path, &path) {
+        if let Some((summary, program)) = finished::<SearchSummary>(&summary_path, &path) {
             let same = summary.seed == args.seed && summary.budget == args.budget();
             if same && program.header.env.as_deref() == Some(env) {
                 stages.push(Stage {
@@ -299,9 +272,6 @@ fn program(
     let config = args.search_config(fitter);
     let found = search_into(spec, oracle, &config, &dir)?;
     let seconds = started.elapsed().as_secs_f64();
-    let text = found.program.to_text(Style::Paper);
-    std::fs::create_dir_all(out.join("programs")).with_context(|| format!("creating {}", out.display()))?;
-    pirl_core::write_atomically(&path, text.as_bytes())?;
     let summary = SearchSummary {
         env: env.to_string(),
         fitter: fitter.name().to_string(),
@@ -310,20 +280,16 @@ fn program(
         seconds,
         search_reward: found.reward,
     };
-    pirl_core::write_atomically(&summary_path, &serde_json::to_vec_pretty(&summary)?)?;
-    stages.push(Stage {
+    save_search(
+        &found.program,
+        &path,
+        &summary,
+        &summary_path,
         stage,
         seconds,
-        reused: false,
-    });
+        stages,
+    )?;
     Ok(found.program)
-}
-
-/// An earlier run's summary and program, if both are there and readable.
-fn finished(summary: &Path, program: &Path) -> Option<(SearchSummary, Program)> {
-    let summary = serde_json::from_slice(&std::fs::read(summary).ok()?).ok()?;
-    let program = parse_program(&std::fs::read_to_string(program).ok()?).ok()?;
-    Some((summary, program))
 }
 
 /// Mean return over the evaluation episodes.

@@ -40,6 +40,11 @@ pub struct CarSpec {
     pub limiter: f64,
     /// See `limiter`.
     pub idle: f64,
+    /// The engine's highest speed (rad/s), where its braking is strongest.
+    pub revs_max: f64,
+    /// The engine's braking with the throttle closed, as a share of its torque at full
+    /// speed (TORCS's `brake coefficient`, 0.33 when a car does not give it).
+    pub engine_brake: f64,
     /// Gear ratios from first up, and reverse's (negative).
     pub gears: Vec<f64>,
     /// See `gears`.
@@ -139,6 +144,8 @@ impl CarSpec {
             torque_curve,
             limiter: number("Engine", "revs limiter")?,
             idle: number("Engine", "tickover")?,
+            revs_max: number("Engine", "revs maxi")?,
+            engine_brake: number("Engine", "brake coefficient").unwrap_or(0.33),
             gears,
             reverse: gears_section
                 .section("r")
@@ -320,10 +327,18 @@ impl CarState {
             controls.accel
         };
         let engaged = 1.0 - controls.clutch;
+        // A closed throttle brakes with the engine, harder the faster it turns, as TORCS's does.
+        let engine_braking =
+            spec.engine_brake * ((self.engine - spec.idle) / (spec.revs_max - spec.idle)).clamp(0.0, 1.0);
         let drive = if ratio == 0.0 {
             0.0
         } else {
-            throttle * engaged * spec.torque(self.engine) * ratio * spec.efficiency / spec.wheel_radius[1]
+            (throttle * (1.0 + engine_braking) - engine_braking)
+                * engaged
+                * spec.torque(self.engine)
+                * ratio
+                * spec.efficiency
+                / spec.wheel_radius[1]
         };
 
         // Brakes oppose the wheels' rolling.
@@ -370,8 +385,8 @@ impl CarState {
         ];
         let ax = fx / spec.mass + pull[0];
         let mut new_vx = vx + (ax + self.yaw_rate * vy) * dt;
-        // Brakes and rolling resistance stop the car; they do not reverse it.
-        if drive == 0.0 && vx != 0.0 && new_vx.signum() != vx.signum() {
+        // Brakes, the engine and rolling resistance stop the car; they do not reverse it.
+        if drive <= 0.0 && vx != 0.0 && new_vx.signum() != vx.signum() {
             new_vx = 0.0;
         }
         let new_vy = vy + (fy / spec.mass + pull[1] - self.yaw_rate * vx) * dt;
@@ -394,7 +409,7 @@ impl CarState {
             self.hit_wall(normal, depth);
         }
         let front = vx / spec.wheel_radius[0];
-        let rear = if drive != 0.0 && longitudinal[1].abs() < (brake[1] + drive).abs() {
+        let rear = if drive > 0.0 && longitudinal[1].abs() < (brake[1] + drive).abs() {
             // Wheelspin: the driven wheels turn faster than the ground goes by.
             front * 1.1 + 1.0
         } else {

@@ -66,6 +66,12 @@ pub struct RacingOptions {
     pub laps: usize,
     /// The SCR sensors making up the observation, in order.
     pub sensors: Vec<String>,
+    /// Whether each episode starts at rest at a random place along the track (seeded), rather
+    /// than on the grid: for training, so that every bend is met early on.
+    pub random_start: bool,
+    /// Whether the brake is an action (`[steer, accel, brake]`) or not (`[steer, accel]`, the
+    /// paper's programs' outputs).
+    pub brake: bool,
     /// The range finders' angles, degrees from the car's axis, negative to the left.
     pub track_angles: [f64; 19],
     /// How observations are scaled.
@@ -88,6 +94,8 @@ impl Default for RacingOptions {
         Self {
             laps: 3,
             sensors: PAPER_SENSORS.iter().map(|s| s.to_string()).collect(),
+            brake: true,
+            random_start: false,
             track_angles: DEFAULT_TRACK_ANGLES,
             units: Units::GymTorcs,
             reward: Reward::Progress,
@@ -130,6 +138,8 @@ pub struct Racing {
     time: f64,
     /// When the focus range finders last answered (s of race time).
     focused_at: f64,
+    /// The controls of the last step.
+    controls: Controls,
     counters: [usize; 3],
     rng: SplitMix64,
     running: bool,
@@ -169,11 +179,12 @@ impl Racing {
             vec![f64::INFINITY; count],
         )
         .expect("SCR channel names are distinct identifiers");
+        let actions = if options.brake { 3 } else { 2 };
         let action_space = ActionSpace::Continuous(
             BoxSpace::new(
-                ["steer", "accel", "brake"],
-                vec![-1.0, 0.0, 0.0],
-                vec![1.0, 1.0, 1.0],
+                ["steer", "accel", "brake"][..actions].to_vec(),
+                vec![-1.0, 0.0, 0.0][..actions].to_vec(),
+                vec![1.0; actions],
             )
             .expect("distinct action names"),
         );
@@ -193,6 +204,7 @@ impl Racing {
             lap_start: 0.0,
             time: 0.0,
             focused_at: f64::NEG_INFINITY,
+            controls: Controls::default(),
             counters: [0; 3],
             rng: SplitMix64::new(0),
             running: false,
@@ -203,6 +215,11 @@ impl Racing {
     /// right), from the next reading on, as an SCR client's handshake does.
     pub fn set_track_angles(&mut self, angles: [f64; 19]) {
         self.options.track_angles = angles;
+    }
+
+    /// The controls of the last step, as the car took them (the automatic gear resolved).
+    pub fn controls(&self) -> &Controls {
+        &self.controls
     }
 
     /// The track.
@@ -253,6 +270,7 @@ impl Racing {
             ),
             ..*controls
         };
+        self.controls = controls;
         for _ in 0..SUBSTEPS {
             let ground = self.ground();
             self.state.substep(&self.car, &controls, &ground, dt);
@@ -426,14 +444,26 @@ impl Env for Racing {
         if let Some(seed) = seed {
             self.rng = SplitMix64::new(seed);
         }
-        // A standing start a few metres behind the start line, as TORCS's grid places a car.
-        let first = &self.track.segments[0];
-        let start = [
-            first.origin[0] - 5.0 * first.heading.cos(),
-            first.origin[1] - 5.0 * first.heading.sin(),
-        ];
-        self.state = CarState::at_rest(&self.car, start, first.heading);
-        self.location = self.track.locate(start, self.track.segments.len() - 1);
+        let (start, heading, hint) = if self.options.random_start {
+            // Anywhere along the centre line, drawn from the seed apart from the faults' draws.
+            let mut draw = SplitMix64::new(self.rng.next_u64());
+            let (i, along) = self.track.segment_at(draw.next_f64() * self.track.length);
+            (
+                self.track.point(i, along, 0.0),
+                self.track.heading_at(i, along),
+                i,
+            )
+        } else {
+            // A standing start a few metres behind the start line, as TORCS's grid places a car.
+            let first = &self.track.segments[0];
+            let behind = [
+                first.origin[0] - 5.0 * first.heading.cos(),
+                first.origin[1] - 5.0 * first.heading.sin(),
+            ];
+            (behind, first.heading, self.track.segments.len() - 1)
+        };
+        self.state = CarState::at_rest(&self.car, start, heading);
+        self.location = self.track.locate(start, hint);
         self.record = RaceRecord::default();
         self.time = 0.0;
         self.lap_start = 0.0;
@@ -441,8 +471,13 @@ impl Env for Racing {
         self.readings = Readings::default();
         self.focused_at = f64::NEG_INFINITY;
         self.sense(None);
-        // The grid is behind the line: the first crossing starts lap one, not ends it.
-        self.readings.dist_raced = self.readings.dist_from_start - self.track.length;
+        // The grid is behind the line: the first crossing starts lap one, not ends it. From
+        // anywhere else, a lap is a lap's length from where the car stood.
+        self.readings.dist_raced = if self.options.random_start {
+            0.0
+        } else {
+            self.readings.dist_from_start - self.track.length
+        };
         self.lap_start = 0.0;
         self.running = true;
         self.observe(observation);

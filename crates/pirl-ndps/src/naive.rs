@@ -1,0 +1,122 @@
+//! The paper's Naive ablation: the sketch's templates with θ chosen to maximise the score
+//! directly, by Bayesian optimisation over simulated episodes, with no oracle to imitate.
+//!
+//! Templates are taken smallest first (for several outputs, every combination of each output's
+//! first few); each combination's parameters are optimised jointly, and the best program found
+//! is returned. The budget is the search's: its Bayesian optimisation settings per
+//! combination, and `initial_simulated` combinations.
+
+use crate::bayes::minimize;
+use crate::fit::Fitter;
+use crate::search::{
+    better, program_of, score, templates_for, Candidate, Found, Iteration, Part, SearchConfig, SearchError,
+};
+use crate::BayesConfig;
+use pirl_core::episode_seed;
+use pirl_envs::EnvSpec;
+use std::ops::ControlFlow;
+
+/// Runs the Naive search on `spec`; `report` sees each combination's result as it comes, and
+/// stops the search by returning [`ControlFlow::Break`].
+pub fn naive_search(
+    spec: &EnvSpec,
+    config: &SearchConfig,
+    report: &mut dyn FnMut(&Iteration) -> ControlFlow<()>,
+) -> Result<Found, SearchError> {
+    let (_, outputs, templates) = templates_for(spec, config)?;
+    let bayes = match &config.fitter {
+        Fitter::Bayes(bayes) => bayes.clone(),
+        Fitter::MaxSmt { .. } => BayesConfig::default(),
+    };
+    let combinations = config.initial_simulated.max(1);
+    // Each output's first k templates, k the smallest giving enough combinations.
+    let mut k: usize = 1;
+    while k.pow(outputs as u32) < combinations && k < templates.len() {
+        k += 1;
+    }
+    let mut combos: Vec<Vec<usize>> = vec![Vec::new()];
+    for _ in 0..outputs {
+        combos = combos
+            .iter()
+            .flat_map(|c| {
+                (0..k).map(move |t| {
+                    let mut next = c.clone();
+                    next.push(t);
+                    next
+                })
+            })
+            .collect();
+    }
+    combos.sort_by_key(|c| c.iter().map(|&t| templates[t].expr.size()).sum::<usize>());
+
+    let mut best: Option<(Candidate, f64)> = None;
+    let mut log = Vec::new();
+    for (i, combo) in combos.iter().take(combinations).enumerate() {
+        let sizes: Vec<usize> = combo.iter().map(|&t| templates[t].params).collect();
+        let total: usize = sizes.iter().sum();
+        let candidate_of = |theta: &[f64]| {
+            let mut at = 0;
+            let parts = combo
+                .iter()
+                .zip(&sizes)
+                .map(|(&t, &n)| {
+                    let part = Part {
+                        template: templates[t].clone(),
+                        theta: theta[at..at + n].to_vec(),
+                        distance: 0.0,
+                    };
+                    at += n;
+                    part
+                })
+                .collect();
+            Candidate { parts }
+        };
+        let mut failure = None;
+        let found = minimize(
+            |theta| match score(spec, &candidate_of(theta), config) {
+                Ok(value) => -value,
+                Err(e) => {
+                    failure.get_or_insert(e);
+                    f64::INFINITY
+                }
+            },
+            &vec![-config.bound; total],
+            &vec![config.bound; total],
+            &vec![0.0; total],
+            &BayesConfig {
+                seed: episode_seed(config.seed, i as u64),
+                ..bayes.clone()
+            },
+        );
+        if let Some(e) = failure {
+            return Err(e);
+        }
+        let candidate = candidate_of(&found.x);
+        let value = -found.value;
+        let entry = Iteration {
+            iteration: i,
+            histories: 0,
+            candidates: found.evaluations,
+            distance: f64::NAN,
+            program: program_of(spec, &candidate, config).to_text(pirl_lang::Style::Paper),
+            reward: value,
+        };
+        if report(&entry).is_break() {
+            return Err(SearchError::Stopped { iteration: i });
+        }
+        log.push(entry);
+        let wins = match &best {
+            None => true,
+            Some((top, top_value)) => better(config.objective, (&candidate, value), (top, *top_value)),
+        };
+        if wins {
+            best = Some((candidate, value));
+        }
+    }
+    let (candidate, reward) = best.expect("at least one combination");
+    Ok(Found {
+        program: program_of(spec, &candidate, config),
+        reward,
+        log,
+    })
+}
