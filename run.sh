@@ -5,7 +5,7 @@
 # into out/, then shows the paper's programs, evaluates the appendix's classic-control programs,
 # verifies the paper's properties of its racing programs, races on the paper's six tracks
 # (directly and through the SCR protocol), trains the DDPG-family Pendulum oracle, and runs the
-# benchmarks. The racing tables join it as the racing search lands.
+# benchmarks, and reproduces the racing experiment's Tables 1–5 and Figures 3–4.
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -56,6 +56,8 @@ address=$(sed -n 's/^listening on \([^ ]*\).*/\1/p' out/scr-server.log)
 "$pirl" drive --scr "$address" --policy reference --track g-track-1 --laps 3
 wait "$server_pid"
 cat out/scr-server.log
+echo
+"$pirl" reproduce racing --out out
 echo
 "$pirl" train-oracle --env Pendulum-v1 --seed 0 --out out/oracles/Pendulum-v1
 echo

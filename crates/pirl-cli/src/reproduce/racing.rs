@@ -585,13 +585,13 @@ fn figure4(out: &Path, track: &str, sweep: &[Blocked]) -> anyhow::Result<()> {
     let mut labels = Vec::new();
     for driver in ["DRL", "NDPS"] {
         for sensor in BLOCKED {
-            labels.push((driver, sensor, format!("{driver}, {sensor} blocked")));
+            labels.push((driver, sensor, format!("{driver} {sensor}")));
         }
     }
-    let title = format!("Figure 4: metres before a crash on {track}");
+    let title = format!("Figure 4: crash distance, {track}");
     LineChart {
         title: &title,
-        x_label: "probability a reading is blocked",
+        x_label: "probability the sensor's reading is blocked",
         y_label: "metres",
         series: labels
             .iter()
