@@ -591,7 +591,7 @@ fn figure4(out: &Path, track: &str, sweep: &[Blocked]) -> anyhow::Result<()> {
     let title = format!("Figure 4: crash distance, {track}");
     LineChart {
         title: &title,
-        x_label: "probability the sensor's reading is blocked",
+        x_label: "probability that a reading of the sensor is blocked",
         y_label: "metres",
         series: labels
             .iter()
