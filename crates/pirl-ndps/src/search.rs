@@ -18,8 +18,15 @@
 //! taken (`k = 1` is the argmin), and the loop may go on for `patience` iterations without
 //! improving, each restarting from the best program with the histories its rollouts added
 //! (`patience = 0` is `until R_prev >= R`). The search also ends once a program reaches the
-//! environment's maximum return (CartPole's step limit), which nothing can better. Fits within a pool run in parallel; each is seeded
-//! by its place in the pool, so results do not depend on the thread count.
+//! environment's maximum return (CartPole's step limit), which nothing can better. Fits within
+//! a pool run in parallel; each is seeded by its place in the pool, so results do not depend on
+//! the thread count.
+//!
+//! A program for continuous actions has one expression per action (racing's steering and
+//! throttle), each a template of the sketch fitted to its own column of the oracle's actions:
+//! initialisation combines each output's closest templates, and a neighbour regenerates one
+//! subtree of one output's template. "Best" is the [`Objective`]'s: the mean return, or a race's
+//! average lap.
 
 use crate::distance::Weighting;
 use crate::fit::{fit, FitError, FitOptions, Fitter};
