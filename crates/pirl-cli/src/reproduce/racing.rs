@@ -625,7 +625,7 @@ fn race_cell(race: &RaceReport) -> String {
     match (race.avg_lap, race.crashed_at) {
         (Some(avg), _) => format!("{} / {:.2}", lap(avg), race.reward_per_step),
         (None, Some(_)) => format!("crash after {:.0} m", race.distance),
-        (None, None) => format!("unfinished ({:.0} m)", race.distance),
+        (None, None) => format!("unfinished after {:.0} m", race.distance),
     }
 }
 
