@@ -9,7 +9,8 @@
 use crate::bayes::minimize;
 use crate::fit::Fitter;
 use crate::search::{
-    better, program_of, score, templates_for, Candidate, Found, Iteration, Part, SearchConfig, SearchError,
+    better, first_choices, program_of, score, templates_for, Candidate, Found, Iteration, Part, SearchConfig,
+    SearchError,
 };
 use crate::BayesConfig;
 use pirl_core::episode_seed;
@@ -29,24 +30,7 @@ pub fn naive_search(
         Fitter::MaxSmt { .. } => BayesConfig::default(),
     };
     let combinations = config.initial_simulated.max(1);
-    // Each output's first k templates, k the smallest giving enough combinations.
-    let mut k: usize = 1;
-    while k.pow(outputs as u32) < combinations && k < templates.len() {
-        k += 1;
-    }
-    let mut combos: Vec<Vec<usize>> = vec![Vec::new()];
-    for _ in 0..outputs {
-        combos = combos
-            .iter()
-            .flat_map(|c| {
-                (0..k).map(move |t| {
-                    let mut next = c.clone();
-                    next.push(t);
-                    next
-                })
-            })
-            .collect();
-    }
+    let mut combos = first_choices(outputs, combinations, templates.len());
     combos.sort_by_key(|c| c.iter().map(|&t| templates[t].expr.size()).sum::<usize>());
 
     let mut best: Option<(Candidate, f64)> = None;

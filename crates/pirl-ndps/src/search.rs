@@ -324,25 +324,42 @@ fn initial_candidates(
         let parts = per_output.pop().expect("one output");
         return Ok(parts.into_iter().map(|p| Candidate { parts: vec![p] }).collect());
     }
+    let mut combos: Vec<Candidate> = first_choices(outputs, config.initial_simulated.max(1), initial.len())
+        .into_iter()
+        .map(|choice| Candidate {
+            parts: choice
+                .iter()
+                .zip(&per_output)
+                .map(|(&i, parts)| parts[i].clone())
+                .collect(),
+        })
+        .collect();
+    combos.sort_by(|a, b| a.distance().total_cmp(&b.distance()));
+    Ok(combos)
+}
+
+/// Every choice, for each of `outputs` outputs, of one of the first `k` of `available` items,
+/// with `k` the smallest that makes at least `wanted` choices (at most `available`), the first
+/// output's choice varying slowest.
+pub(crate) fn first_choices(outputs: usize, wanted: usize, available: usize) -> Vec<Vec<usize>> {
     let mut k: usize = 1;
-    while k.pow(outputs as u32) < config.initial_simulated.max(1) && k < initial.len() {
+    while k.pow(outputs as u32) < wanted && k < available {
         k += 1;
     }
-    let mut combos: Vec<Candidate> = vec![Candidate { parts: Vec::new() }];
-    for parts in &per_output {
-        combos = combos
+    let mut choices: Vec<Vec<usize>> = vec![Vec::new()];
+    for _ in 0..outputs {
+        choices = choices
             .iter()
             .flat_map(|c| {
-                parts.iter().take(k).map(move |p| {
+                (0..k).map(move |i| {
                     let mut next = c.clone();
-                    next.parts.push(p.clone());
+                    next.push(i);
                     next
                 })
             })
             .collect();
     }
-    combos.sort_by(|a, b| a.distance().total_cmp(&b.distance()));
-    Ok(combos)
+    choices
 }
 
 /// Whether `a` (a candidate and its score) is better than `b` under `objective`.

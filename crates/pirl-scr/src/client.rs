@@ -4,8 +4,7 @@
 //! reach the client. Messages that do not parse are skipped and counted.
 
 use crate::codec::{self, ScrAction, ServerMessage, MAX_MESSAGE};
-use crate::server::transient;
-use crate::socket::Socket;
+use crate::socket::{transient, Socket};
 use crate::{io, ScrError};
 use std::net::{ToSocketAddrs, UdpSocket};
 use std::time::{Duration, Instant};
@@ -36,7 +35,12 @@ impl Client {
             .to_socket_addrs()
             .map_err(io(format!("resolving {server}")))?
             .next()
-            .ok_or_else(|| ScrError::NoServer(server.into(), 0.0))?;
+            .ok_or_else(|| {
+                io(format!("resolving {server}"))(std::io::Error::new(
+                    std::io::ErrorKind::NotFound,
+                    "no address",
+                ))
+            })?;
         let local = if address.is_ipv4() { "0.0.0.0:0" } else { "[::]:0" };
         let udp = UdpSocket::bind(local).map_err(io("opening a UDP socket"))?;
         udp.connect(address).map_err(io(format!("addressing {server}")))?;

@@ -10,7 +10,7 @@
 //! ignored and counted: they never stop, stall or take over a session.
 
 use crate::codec::{self, ClientMessage, CodecError, ScrAction, ServerMessage, MAX_MESSAGE};
-use crate::socket::Socket;
+use crate::socket::{transient, Socket};
 use crate::{io, ScrError};
 use pirl_core::Env;
 use pirl_envs::racing::env::{RaceRecord, Racing, CONTROL_HZ};
@@ -290,13 +290,4 @@ impl Server {
             Err(e) => Err(io(format!("sending to {client}"))(e)),
         }
     }
-}
-
-/// Errors that mean "nothing came", or that an earlier datagram bounced: try again.
-pub(crate) fn transient(e: &std::io::Error) -> bool {
-    use std::io::ErrorKind::*;
-    matches!(
-        e.kind(),
-        WouldBlock | TimedOut | Interrupted | ConnectionRefused | ConnectionReset
-    )
 }

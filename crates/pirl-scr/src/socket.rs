@@ -58,3 +58,12 @@ impl Socket {
         Ok(())
     }
 }
+
+/// Errors that mean "nothing came", or that an earlier datagram bounced: try again.
+pub(crate) fn transient(e: &io::Error) -> bool {
+    use io::ErrorKind::*;
+    matches!(
+        e.kind(),
+        WouldBlock | TimedOut | Interrupted | ConnectionRefused | ConnectionReset
+    )
+}
