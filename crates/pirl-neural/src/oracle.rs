@@ -103,25 +103,38 @@ pub struct RunOptions<'a> {
     pub progress: &'a mut dyn FnMut(&Progress) -> bool,
 }
 
-/// The environment a configuration's oracle is evaluated on and acts in.
+/// The environment a configuration's oracle acts in.
 pub fn env_spec(config: &OracleConfig) -> Result<EnvSpec, TrainError> {
-    spec_of(config, false)
+    spec_of(config, false, config.max_steps, None)
 }
 
 /// The environment it trains on: the same, with random starts if the configuration asks.
 fn training_spec(config: &OracleConfig) -> Result<EnvSpec, TrainError> {
-    spec_of(config, config.random_start.unwrap_or(false))
+    let random_start = config.random_start.unwrap_or(false);
+    spec_of(config, random_start, config.max_steps, None)
 }
 
-fn spec_of(config: &OracleConfig, random_start: bool) -> Result<EnvSpec, TrainError> {
+/// The environment it is evaluated on: the same, with the evaluation's laps and step limit if
+/// the configuration sets them.
+fn eval_spec(config: &OracleConfig) -> Result<EnvSpec, TrainError> {
+    let max_steps = config.eval.max_steps.or(config.max_steps);
+    spec_of(config, false, max_steps, config.eval.laps)
+}
+
+fn spec_of(
+    config: &OracleConfig,
+    random_start: bool,
+    max_steps: Option<usize>,
+    laps: Option<usize>,
+) -> Result<EnvSpec, TrainError> {
     EnvSpec::new(
         &config.env,
         &EnvOptions {
-            max_steps: config.max_steps,
+            max_steps,
             track: config.track.clone(),
             brake: config.brake,
             random_start: random_start.then_some(true),
-            laps: None,
+            laps,
         },
     )
     .map_err(|e| TrainError::Unsuitable(e.to_string()))
@@ -182,7 +195,7 @@ fn train_from(
                 .clone()
                 .ok_or_else(|| TrainError::Unsuitable("no [dqn] section".into()))?;
             let agent = DqnAgent::new(dqn, obs_dim, names.len(), &mut init);
-            drive(config, seed, &spec, agent, options, resume)
+            drive(config, seed, agent, options, resume)
         }
         (Algo::Ddpg | Algo::Td3, ActionSpace::Continuous(bounds)) => {
             let ac = config
@@ -196,7 +209,7 @@ fn train_from(
                 bounds.high().to_vec(),
                 &mut init,
             );
-            drive(config, seed, &spec, agent, options, resume)
+            drive(config, seed, agent, options, resume)
         }
         (algo, _) => Err(TrainError::Unsuitable(format!(
             "{} cannot train on {}: DQN needs discrete actions, DDPG and TD3 continuous ones",
@@ -209,7 +222,6 @@ fn train_from(
 fn drive<A: Agent>(
     config: &OracleConfig,
     seed: u64,
-    spec: &EnvSpec,
     mut agent: A,
     options: RunOptions,
     resume: Option<Snapshot>,
@@ -219,7 +231,8 @@ fn drive<A: Agent>(
         path: dir.to_path_buf(),
         source,
     })?;
-    let mut evaluator = Evaluator::new(spec.clone(), config.eval.clone(), seed ^ EVAL_SALT);
+    let evaluation = eval_spec(config)?;
+    let mut evaluator = Evaluator::new(evaluation.clone(), config.eval.clone(), seed ^ EVAL_SALT);
     let mut checkpoint = |snapshot: &Snapshot| {
         let manifest = TrainStateManifest {
             format: "pirl-train-state".into(),
@@ -252,7 +265,7 @@ fn drive<A: Agent>(
     save_oracle(dir, config, seed, steps, &network)?;
     let policy = NeuralPolicy::new(network.clone());
     let episodes = rollout(
-        || spec.make(),
+        || evaluation.make(),
         &policy,
         options.final_episodes.max(1),
         seed ^ FINAL_SALT,

@@ -71,6 +71,13 @@ pub struct EvalConfig {
     /// Stop early once an evaluation reaches this mean return.
     #[serde(default)]
     pub stop_at: Option<f64>,
+    /// For races: evaluate on a race of this many laps from the grid, the race the oracle will
+    /// be judged by, rather than on an episode as long as the training ones.
+    #[serde(default)]
+    pub laps: Option<usize>,
+    /// The evaluation episodes' step limit, if not the training episodes'.
+    #[serde(default)]
+    pub max_steps: Option<usize>,
 }
 
 /// The part of an algorithm's hyperparameters the loop uses.
