@@ -46,4 +46,4 @@ pub use parser::{parse_program, MAX_WINDOW};
 pub use policy::{BindError, ProgramPolicy};
 pub use print::Style;
 pub use shape::Shape;
-pub use sketch::{Sketch, Template, TemplateError};
+pub use sketch::{Sketch, Template, TemplateError, PID_SKETCH, UNRESTRICTED_SKETCH};

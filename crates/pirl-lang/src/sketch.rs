@@ -36,7 +36,7 @@ mod enumerate;
 
 pub use enumerate::{Template, TemplateError};
 
-/// The PID sketch of the paper (SPEC section 3), for racing on TrackPos and RPM.
+/// The PID sketch of the paper (SPEC section 3), for racing: PID controllers on TrackPos and RPM.
 pub const PID_SKETCH: &str = include_str!("../sketches/pid.sketch");
 
 /// The classic-control sketch: decision trees over the discrete actions.

@@ -52,19 +52,21 @@ fn reordered_sums_are_one_template() {
 
 #[test]
 fn pid_programs_evaluate_as_the_hand_computed_pid_formula_over_a_window_of_five() {
-    let sensors = names(&["TrackPos", "RPM"]);
+    // The sketch's conditions also read Track_9 and SpeedX; its controllers do not.
+    let sensors = names(&["TrackPos", "RPM", "Track_9", "SpeedX"]);
     let templates = Sketch::pid().with_max_size(21).templates(&sensors, 0).unwrap();
+    assert_eq!(templates.len(), 2, "one controller per sensor it acts on");
     let (kp, target, ki, kd) = (0.7, 0.25, -0.03, 2.5);
-    // TrackPos then RPM, oldest first; the window holds five steps.
+    // TrackPos, RPM, Track_9, SpeedX, oldest first; the window holds five steps.
     let steps = [
-        [0.1, 0.5],
-        [-0.2, 0.52],
-        [0.05, 0.6],
-        [0.3, 0.58],
-        [-0.15, 0.61],
-        [0.4, 0.7],
+        [0.1, 0.5, 0.9, 0.3],
+        [-0.2, 0.52, 0.8, 0.31],
+        [0.05, 0.6, 0.7, 0.32],
+        [0.3, 0.58, 0.6, 0.33],
+        [-0.15, 0.61, 0.5, 0.34],
+        [0.4, 0.7, 0.4, 0.35],
     ];
-    let mut history = pirl_core::History::new(2, 5);
+    let mut history = pirl_core::History::new(4, 5);
     history.reset(&steps[0]);
     for step in &steps[1..] {
         history.push(step);
@@ -96,7 +98,7 @@ fn the_pid_sketch_starts_with_plain_pid_controllers() {
     let templates = pid
         .clone()
         .with_max_size(21)
-        .templates(&names(&["TrackPos", "RPM"]), 0)
+        .templates(&names(&["TrackPos", "RPM", "Track_9", "SpeedX"]), 0)
         .unwrap();
     assert_eq!(templates.len(), 2);
     assert_eq!(
@@ -108,7 +110,9 @@ fn the_pid_sketch_starts_with_plain_pid_controllers() {
         "?0 * peek((?1 - h_TrackPos), -1) + ?2 * fold(+, (?1 - h_TrackPos)) + ?3 * (peek(h_TrackPos, -2) - peek(h_TrackPos, -1))"
     );
 
-    let all = pid.templates(&names(&["TrackPos", "RPM", "speedX"]), 0).unwrap();
+    let all = pid
+        .templates(&names(&["TrackPos", "RPM", "Track_9", "SpeedX", "angle"]), 0)
+        .unwrap();
     let sizes: Vec<usize> = all.iter().map(|t| t.expr.size()).collect();
     assert!(sizes.windows(2).all(|w| w[0] <= w[1]), "smallest first");
     assert!(all
