@@ -3,6 +3,7 @@
 
 use crate::show::read_source;
 use crate::InputError;
+use anyhow::Context as _;
 use pirl_core::{Action, Env, History, Policy};
 use pirl_envs::racing::car::Controls;
 use pirl_envs::racing::driver::ReferenceDriver;
@@ -33,7 +34,14 @@ pub struct Args {
     /// Print the result as JSON.
     #[arg(long)]
     json: bool,
+    /// Also write every step's readings and controls to this CSV file (SCR units).
+    #[arg(long)]
+    trace: Option<PathBuf>,
 }
+
+/// The columns of `--trace`.
+const TRACE_HEADER: &str =
+    "step,dist_raced,dist_from_start,track_pos,angle,speed_x,rpm,gear,steer,accel,brake\n";
 
 /// Who chooses each action: the step's readings (SCR units) are there for the reference driver,
 /// the history of observations for a program or an oracle.
@@ -63,7 +71,37 @@ pub struct RaceReport {
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let mut race = race_on(&args.track, args.laps)?;
     let mut driver = driver(&args.driver, &race)?;
-    let report = drive(&mut race, &mut *driver, args.seed, args.max_seconds, &mut |_| {});
+    let mut trace = String::from(TRACE_HEADER);
+    let mut step = 0;
+    let report = drive(
+        &mut race,
+        &mut *driver,
+        args.seed,
+        args.max_seconds,
+        &mut |race| {
+            if args.trace.is_some() {
+                step += 1;
+                let (r, c) = (race.readings(), race.controls());
+                trace.push_str(&format!(
+                    "{step},{:.3},{:.3},{:.5},{:.5},{:.3},{:.1},{},{:.5},{:.5},{:.5}\n",
+                    r.dist_raced,
+                    r.dist_from_start,
+                    r.track_pos,
+                    r.angle,
+                    r.speed[0],
+                    r.rpm,
+                    r.gear,
+                    c.steer,
+                    c.accel,
+                    c.brake
+                ));
+            }
+        },
+    );
+    if let Some(path) = &args.trace {
+        pirl_core::write_atomically(path, trace.as_bytes())
+            .with_context(|| format!("writing {}", path.display()))?;
+    }
     print_report(&report, args.json)
 }
 

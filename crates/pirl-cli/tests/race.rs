@@ -19,6 +19,44 @@ fn a_reference_race_reports_its_laps_as_json() {
 }
 
 #[test]
+fn a_trace_holds_every_step_of_the_race() {
+    let file = std::env::temp_dir().join(format!("pirl-trace-{}.csv", std::process::id()));
+    let out = pirl(
+        &[
+            "race",
+            "--track",
+            "g-track-1",
+            "--laps",
+            "1",
+            "--json",
+            "--trace",
+            file.to_str().unwrap(),
+        ],
+        "",
+    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let csv = std::fs::read_to_string(&file).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header[0], "step");
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    // One row a step: a lap's time at 50 steps a second.
+    let lap = report["avg_lap"].as_f64().unwrap();
+    assert_eq!(rows.len(), (lap * 50.0).round() as usize);
+    assert!(rows.iter().all(|r| r.len() == header.len()));
+    let raced = header.iter().position(|h| *h == "dist_raced").unwrap();
+    let last = rows.last().unwrap()[raced];
+    assert!(
+        (last - report["distance"].as_f64().unwrap()).abs() < 0.01,
+        "{last} {report}"
+    );
+    std::fs::remove_file(&file).unwrap();
+}
+
+#[test]
 fn the_papers_aalborg_program_drives_aalborg() {
     let program = example("aalborg.pirl");
     let out = pirl(

@@ -156,6 +156,15 @@ fn racing_runs_end_to_end_and_its_ablations_search_differently() {
     assert_eq!(report["table1"].as_array().unwrap().len(), 12);
     assert_eq!(report["table3"].as_array().unwrap().len(), 8);
     assert_eq!(report["transfer"].as_array().unwrap().len(), 8);
+    // Every program's fidelity to its oracle: an R² is at most 1 (a perfect copy).
+    let imitation = report["imitation"].as_array().unwrap();
+    assert_eq!(imitation.len(), 10);
+    for entry in imitation {
+        for r2 in ["steer_r2", "accel_r2"] {
+            assert!(entry[r2].as_f64().is_some_and(|v| v <= 1.0), "{entry}");
+        }
+    }
+    assert!(printed.contains("## Imitation"), "{printed}");
 
     let second = pirl(&args, "");
     assert!(
@@ -173,5 +182,61 @@ fn racing_runs_end_to_end_and_its_ablations_search_differently() {
         .filter(|s| s["reused"] == true)
         .count();
     assert_eq!(reused, 12, "2 oracles and 10 searches are reused");
+    for blocked in report["table3"].as_array().unwrap() {
+        assert_eq!(blocked["distances"].as_array().unwrap().len(), 5, "{blocked}");
+    }
+
+    // A sketch of one's own: the searches it guides run again, over it; NoSketch's is reused.
+    let sketch = dir.join("trackpos.sketch");
+    std::fs::write(
+        &sketch,
+        pirl_lang::PID_SKETCH
+            .replace("sensors $h = TrackPos, RPM", "sensors $h = TrackPos")
+            .replace(
+                "sensors $c = TrackPos, RPM, Track_9, SpeedX",
+                "sensors $c = TrackPos",
+            ),
+    )
+    .unwrap();
+    let mut own = args.to_vec();
+    own.extend(["--track", "g-track-1", "--sketch", sketch.to_str().unwrap()]);
+    let third = pirl(&own, "");
+    assert!(
+        third.status.success(),
+        "{}",
+        String::from_utf8_lossy(&third.stderr)
+    );
+    let report: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("racing.json")).unwrap()).unwrap();
+    let searched: Vec<&str> = report["stages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|s| s["reused"] == false && s["stage"].as_str().unwrap().starts_with("search"))
+        .map(|s| s["stage"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        searched,
+        [
+            "search g-track-1 Naive",
+            "search g-track-1 NoAug",
+            "search g-track-1 NoIF",
+            "search g-track-1 NDPS"
+        ]
+    );
+    for variant in ["naive", "noaug", "noif", "ndps"] {
+        let text =
+            std::fs::read_to_string(dir.join("programs").join(format!("g-track-1-{variant}.pirl"))).unwrap();
+        assert!(!text.contains("RPM"), "{variant} read RPM: {text}");
+    }
+
+    std::fs::write(&sketch, "start E\nE ::= ?c +\n").unwrap();
+    let broken = pirl(&own, "");
+    assert_eq!(broken.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&broken.stderr);
+    assert!(
+        stderr.contains("trackpos.sketch:3:1: expected an expression"),
+        "{stderr}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }

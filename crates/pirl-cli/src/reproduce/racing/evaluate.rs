@@ -1,0 +1,236 @@
+//! The races the tables report: every driver on its training track, with blocked sensors and on
+//! the transfer tracks, and how closely each program copies the oracle.
+
+use super::report::{figure3, figure4, Blocked, Entry, Imitation, Report, Transfer};
+use super::{Args, Trained, Variant, BLOCKED, EVALUATION_SEED, FAULT_SEEDS, LAPS, MAX_SECONDS};
+use crate::race::{drive, oracle_driver, program_driver, Driver, RaceReport};
+use crate::InputError;
+use pirl_core::History;
+use pirl_envs::racing::env::{Racing, RacingOptions};
+use pirl_envs::racing::sensors::Readings;
+use pirl_lang::{Program, Style};
+use pirl_neural::NeuralPolicy;
+
+/// Who drives a race: the oracle or a program.
+#[derive(Clone, Copy)]
+enum Who<'a> {
+    Oracle(&'a NeuralPolicy),
+    Program(&'a Program),
+}
+
+/// A race of `LAPS` laps on `track` with `sensors` blocked with probability `p`, faults drawn
+/// from `seed`; `watch` sees every step.
+fn race(
+    track: &str,
+    who: Who,
+    sensors: &[&str],
+    p: f64,
+    seed: u64,
+    watch: &mut dyn FnMut(&pirl_envs::racing::env::Racing),
+) -> anyhow::Result<RaceReport> {
+    let options = RacingOptions {
+        laps: LAPS,
+        faults: (sensors.iter().map(|s| s.to_string()).collect(), p),
+        ..RacingOptions::default()
+    };
+    let mut race = pirl_envs::racing::race_on(track, options).map_err(|e| InputError(e.to_string()))?;
+    let mut driver = driver_of(who, &race)?;
+    Ok(drive(&mut race, &mut *driver, seed, MAX_SECONDS, watch))
+}
+
+/// The driver `who` is, for `race`.
+fn driver_of(who: Who, race: &Racing) -> anyhow::Result<Driver> {
+    Ok(match who {
+        Who::Oracle(oracle) => oracle_driver(oracle.clone()),
+        Who::Program(program) => program_driver(program, race).map_err(|e| InputError(e.to_string()))?,
+    })
+}
+
+/// How much of the oracle's steering and throttle each of `programs` reproduces: R² of the
+/// program's controls against the oracle's over every step of the oracle's race (1 is a
+/// perfect copy, 0 no better than the oracle's mean, below 0 worse).
+fn imitation(
+    track: &str,
+    oracle: &NeuralPolicy,
+    programs: &[(Variant, Program)],
+) -> anyhow::Result<Vec<[f64; 2]>> {
+    let options = RacingOptions {
+        laps: LAPS,
+        ..RacingOptions::default()
+    };
+    let mut race = pirl_envs::racing::race_on(track, options).map_err(|e| InputError(e.to_string()))?;
+    let mut copies = programs
+        .iter()
+        .map(|(_, p)| driver_of(Who::Program(p), &race))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let mut teacher = oracle_driver(oracle.clone());
+    // Per step: the oracle's steering and throttle, then each program's.
+    let mut steps: Vec<Vec<[f64; 2]>> = Vec::new();
+    let mut both = |readings: &Readings, history: &History| {
+        let controls = teacher(readings, history);
+        let mut row = vec![[controls.steer, controls.accel]];
+        row.extend(copies.iter_mut().map(|copy| {
+            let c = copy(readings, history);
+            [c.steer, c.accel]
+        }));
+        steps.push(row);
+        controls
+    };
+    drive(&mut race, &mut both, EVALUATION_SEED, MAX_SECONDS, &mut |_| {});
+    let r2 = |k: usize, output: usize| {
+        let pairs: Vec<(f64, f64)> = steps.iter().map(|row| (row[0][output], row[k][output])).collect();
+        r_squared(&pairs)
+    };
+    Ok((1..=programs.len()).map(|k| [r2(k, 0), r2(k, 1)]).collect())
+}
+
+/// The coefficient of determination of `(truth, estimate)` pairs: 1 - SSE / SST (1 when every
+/// estimate is its truth, 0 when no closer than the truths' mean, negative when further).
+fn r_squared(pairs: &[(f64, f64)]) -> f64 {
+    let mean = pairs.iter().map(|p| p.0).sum::<f64>() / pairs.len().max(1) as f64;
+    let total: f64 = pairs.iter().map(|p| (p.0 - mean).powi(2)).sum();
+    let error: f64 = pairs.iter().map(|p| (p.1 - p.0).powi(2)).sum();
+    1.0 - error / total.max(f64::MIN_POSITIVE)
+}
+
+/// Every race of `t`'s drivers the tables report, into `report`, and its figures.
+pub(super) fn evaluate_track(args: &Args, t: &Trained, report: &mut Report) -> anyhow::Result<()> {
+    let track = t.track;
+    let ndps = &t
+        .programs
+        .iter()
+        .find(|(v, _)| *v == Variant::Ndps)
+        .expect("NDPS ran")
+        .1;
+    // Table 1 (and 2): every driver on its training track; Figure 3 from the same races.
+    let mut steering: Vec<(&str, Vec<(f64, f64)>)> = Vec::new();
+    let drivers: Vec<(&'static str, Who, Option<&Program>)> =
+        std::iter::once(("DRL", Who::Oracle(&t.oracle), None))
+            .chain(
+                t.programs
+                    .iter()
+                    .map(|(v, p)| (v.label(), Who::Program(p), Some(p))),
+            )
+            .collect();
+    for (k, (label, who, program)) in drivers.into_iter().enumerate() {
+        let mut trace = Vec::new();
+        let result = race(track.name, who, &[], 0.0, EVALUATION_SEED, &mut |r| {
+            if r.record().laps.is_empty() {
+                trace.push((r.readings().dist_raced.max(0.0), r.controls().steer));
+            }
+        })?;
+        if label == "DRL" || label == "NDPS" {
+            steering.push((label, trace));
+        }
+        report.table1.push(Entry {
+            track: track.name.to_string(),
+            driver: label,
+            program: program.map(|p| p.to_text(Style::Paper).trim_end().to_string()),
+            ifs: program.map(|p| p.outputs.iter().map(|o| o.body.if_count()).sum()),
+            race: result,
+            paper: track.table1[k],
+        });
+    }
+    figure3(&args.out, track.name, &steering)?;
+    let fidelity = imitation(track.name, &t.oracle, &t.programs)?;
+    for ((variant, _), [steer_r2, accel_r2]) in t.programs.iter().zip(fidelity) {
+        report.imitation.push(Imitation {
+            track: track.name.to_string(),
+            driver: variant.label(),
+            steer_r2,
+            accel_r2,
+        });
+    }
+
+    // Table 3 and Figure 4: RPM and TrackPos blocked.
+    for (d, (label, who)) in [("DRL", Who::Oracle(&t.oracle)), ("NDPS", Who::Program(ndps))]
+        .into_iter()
+        .enumerate()
+    {
+        for (i, p) in [0.5, 0.9].into_iter().enumerate() {
+            let paper = Some(track.table3[d][i]);
+            report
+                .table3
+                .push(Blocked::race(track.name, label, who, &BLOCKED, p, paper)?);
+        }
+        let sweep: &[f64] = if args.quick {
+            &[0.5]
+        } else {
+            &[0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
+        };
+        for sensor in BLOCKED {
+            for &p in sweep {
+                report
+                    .figure4
+                    .push(Blocked::race(track.name, label, who, &[sensor], p, None)?);
+            }
+        }
+    }
+    figure4(&args.out, track.name, &report.figure4)?;
+
+    // Tables 4–5: the tracks neither saw.
+    for (transfer, paper) in track.transfer.iter().zip(track.transfer_paper) {
+        for (label, who) in [("DRL", Who::Oracle(&t.oracle)), ("NDPS", Who::Program(ndps))] {
+            let result = race(transfer, who, &[], 0.0, EVALUATION_SEED, &mut |_| {})?;
+            report.transfer.push(Transfer {
+                trained_on: track.name.to_string(),
+                track: transfer.to_string(),
+                driver: label,
+                race: result,
+                paper: if label == "DRL" {
+                    (Some(paper.0), None)
+                } else {
+                    (None, Some((paper.1, paper.2)))
+                },
+            });
+        }
+    }
+    Ok(())
+}
+
+impl Blocked {
+    /// `FAULT_SEEDS` races of `who` on `track` with `sensors` blocked with probability `p`.
+    fn race(
+        track: &str,
+        driver: &'static str,
+        who: Who,
+        sensors: &[&'static str],
+        p: f64,
+        paper: Option<f64>,
+    ) -> anyhow::Result<Self> {
+        let mut distances = Vec::new();
+        let mut finished = 0;
+        for k in 0..FAULT_SEEDS {
+            let result = race(track, who, sensors, p, EVALUATION_SEED + k, &mut |_| {})?;
+            distances.push(result.distance);
+            finished += usize::from(result.avg_lap.is_some());
+        }
+        Ok(Self {
+            track: track.to_string(),
+            driver,
+            sensors: sensors.to_vec(),
+            p,
+            distance: distances.iter().sum::<f64>() / distances.len() as f64,
+            distances,
+            finished,
+            paper,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::r_squared;
+
+    #[test]
+    fn r_squared_is_one_for_a_copy_and_zero_for_the_mean() {
+        let truth = [1.0, -1.0, 0.5, 2.0];
+        let copy: Vec<(f64, f64)> = truth.iter().map(|&t| (t, t)).collect();
+        assert_eq!(r_squared(&copy), 1.0);
+        let mean = truth.iter().sum::<f64>() / 4.0;
+        let constant: Vec<(f64, f64)> = truth.iter().map(|&t| (t, mean)).collect();
+        assert!(r_squared(&constant).abs() < 1e-12);
+        let opposite: Vec<(f64, f64)> = truth.iter().map(|&t| (t, -t)).collect();
+        assert!(r_squared(&opposite) < 0.0);
+    }
+}
