@@ -24,6 +24,24 @@ pub struct Stage {
     reused: bool,
 }
 
+/// The name of a run's budgets, which a reused stage must have been run with.
+fn budget(quick: bool) -> &'static str {
+    if quick {
+        "quick"
+    } else {
+        "default"
+    }
+}
+
+/// The shipped oracle configuration of `env`, cut to 3,000 steps for a quick run.
+fn shipped_oracle_config(env: &str, quick: bool) -> anyhow::Result<OracleConfig> {
+    let mut config = OracleConfig::default_for(env)?;
+    if quick {
+        config.set_total_steps(3_000);
+    }
+    Ok(config)
+}
+
 /// The oracle in `dir` if it was trained there with `config` and `seed` (and `fresh` is not
 /// asked), trained into it otherwise; and whether it was reused. The stage goes into `stages`
 /// as `name`.

@@ -46,19 +46,11 @@ pub struct Args {
 
 impl Args {
     fn budget(&self) -> &'static str {
-        if self.quick {
-            "quick"
-        } else {
-            "default"
-        }
+        super::budget(self.quick)
     }
 
     fn oracle_config(&self, env: &str) -> anyhow::Result<OracleConfig> {
-        let mut config = OracleConfig::default_for(env)?;
-        if self.quick {
-            config.set_total_steps(3_000);
-        }
-        Ok(config)
+        super::shipped_oracle_config(env, self.quick)
     }
 
     fn search_config(&self, fitter: FitterArg) -> SearchConfig {

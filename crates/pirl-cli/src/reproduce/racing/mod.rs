@@ -159,19 +159,12 @@ const MAX_SECONDS: f64 = 900.0;
 
 impl Args {
     fn budget(&self) -> &'static str {
-        if self.quick {
-            "quick"
-        } else {
-            "default"
-        }
+        super::budget(self.quick)
     }
 
     fn oracle_config(&self, track: &str) -> anyhow::Result<OracleConfig> {
-        let mut config = OracleConfig::default_for("Racing-v0")?;
+        let mut config = super::shipped_oracle_config("Racing-v0", self.quick)?;
         config.track = Some(track.to_string());
-        if self.quick {
-            config.set_total_steps(3_000);
-        }
         Ok(config)
     }
 
