@@ -97,7 +97,7 @@ pub struct RunOptions<'a> {
     pub dir: &'a Path,
     /// Steps between checkpoints.
     pub checkpoint_every: usize,
-    /// Episodes of the final evaluation.
+    /// Episodes of the final evaluation, unless the configuration's `[eval]` sets them.
     pub final_episodes: usize,
     /// Progress reports; returning false stops the run at the end of the episode.
     pub progress: &'a mut dyn FnMut(&Progress) -> bool,
@@ -267,7 +267,7 @@ fn drive<A: Agent>(
     let episodes = rollout(
         || evaluation.make(),
         &policy,
-        options.final_episodes.max(1),
+        config.eval.final_episodes.unwrap_or(options.final_episodes).max(1),
         seed ^ FINAL_SALT,
     )?;
     Ok(Outcome::Trained(Box::new(TrainedOracle {

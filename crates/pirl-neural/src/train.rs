@@ -78,6 +78,10 @@ pub struct EvalConfig {
     /// The evaluation episodes' step limit, if not the training episodes'.
     #[serde(default)]
     pub max_steps: Option<usize>,
+    /// Episodes of the final evaluation, if not as many as the caller asks: a race from the
+    /// grid is the same race every time, so one says all that a hundred would.
+    #[serde(default)]
+    pub final_episodes: Option<usize>,
 }
 
 /// The part of an algorithm's hyperparameters the loop uses.
