@@ -267,7 +267,11 @@ fn drive<A: Agent>(
     let episodes = rollout(
         || evaluation.make(),
         &policy,
-        config.eval.final_episodes.unwrap_or(options.final_episodes).max(1),
+        config
+            .eval
+            .final_episodes
+            .unwrap_or(options.final_episodes)
+            .max(1),
         seed ^ FINAL_SALT,
     )?;
     Ok(Outcome::Trained(Box::new(TrainedOracle {
