@@ -100,11 +100,32 @@ fn save_search<S: Serialize>(
     Ok(())
 }
 
-/// An earlier run's search summary and program, if both are there and readable.
-fn finished<S: DeserializeOwned>(summary: &Path, program: &Path) -> Option<(S, Program)> {
-    let summary = serde_json::from_slice(&std::fs::read(summary).ok()?).ok()?;
-    let program = parse_program(&std::fs::read_to_string(program).ok()?).ok()?;
-    Some((summary, program))
+/// What a search's `summary.json` must tell for the search to be reused.
+trait SearchRecord: DeserializeOwned {
+    /// How long the search took.
+    fn seconds(&self) -> f64;
+}
+
+/// An earlier run's program for `stage`, if its summary and program are there, readable, and
+/// accepted by `same`; then the stage goes into `stages` as reused.
+fn reused_search<S: SearchRecord>(
+    summary_path: &Path,
+    program_path: &Path,
+    stage: &str,
+    stages: &mut Vec<Stage>,
+    same: impl FnOnce(&S, &Program) -> bool,
+) -> Option<Program> {
+    let summary: S = serde_json::from_slice(&std::fs::read(summary_path).ok()?).ok()?;
+    let program = parse_program(&std::fs::read_to_string(program_path).ok()?).ok()?;
+    if !same(&summary, &program) {
+        return None;
+    }
+    stages.push(Stage {
+        stage: stage.to_string(),
+        seconds: summary.seconds(),
+        reused: true,
+    });
+    Some(program)
 }
 
 #[derive(clap::Args)]

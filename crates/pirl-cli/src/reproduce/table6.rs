@@ -11,7 +11,7 @@
 //!   episodes, which neither training nor the searches saw, beside the paper's figures, and the
 //!   time each stage took.
 
-use super::{finished, oracle_in, save_search, Stage};
+use super::{oracle_in, reused_search, save_search, SearchRecord, Stage};
 use crate::search::{classic_config, search_into, Budget, FitterArg};
 use crate::InputError;
 use pirl_core::{rollout, Policy, ReturnStats};
@@ -97,6 +97,12 @@ struct SearchSummary {
     budget: String,
     seconds: f64,
     search_reward: f64,
+}
+
+impl SearchRecord for SearchSummary {
+    fn seconds(&self) -> f64 {
+        self.seconds
+    }
 }
 
 /// One cell of the table.
@@ -248,16 +254,13 @@ fn program(
     let summary_path = dir.join("summary.json");
     let stage = format!("search {env} {}", fitter.name());
     if reuse {
-        if let Some((summary, program)) = finished::<SearchSummary>(&summary_path, &path) {
-            let same = summary.seed == args.seed && summary.budget == args.budget();
-            if same && program.header.env.as_deref() == Some(env) {
-                stages.push(Stage {
-                    stage,
-                    seconds: summary.seconds,
-                    reused: true,
-                });
-                return Ok(program);
-            }
+        let same = |summary: &SearchSummary, program: &Program| {
+            summary.seed == args.seed
+                && summary.budget == args.budget()
+                && program.header.env.as_deref() == Some(env)
+        };
+        if let Some(program) = reused_search(&summary_path, &path, &stage, stages, same) {
+            return Ok(program);
         }
     }
     let started = Instant::now();

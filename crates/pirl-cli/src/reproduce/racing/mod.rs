@@ -20,7 +20,7 @@
 mod evaluate;
 mod report;
 
-use super::{finished, oracle_in, save_search, Stage};
+use super::{oracle_in, reused_search, save_search, SearchRecord, Stage};
 use crate::search::{record_search, search_into};
 use crate::show::read_source;
 use crate::InputError;
@@ -216,16 +216,17 @@ struct Guide {
 impl Guide {
     /// `--sketch`'s file, or the built-in PID sketch.
     fn new(args: &Args) -> anyhow::Result<Self> {
-        let text = match &args.sketch {
+        Ok(match &args.sketch {
             Some(path) => {
                 let (name, text) = read_source(path)?;
-                Sketch::parse(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
-                text
+                let sketch = Sketch::parse(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
+                Self { sketch, text }
             }
-            None => PID_SKETCH.to_string(),
-        };
-        let sketch = Sketch::parse(&text).expect("the sketch was parsed above or is built in");
-        Ok(Self { sketch, text })
+            None => Self {
+                sketch: Sketch::pid(),
+                text: PID_SKETCH.to_string(),
+            },
+        })
     }
 
     /// The text of the sketch `variant` searches.
@@ -248,6 +249,12 @@ struct SearchSummary {
     sketch: String,
     seconds: f64,
     score: f64,
+}
+
+impl SearchRecord for SearchSummary {
+    fn seconds(&self) -> f64 {
+        self.seconds
+    }
 }
 
 /// What each training track's stages produced.
@@ -381,15 +388,11 @@ impl Searches<'_> {
         let stage = format!("search {track} {}", variant.label());
         let sketch = self.guide.text_for(variant);
         if self.reuse {
-            if let Some((summary, program)) = finished::<SearchSummary>(&summary_path, &path) {
-                if summary.seed == args.seed && summary.budget == args.budget() && summary.sketch == sketch {
-                    stages.push(Stage {
-                        stage,
-                        seconds: summary.seconds,
-                        reused: true,
-                    });
-                    return Ok(program);
-                }
+            let same = |summary: &SearchSummary, _: &Program| {
+                summary.seed == args.seed && summary.budget == args.budget() && summary.sketch == sketch
+            };
+            if let Some(program) = reused_search(&summary_path, &path, &stage, stages, same) {
+                return Ok(program);
             }
         }
         let started = Instant::now();
