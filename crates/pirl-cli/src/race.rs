@@ -41,7 +41,7 @@ pub struct Args {
 
 /// The columns of `--trace`.
 const TRACE_HEADER: &str =
-    "step,dist_raced,dist_from_start,track_pos,angle,speed_x,rpm,gear,steer,accel,brake\n";
+    "step,dist_raced,dist_from_start,track_pos,angle,track_9,speed_x,rpm,gear,steer,accel,brake\n";
 
 /// Who chooses each action: the step's readings (SCR units) are there for the reference driver,
 /// the history of observations for a program or an oracle.
@@ -83,11 +83,12 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
                 step += 1;
                 let (r, c) = (race.readings(), race.controls());
                 trace.push_str(&format!(
-                    "{step},{:.3},{:.3},{:.5},{:.5},{:.3},{:.1},{},{:.5},{:.5},{:.5}\n",
+                    "{step},{:.3},{:.3},{:.5},{:.5},{:.3},{:.3},{:.1},{},{:.5},{:.5},{:.5}\n",
                     r.dist_raced,
                     r.dist_from_start,
                     r.track_pos,
                     r.angle,
+                    r.track[9],
                     r.speed[0],
                     r.rpm,
                     r.gear,

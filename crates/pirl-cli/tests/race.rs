@@ -53,6 +53,10 @@ fn a_trace_holds_every_step_of_the_race() {
         (last - report["distance"].as_f64().unwrap()).abs() < 0.01,
         "{last} {report}"
     );
+    // The range finder straight ahead reads within its 200 m, and sees the bends come.
+    let ahead = header.iter().position(|h| *h == "track_9").unwrap();
+    assert!(rows.iter().all(|r| (0.0..=200.0).contains(&r[ahead])));
+    assert!(rows.iter().any(|r| r[ahead] < 100.0));
     std::fs::remove_file(&file).unwrap();
 }
 
