@@ -31,6 +31,13 @@ pub struct Args {
     /// The seed (sensor faults are the only randomness).
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// Sensors that fail (read 0) at random steps, comma-separated, as Table 3 blocks
+    /// `rpm,trackPos`.
+    #[arg(long, value_delimiter = ',', requires = "block_p")]
+    block: Vec<String>,
+    /// The probability that each blocked sensor fails at a step.
+    #[arg(long, requires = "block")]
+    block_p: Option<f64>,
     /// Print the result as JSON.
     #[arg(long)]
     json: bool,
@@ -69,7 +76,12 @@ pub struct RaceReport {
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    let mut race = race_on(&args.track, args.laps)?;
+    let options = RacingOptions {
+        laps: args.laps,
+        faults: (args.block.clone(), args.block_p.unwrap_or(0.0)),
+        ..RacingOptions::default()
+    };
+    let mut race = race_with(&args.track, options)?;
     let mut driver = driver(&args.driver, &race)?;
     let mut trace = String::from(TRACE_HEADER);
     let mut step = 0;
@@ -108,13 +120,21 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
 
 /// The race of `laps` on `track` (a name or a file) with the SCR car.
 pub fn race_on(track: &str, laps: usize) -> anyhow::Result<Racing> {
-    if laps == 0 {
+    race_with(
+        track,
+        RacingOptions {
+            laps,
+            ..RacingOptions::default()
+        },
+    )
+}
+
+/// The race on `track` (a name or a file) with the SCR car and `options`; a track, sensor or
+/// fault probability the race refuses is the user's error.
+pub fn race_with(track: &str, options: RacingOptions) -> anyhow::Result<Racing> {
+    if options.laps == 0 {
         return Err(InputError("--laps must be at least 1".into()).into());
     }
-    let options = RacingOptions {
-        laps,
-        ..RacingOptions::default()
-    };
     Ok(pirl_envs::racing::race_on(track, options).map_err(|e| InputError(e.to_string()))?)
 }
 

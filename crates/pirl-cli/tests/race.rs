@@ -75,7 +75,47 @@ fn the_papers_aalborg_program_drives_aalborg() {
 }
 
 #[test]
+fn a_race_with_blocked_sensors_is_table_3s_and_repeats_with_its_seed() {
+    let program = example("cg-speedway-1.pirl");
+    let race = |extra: &[&str]| {
+        let mut args = vec![
+            "race",
+            "--track",
+            "g-track-1",
+            "--laps",
+            "1",
+            "--driver",
+            &program,
+            "--json",
+            "--seed",
+            "12345",
+        ];
+        args.extend_from_slice(extra);
+        let out = pirl(&args, "");
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+    };
+    let clear = race(&[]);
+    let blocked = race(&["--block", "rpm,trackPos", "--block-p", "0.9"]);
+    assert_eq!(blocked, race(&["--block", "rpm,trackPos", "--block-p", "0.9"]));
+    assert_ne!(blocked["steer_std"], clear["steer_std"], "{blocked} {clear}");
+    assert_eq!(race(&["--block", "rpm,trackPos", "--block-p", "0"]), clear);
+}
+
+#[test]
 fn unknown_tracks_and_wrong_outputs_are_refused() {
+    let out = pirl(&["race", "--block", "speed", "--block-p", "0.5"], "");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("unknown sensor `speed`"));
+    let out = pirl(&["race", "--block", "rpm", "--block-p", "1.5"], "");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("must be in [0, 1], not 1.5"));
+    let out = pirl(&["race", "--block", "rpm"], "");
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "a blocked sensor needs its probability"
+    );
     let out = pirl(&["race", "--track", "monza"], "");
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).starts_with("no track `monza`"));

@@ -185,6 +185,35 @@ fn racing_runs_end_to_end_and_its_ablations_search_differently() {
     for blocked in report["table3"].as_array().unwrap() {
         assert_eq!(blocked["distances"].as_array().unwrap().len(), 5, "{blocked}");
     }
+    // Each of Table 3's races is `pirl race` with those sensors blocked and its seed.
+    let table3 = report["table3"].as_array().unwrap();
+    let cell = table3
+        .iter()
+        .find(|b| b["track"] == "g-track-1" && b["driver"] == "NDPS" && b["p"] == 0.5)
+        .unwrap();
+    let program = dir.join("programs").join("g-track-1-ndps.pirl");
+    let replay = pirl(
+        &[
+            "race",
+            "--driver",
+            program.to_str().unwrap(),
+            "--block",
+            "rpm,trackPos",
+            "--block-p",
+            "0.5",
+            "--seed",
+            "12345",
+            "--json",
+        ],
+        "",
+    );
+    assert!(
+        replay.status.success(),
+        "{}",
+        String::from_utf8_lossy(&replay.stderr)
+    );
+    let replayed: serde_json::Value = serde_json::from_slice(&replay.stdout).unwrap();
+    assert_eq!(replayed["distance"], cell["distances"][0], "{replayed} {cell}");
 
     // A sketch of one's own: the searches it guides run again, over it; NoSketch's is reused.
     let sketch = dir.join("trackpos.sketch");

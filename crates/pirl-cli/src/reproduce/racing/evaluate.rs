@@ -3,7 +3,7 @@
 
 use super::report::{figure3, figure4, Blocked, Entry, Imitation, Report, Transfer};
 use super::{Args, Trained, Variant, BLOCKED, EVALUATION_SEED, FAULT_SEEDS, LAPS, MAX_SECONDS};
-use crate::race::{drive, oracle_driver, program_driver, Driver, RaceReport};
+use crate::race::{drive, oracle_driver, program_driver, race_on, race_with, Driver, RaceReport};
 use crate::InputError;
 use pirl_core::History;
 use pirl_envs::racing::env::{Racing, RacingOptions};
@@ -33,7 +33,7 @@ fn race(
         faults: (sensors.iter().map(|s| s.to_string()).collect(), p),
         ..RacingOptions::default()
     };
-    let mut race = pirl_envs::racing::race_on(track, options).map_err(|e| InputError(e.to_string()))?;
+    let mut race = race_with(track, options)?;
     let mut driver = driver_of(who, &race)?;
     Ok(drive(&mut race, &mut *driver, seed, MAX_SECONDS, watch))
 }
@@ -54,11 +54,7 @@ fn imitation(
     oracle: &NeuralPolicy,
     programs: &[(Variant, Program)],
 ) -> anyhow::Result<Vec<[f64; 2]>> {
-    let options = RacingOptions {
-        laps: LAPS,
-        ..RacingOptions::default()
-    };
-    let mut race = pirl_envs::racing::race_on(track, options).map_err(|e| InputError(e.to_string()))?;
+    let mut race = race_on(track, LAPS)?;
     let mut copies = programs
         .iter()
         .map(|(_, p)| driver_of(Who::Program(p), &race))
