@@ -26,7 +26,7 @@ fn race(
     sensors: &[&str],
     p: f64,
     seed: u64,
-    watch: &mut dyn FnMut(&pirl_envs::racing::env::Racing),
+    watch: &mut dyn FnMut(&Racing),
 ) -> anyhow::Result<RaceReport> {
     let options = RacingOptions {
         laps: LAPS,

@@ -51,7 +51,7 @@ pub struct Args {
     /// Only this training track (`g-track-1` or `aalborg`), with its transfer tracks.
     #[arg(long)]
     track: Option<String>,
-    /// A sketch file for NDPS, NoAug and NoIF (NoIF without its conditionals) instead of the
+    /// A sketch file for NDPS, NoAug, NoIF (without its conditionals) and Naive instead of the
     /// built-in PID sketch.
     #[arg(long)]
     sketch: Option<PathBuf>,
