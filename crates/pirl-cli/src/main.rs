@@ -11,6 +11,7 @@ macro_rules! outln {
 
 mod bench;
 mod eval;
+mod fidelity;
 mod interrupt;
 mod plot;
 mod race;
@@ -60,6 +61,8 @@ enum Command {
     Verify(verify::Args),
     /// Measure the speed of pirl's hot paths on this machine.
     Bench(bench::Args),
+    /// Compare the racing simulator with recordings of real TORCS, recording by recording.
+    Fidelity(fidelity::Args),
 }
 
 /// An error the user caused with their input: reported as is, with exit code 2.
@@ -100,6 +103,7 @@ fn main() -> ExitCode {
         Command::Drive(args) => scr::run_drive(&args),
         Command::Verify(args) => verify::run(&args),
         Command::Bench(args) => bench::run(&args),
+        Command::Fidelity(args) => fidelity::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -221,13 +221,16 @@ pub fn drive(
     let mut history = History::new(observation.len(), pirl_core::DEFAULT_WINDOW);
     history.reset(&observation);
     let mut tally = Tally::default();
-    let max_steps = (max_seconds * CONTROL_HZ) as usize;
+    // The time cap counts the steps after the green light, as TORCS's does.
+    let max_steps = (max_seconds * CONTROL_HZ) as usize + race.countdown_steps();
     for _ in 0..max_steps {
         let controls = driver(race.readings(), &history);
         let Ok(step) = race.drive(&controls, &mut observation) else {
             break;
         };
-        tally.step(controls.steer, step.reward);
+        if race.record().steps > 0 {
+            tally.step(controls.steer, step.reward);
+        }
         history.push(&observation);
         watch(race);
         if step.done() {

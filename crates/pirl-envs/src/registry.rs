@@ -93,9 +93,11 @@ impl EnvSpec {
             }
             _ => None,
         };
+        // A race's limit counts the steps after the green light, as TORCS's time caps do.
+        let countdown = race.as_ref().map_or(0, |r| r.countdown_steps());
         Ok(Self {
             id,
-            max_steps: options.max_steps.unwrap_or(limit),
+            max_steps: options.max_steps.unwrap_or(limit) + countdown,
             race,
         })
     }

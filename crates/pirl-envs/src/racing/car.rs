@@ -1,39 +1,138 @@
-//! The car: a planar single-track vehicle with slip-based tyres, its parameters read from a
-//! TORCS car file (`car1-trb1`, the SCR championship's car).
+//! The car: TORCS's `simuv2` car model in the plane, its parameters read from TORCS's files for
+//! the car (`car1-trb1`, the SCR championship's car, over its category `trb1`) with the SCR
+//! server robot's setup over them.
 //!
-//! Two axles carry the load, shifted between them by braking and acceleration and added to
-//! by downforce; each axle's tyres give a lateral force that grows with their slip angle up
-//! to the friction limit (a simplified Pacejka curve) and share that limit with the
-//! longitudinal force (a friction circle). The engine's torque curve drives the rear axle
-//! through the gearbox and differential; brakes act on both axles in the car's proportion;
-//! air drags as the square of speed. Friction is the track surface's (the main track's, or a
-//! side's off it), and gravity pulls along slopes and across banking; beyond the sides are walls, which stop the car's motion into them and do
-//! damage in proportion to the impact speed. The state advances in substeps finer than the
-//! 50 Hz control step.
+//! The drivetrain is TORCS's, step for step: an engine with its torque curve, engine braking and
+//! rev limiter that turns freely in neutral or with the clutch out; a gearbox whose every change
+//! opens the clutch for the `shift time` (the throttle held to a tenth meanwhile, and the engine
+//! thrown onto the new gear's speed as the change is made); a differential feeding the rear
+//! wheels, which spin up against their own inertia and the tyres' grip, and set the engine's
+//! speed whenever the clutch is closed. Tyres give force by TORCS's magic formula on the
+//! combined longitudinal and lateral slip, with its load sensitivity, and their forces and spin
+//! are relaxed over two substeps as TORCS relaxes them: that is what makes the engine speed of a
+//! car spinning its wheels in first gear jump by hundreds of rpm from one control step to the
+//! next. Aerodynamics are TORCS's: body drag, the wings' drag and downforce, and ground effect
+//! at the setup's ride heights; rolling resistance is the surface's.
+//!
+//! The body is a single-track model (the two wheels of an axle share its load), with load
+//! transfer between the axles, gravity along slopes and across banking, and walls beyond the
+//! sides, which stop the car's motion into them and do damage in proportion to the impact
+//! speed. The state advances in TORCS's 2 ms substeps.
 
 use super::params::{self, ParamsError, Section};
+use std::f64::consts::PI;
 use std::path::Path;
 
 /// Standard gravity.
 const G: f64 = 9.80665;
-/// Air density.
-const AIR: f64 = 1.225;
 /// Speeds (km/h) above which the automatic gearbox engages 2nd, 3rd, … gear.
 const AUTOMATIC_UPSHIFTS: [f64; 5] = [50.0, 80.0, 110.0, 140.0, 170.0];
+/// The share of a change per substep that TORCS's relaxation keeps (`RELAXATION2`, rate 50).
+const RELAXATION: f64 = 0.5;
+/// The throttle TORCS allows while the clutch is open for a gear change.
+const SHIFT_THROTTLE: f64 = 0.1;
+/// TORCS's skid factor for a robot of its default skill level (semi-pro).
+const SKID_FACTOR: f64 = 0.3;
+
+/// A tyre's force law: TORCS's magic formula and load sensitivity, for one axle's wheels.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Tyre {
+    /// The magic formula's B, C and E.
+    pub b: f64,
+    /// See `b`.
+    pub c: f64,
+    /// See `b`.
+    pub e: f64,
+    /// Friction coefficient.
+    pub mu: f64,
+    /// Load sensitivity: the friction factor at no load falls from `load_factor.1` towards
+    /// `load_factor.0` as the load grows past `operating_load` (N).
+    pub load_factor: (f64, f64),
+    /// See `load_factor`.
+    pub operating_load: f64,
+    /// The force factor of the wheel's camber.
+    pub camber: f64,
+    /// Wheel radius (m).
+    pub radius: f64,
+    /// How far the axle's wheels stand either side of the car's centre line (m).
+    pub half_track: f64,
+    /// The wheel's spin inertia with half its axle's (kg·m²).
+    pub inertia: f64,
+    /// The brake's torque at full pressure (N·m).
+    pub brake_torque: f64,
+}
+
+impl Tyre {
+    /// The force (N) of a wheel carrying `load` on a surface of `friction` at slip `slip`.
+    fn force(&self, slip: f64, load: f64, friction: f64) -> f64 {
+        let s = slip.min(1.5);
+        let bx = self.b * s;
+        let shape = (self.c * (bx * (1.0 - self.e) + self.e * bx.atan()).atan()).sin() * (1.0 + s * SKID_FACTOR);
+        let (low, high) = self.load_factor;
+        let k = ((1.0 - low) / (high - low)).ln();
+        let mu = self.mu * (low + (high - low) * (k * load / self.operating_load).exp());
+        shape * load * mu * friction * self.camber
+    }
+}
+
+/// The rear differential, as TORCS models it (`differential.cpp`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Differential {
+    /// Both wheels turn together.
+    Spool,
+    /// Torque split evenly, the wheels free to turn apart.
+    Free,
+    /// A free differential that lets the wheels' speeds differ by at most `max_slip` of their
+    /// sum (less as the torque grows), and locks beyond `lock` driving or `lock_braking`
+    /// braking torque (N·m).
+    LimitedSlip {
+        /// See the variant.
+        max_slip: f64,
+        /// See the variant.
+        lock: f64,
+        /// See the variant.
+        lock_braking: f64,
+    },
+}
+
+impl Differential {
+    /// The differential a car file's `Rear Differential` section describes.
+    fn from_section(section: Option<&Section>) -> Result<Self, String> {
+        let number = |name: &str, default: f64| section.and_then(|s| s.number(name)).unwrap_or(default);
+        match section.and_then(|s| s.string("type")).unwrap_or("SPOOL") {
+            "SPOOL" => Ok(Self::Spool),
+            "FREE" => Ok(Self::Free),
+            "LIMITED SLIP" => {
+                let lock = number("locking input torque", 3000.0);
+                Ok(Self::LimitedSlip {
+                    max_slip: number("max slip bias", 0.03),
+                    lock,
+                    lock_braking: number("locking brake input torque", lock * 0.33),
+                })
+            }
+            other => Err(format!(
+                "the rear differential `{other}` is not modelled (SPOOL, FREE and LIMITED SLIP are)"
+            )),
+        }
+    }
+}
 
 /// A car's parameters, in SI units.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CarSpec {
-    /// Mass with the driver and a full tank.
+    /// Mass without fuel.
     pub mass: f64,
     /// Height of the centre of gravity.
     pub cg_height: f64,
     /// Distance from the centre of gravity to the front axle and to the rear axle.
     pub axles: [f64; 2],
-    /// Drag coefficient times frontal area.
-    pub drag_area: f64,
-    /// Lift coefficients times frontal area, front and rear (downforce).
-    pub downforce_area: [f64; 2],
+    /// Moment of inertia about the vertical axis (kg·m²).
+    pub yaw_inertia: f64,
+    /// Drag, body and wings, per squared speed (N per (m/s)²).
+    pub drag: f64,
+    /// Downforce on the front and the rear axle per squared speed (N per (m/s)²): ground effect
+    /// and wings.
+    pub lift: [f64; 2],
     /// Engine torque (N·m) at engine speeds (rad/s), ascending.
     pub torque_curve: Vec<(f64, f64)>,
     /// Engine speed at the rev limiter and at idle (rad/s).
@@ -42,41 +141,60 @@ pub struct CarSpec {
     pub idle: f64,
     /// The engine's highest speed (rad/s), where its braking is strongest.
     pub revs_max: f64,
+    /// The engine's inertia (kg·m²).
+    pub engine_inertia: f64,
     /// The engine's braking with the throttle closed, as a share of its torque at full
     /// speed (TORCS's `brake coefficient`, 0.33 when a car does not give it).
     pub engine_brake: f64,
+    /// Fuel used per N·m·rad of engine work, in litres (TORCS's `fuel cons factor` × 10⁻⁷).
+    pub fuel_use: f64,
     /// Gear ratios from first up, and reverse's (negative).
     pub gears: Vec<f64>,
     /// See `gears`.
     pub reverse: f64,
-    /// The final drive ratio and the drivetrain's efficiency.
+    /// Each gear's inertia and efficiency, reverse first, then neutral, then first up: what the
+    /// driven wheels feel of the gearbox.
+    pub gear_inertia: Vec<(f64, f64)>,
+    /// How long a gear change keeps the clutch open (s).
+    pub shift_time: f64,
+    /// The final drive ratio.
     pub final_drive: f64,
-    /// See `final_drive`.
-    pub efficiency: f64,
+    /// The rear differential.
+    pub differential: Differential,
     /// Front and rear wheel radius.
     pub wheel_radius: [f64; 2],
-    /// Tyre friction coefficient.
+    /// Front and rear tyres.
+    pub tyres: [Tyre; 2],
+    /// Tyre friction coefficient (the rear's), for drivers' planning.
     pub mu: f64,
-    /// The tyres' cornering stiffness per radian of slip, front and rear, relative to their
-    /// load: wider tyres (the rear's 330 mm against the front's 255) build force sooner, which
-    /// is what keeps the car stable at speed.
-    pub cornering: [f64; 2],
     /// The largest steering angle (rad).
     pub steer_lock: f64,
     /// The front axle's share of braking.
     pub brake_front: f64,
-    /// The largest braking force the brakes can apply, all wheels together (N).
-    pub brake_force: f64,
-    /// Fuel tank (litres).
+    /// Fuel at the start (litres, a kilogram each as TORCS counts it).
     pub fuel: f64,
 }
 
 impl CarSpec {
     /// Reads a TORCS car file.
     pub fn load(path: &Path) -> Result<Self, ParamsError> {
-        let top = params::read(path)?;
+        Self::load_layers(&[path])
+    }
+
+    /// Reads a TORCS car from its parameter files, each read over the one before, as TORCS
+    /// reads a car: its category's file (the defaults of the class), the car's own, and a
+    /// robot's setup.
+    pub fn load_layers(paths: &[&Path]) -> Result<Self, ParamsError> {
+        let (first, rest) = paths.split_first().ok_or_else(|| ParamsError::Value {
+            path: String::new(),
+            message: "no car file given".into(),
+        })?;
+        let mut top = params::read(first)?;
+        for path in rest {
+            top.overlay(&params::read(path)?);
+        }
         Self::from_params(&top).map_err(|message| ParamsError::Value {
-            path: path.display().to_string(),
+            path: paths.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(" + "),
             message,
         })
     }
@@ -88,16 +206,12 @@ impl CarSpec {
                 .and_then(|s| s.number(name))
                 .ok_or_else(|| format!("the car has no `{path}/{name}`"))
         };
-        let wheel = |side: &str| -> Result<f64, String> {
-            let rim = number(side, "rim diameter")?;
-            let width = number(side, "tire width")?;
-            let ratio = number(side, "tire height-width ratio")?;
-            Ok(rim / 2.0 + width * ratio)
-        };
+        let or = |path: &str, name: &str, default: f64| number(path, name).unwrap_or(default);
         let front = number("Front Axle", "xpos")?;
         let rear = number("Rear Axle", "xpos")?;
         let wheelbase = front - rear;
         let front_share = number("Car", "front-rear weight repartition")?;
+        let mass = number("Car", "mass")?;
         let mut torque_curve: Vec<(f64, f64)> = top
             .at("Engine/data points")
             .map(|points| {
@@ -113,60 +227,119 @@ impl CarSpec {
             return Err("the car's `Engine/data points` need at least two points".into());
         }
         let gears_section = top.at("Gearbox/gears").ok_or("the car has no `Gearbox/gears`")?;
-        let mut gears = Vec::new();
-        for k in 1.. {
-            match gears_section
-                .section(&k.to_string())
-                .and_then(|g| g.number("ratio"))
-            {
-                Some(ratio) => gears.push(ratio),
-                None => break,
-            }
-        }
+        let gear = |name: &str| gears_section.section(name).and_then(|g| g.number("ratio"));
+        let gears: Vec<f64> = (1..).map_while(|k: usize| gear(&k.to_string())).collect();
         if gears.is_empty() {
             return Err("the car has no forward gears".into());
         }
-        let mu = number("Rear Right Wheel", "mu")?;
-        // A 255 mm tyre reaches its peak force at about 0.16 rad of slip.
-        let stiffness = |side: &str| -> Result<f64, String> { Ok(8.0 * number(side, "tire width")? / 0.255) };
-        let mass = number("Car", "mass")?;
+        let reverse = gear("r").unwrap_or(-3.0);
+        let final_drive = number("Rear Differential", "ratio")?;
+        let differential = Differential::from_section(top.section("Rear Differential"))?;
+        // What the driven wheels feel of each gear: its own inertia through the overall ratio
+        // (TORCS leaves the engine's out) and its efficiency; neutral has neither.
+        let inertia_of = |name: &str, ratio: f64| {
+            let section = gears_section.section(name);
+            let inertia = section.and_then(|g| g.number("inertia")).unwrap_or(0.0);
+            let efficiency = section
+                .and_then(|g| g.number("efficiency"))
+                .unwrap_or(1.0)
+                .clamp(0.0, 1.0);
+            (inertia * (ratio * final_drive).powi(2), efficiency)
+        };
+        let mut gear_inertia = vec![inertia_of("r", reverse), (0.0, 1.0)];
+        gear_inertia.extend(gears.iter().enumerate().map(|(k, &r)| inertia_of(&(k + 1).to_string(), r)));
+
+        let weight = [mass * G * front_share / 2.0, mass * G * (1.0 - front_share) / 2.0];
+        let tyre = |axle: usize| -> Result<Tyre, String> {
+            let (wheel, brake, axle_section) = [
+                ("Front Right Wheel", "Front Right Brake", "Front Axle"),
+                ("Rear Right Wheel", "Rear Right Brake", "Rear Axle"),
+            ][axle];
+            let rim = number(wheel, "rim diameter")?;
+            let width = number(wheel, "tire width")?;
+            let ratio = number(wheel, "tire height-width ratio")?;
+            let r_factor = or(wheel, "dynamic friction", 0.8).clamp(0.1, 1.0);
+            let c = 2.0 - r_factor.asin() * 2.0 / PI;
+            let pressure = or("Brake System", "max pressure", 1e6);
+            let share = or("Brake System", "front-rear brake repartition", 0.5);
+            let brake_coeff = or(brake, "disk diameter", 0.2) * 0.5 * or(brake, "piston area", 0.002) * or(brake, "mu", 0.3);
+            Ok(Tyre {
+                b: or(wheel, "stiffness", 30.0) / c,
+                c,
+                e: or(wheel, "elasticity factor", 0.7).min(1.0),
+                mu: or(wheel, "mu", 1.0),
+                load_factor: (
+                    or(wheel, "load factor min", 0.8).min(0.8),
+                    or(wheel, "load factor max", 1.6).max(1.6),
+                ),
+                operating_load: or(wheel, "operating load", weight[axle] * 1.2),
+                camber: 1.0 + 0.05 * (-or(wheel, "camber", 0.0) * 18.0).sin(),
+                radius: rim / 2.0 + width * ratio,
+                half_track: or(wheel, "ypos", -0.8).abs(),
+                inertia: or(wheel, "inertia", 1.5) + or(axle_section, "inertia", 0.15) / 2.0,
+                brake_torque: brake_coeff * pressure * if axle == 0 { share } else { 1.0 - share },
+            })
+        };
+        let tyres = [tyre(0)?, tyre(1)?];
+
+        // TORCS's aerodynamics: body drag, ground effect at the setup's ride heights (one
+        // factor for the whole car), and the wings, whose downforce the axles share by lever.
+        let ride: f64 = ["Front Right Wheel", "Front Left Wheel", "Rear Right Wheel", "Rear Left Wheel"]
+            .iter()
+            .map(|w| or(w, "ride height", 0.2))
+            .sum();
+        let ground_effect = 2.0 * (-3.0 * (1.5 * ride).powi(4)).exp();
+        let cg_x = front * front_share + rear * (1.0 - front_share);
+        let mut drag = 0.645 * or("Aerodynamics", "Cx", 0.4) * or("Aerodynamics", "front area", 2.5);
+        let mut lift = [
+            or("Aerodynamics", "front Clift", 0.0) * ground_effect,
+            or("Aerodynamics", "rear Clift", 0.0) * ground_effect,
+        ];
+        for wing in ["Front Wing", "Rear Wing"] {
+            let kx = 1.23 * or(wing, "area", 0.0);
+            let angle = or(wing, "angle", 0.0).sin();
+            drag += kx * angle;
+            let down = 4.0 * kx * angle;
+            let to_front = (or(wing, "xpos", cg_x) - rear) / wheelbase;
+            lift[0] += down * to_front;
+            lift[1] += down * (1.0 - to_front);
+        }
+        let k = or("Car", "mass repartition coefficient", 1.0);
+        let (length, width) = (or("Car", "body length", 4.7), or("Car", "body width", 1.9));
         Ok(Self {
             mass,
             cg_height: number("Car", "GC height")?,
             // The front axle carries `front_share` of the weight: the centre of gravity sits
             // that fraction of the wheelbase from the rear axle.
             axles: [wheelbase * (1.0 - front_share), wheelbase * front_share],
-            drag_area: number("Aerodynamics", "Cx")? * number("Aerodynamics", "front area")?,
-            downforce_area: [
-                number("Aerodynamics", "front Clift")? * number("Aerodynamics", "front area")? * 0.5,
-                number("Aerodynamics", "rear Clift")? * number("Aerodynamics", "front area")? * 0.5,
-            ],
+            yaw_inertia: mass * (width * width + k * k * length * length) / 12.0,
+            drag,
+            lift,
             torque_curve,
             limiter: number("Engine", "revs limiter")?,
             idle: number("Engine", "tickover")?,
             revs_max: number("Engine", "revs maxi")?,
-            engine_brake: number("Engine", "brake coefficient").unwrap_or(0.33),
+            engine_inertia: or("Engine", "inertia", 0.2423),
+            engine_brake: or("Engine", "brake coefficient", 0.33),
+            fuel_use: or("Engine", "fuel cons factor", 0.0622) * 1e-7,
             gears,
-            reverse: gears_section
-                .section("r")
-                .and_then(|g| g.number("ratio"))
-                .unwrap_or(-3.0),
-            final_drive: number("Rear Differential", "ratio")?,
-            efficiency: number("Rear Differential", "efficiency").unwrap_or(0.95),
-            wheel_radius: [wheel("Front Right Wheel")?, wheel("Rear Right Wheel")?],
-            mu,
-            cornering: [stiffness("Front Right Wheel")?, stiffness("Rear Right Wheel")?],
+            reverse,
+            gear_inertia,
+            shift_time: or("Gearbox", "shift time", 0.2),
+            final_drive,
+            differential,
+            wheel_radius: [tyres[0].radius, tyres[1].radius],
+            mu: tyres[1].mu,
+            tyres,
             steer_lock: number("Steer", "steer lock")?,
-            brake_front: number("Brake System", "front-rear brake repartition")?,
-            // The brakes can lock the wheels of a loaded car: their limit is the tyres'.
-            brake_force: mu * mass * G,
-            fuel: number("Car", "initial fuel").unwrap_or(94.0),
+            brake_front: or("Brake System", "front-rear brake repartition", 0.5),
+            fuel: or("Car", "initial fuel", 80.0).min(or("Car", "fuel tank", 80.0)),
         })
     }
 
     /// Downforce per squared speed, both axles (N per (m/s)²).
     pub fn downforce(&self) -> f64 {
-        AIR * (self.downforce_area[0] + self.downforce_area[1])
+        self.lift[0] + self.lift[1]
     }
 
     /// The overall ratio from engine to rear wheels in `gear` (0 in neutral).
@@ -180,7 +353,7 @@ impl CarSpec {
 
     /// The force full throttle puts on the rear tyres at engine speed `engine` (rad/s) in `gear`.
     pub fn full_drive(&self, engine: f64, gear: i32) -> f64 {
-        (self.torque(engine) * self.ratio(gear) * self.efficiency / self.wheel_radius[1]).abs()
+        (self.torque(engine) * self.ratio(gear) / self.wheel_radius[1]).abs()
     }
 
     /// The automatic gearbox's gear at `kmh`: gym_torcs's schedule by speed (2nd from 50 km/h,
@@ -190,18 +363,29 @@ impl CarSpec {
         by_speed.min(self.gears.len() as i32)
     }
 
-    /// Engine torque at engine speed `omega` (rad/s), interpolated in the curve.
+    /// Engine torque at engine speed `omega` (rad/s) at full throttle, interpolated in the curve.
     pub fn torque(&self, omega: f64) -> f64 {
         let curve = &self.torque_curve;
         let i = curve
-            .partition_point(|(w, _)| *w < omega)
+            .partition_point(|(w, _)| *w <= omega)
             .clamp(1, curve.len() - 1);
         let ((w0, t0), (w1, t1)) = (curve[i - 1], curve[i]);
-        let u = ((omega - w0) / (w1 - w0)).clamp(0.0, 1.0);
-        t0 + u * (t1 - t0)
+        t0 + (omega - w0) * (t1 - t0) / (w1 - w0)
+    }
+
+    /// The engine's torque at `omega` with throttle `accel`: engine braking grows with its
+    /// speed, and the rev limiter cuts it (TORCS's `SimEngineUpdateTq`).
+    fn engine_torque(&self, omega: f64, accel: f64) -> f64 {
+        let braking = self.engine_brake * (omega - self.idle) / (self.revs_max - self.idle);
+        self.torque(omega) * (accel * (1.0 + braking) - braking)
+    }
+
+    /// What the driven wheels feel of `gear`: its inertia and efficiency.
+    fn gear_feel(&self, gear: i32) -> (f64, f64) {
+        let index = (gear + 1).clamp(0, self.gear_inertia.len() as i32 - 1) as usize;
+        self.gear_inertia[index]
     }
 }
-
 /// The driver's commands for one step, already clipped to their ranges.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Controls {
@@ -235,15 +419,37 @@ pub struct CarState {
     pub gear: i32,
     /// Engine speed (rad/s).
     pub engine: f64,
+    /// Seconds the clutch stays open for the last gear change, while it is opening (TORCS's
+    /// `CLUTCH_RELEASING`); `None` once it is closed.
+    pub shifting: Option<f64>,
     /// Wheel spin velocities, front right, front left, rear right, rear left (rad/s).
     pub wheel_spin: [f64; 4],
     /// Accumulated damage points.
     pub damage: f64,
     /// Fuel left (litres).
     pub fuel: f64,
-    /// Longitudinal force per unit mass from the tyres and the air in the last substep, for
-    /// load transfer.
-    pub accel_x: f64,
+    /// Force per unit mass from the tyres and the air in the last substep, forward and to the
+    /// left, for load transfer.
+    pub accel: [f64; 2],
+    /// Each wheel's spin before relaxation and its tyre's longitudinal and lateral force in the
+    /// last substep, which TORCS's relaxation averages with the next.
+    relaxed: [Relaxed; 4],
+}
+
+/// What TORCS's relaxation of one wheel carries from one substep to the next.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Relaxed {
+    spin: f64,
+    longitudinal: f64,
+    lateral: f64,
+}
+
+/// Relaxes `value` towards the last substep's, as TORCS's `RELAXATION2`, and keeps it for the
+/// next.
+fn relax(value: f64, last: &mut f64) -> f64 {
+    let relaxed = *last + RELAXATION * (value - *last);
+    *last = value;
+    relaxed
 }
 
 /// What the car stands on and is bounded by at its position.
@@ -251,7 +457,7 @@ pub struct CarState {
 pub struct Ground {
     /// Friction of the surface under the car.
     pub friction: f64,
-    /// Extra rolling resistance of the surface (0 on asphalt), as a fraction of weight.
+    /// Rolling resistance of the surface, as a fraction of the wheels' load.
     pub rolling: f64,
     /// If the car is into a wall: the wall's inward normal (unit, world frame) and how deep.
     pub wall: Option<([f64; 2], f64)>,
@@ -279,19 +485,21 @@ impl Controls {
 }
 
 impl CarState {
-    /// A car at rest at `position` facing `yaw`, in first gear.
+    /// A car at rest at `position` facing `yaw`, in neutral with the engine idling.
     pub fn at_rest(spec: &CarSpec, position: [f64; 2], yaw: f64) -> Self {
         Self {
             position,
             yaw,
             velocity: [0.0, 0.0],
             yaw_rate: 0.0,
-            gear: 1,
+            gear: 0,
             engine: spec.idle,
+            shifting: None,
             wheel_spin: [0.0; 4],
             damage: 0.0,
             fuel: spec.fuel,
-            accel_x: 0.0,
+            accel: [0.0; 2],
+            relaxed: [Relaxed::default(); 4],
         }
     }
 
@@ -300,104 +508,156 @@ impl CarState {
         self.velocity[0]
     }
 
-    /// Advances the car by `dt` seconds under `controls` on `ground`.
+    /// Advances only the engine by `dt` seconds, in neutral, as TORCS does on the grid before
+    /// the start: the car is held, the engine revs with the throttle.
+    pub fn rev(&mut self, spec: &CarSpec, accel: f64, dt: f64) {
+        self.gear = 0;
+        self.shifting = None;
+        let torque = self.engine_torque(spec, accel, dt);
+        self.engine += torque / spec.engine_inertia * dt;
+    }
+
+    /// The engine's torque this substep, the rev limiter holding its speed.
+    fn engine_torque(&mut self, spec: &CarSpec, accel: f64, dt: f64) -> f64 {
+        if self.fuel <= 0.0 {
+            self.engine = 0.0;
+            return 0.0;
+        }
+        if self.engine > spec.limiter {
+            self.engine = spec.limiter;
+            return 0.0;
+        }
+        let torque = spec.engine_torque(self.engine, accel);
+        self.fuel = (self.fuel - torque.abs() * self.engine * spec.fuel_use * dt).max(0.0);
+        torque
+    }
+
+    /// The gearbox: a change of gear opens the clutch for the shift time, during which the
+    /// throttle is held to a tenth (TORCS's `SimGearboxUpdate`). Returns the clutch's transfer
+    /// (0 open, 1 closed) and the throttle.
+    fn gearbox(&mut self, spec: &CarSpec, controls: &Controls, dt: f64) -> (f64, f64) {
+        let mut transfer = 1.0 - controls.clutch;
+        let mut accel = controls.accel;
+        let top = spec.gears.len() as i32;
+        let wanted = controls
+            .gear
+            .unwrap_or_else(|| spec.automatic_gear(self.velocity[0] * 3.6));
+        match self.shifting {
+            Some(left) if left - dt > 0.0 => {
+                self.shifting = Some(left - dt);
+                if transfer > 0.99 {
+                    transfer = 0.0;
+                    accel = accel.min(SHIFT_THROTTLE);
+                }
+            }
+            Some(_) => self.shifting = None,
+            None if wanted != self.gear && (-1..=top).contains(&wanted) => {
+                self.gear = wanted;
+                self.shifting = Some(if wanted != 0 { spec.shift_time } else { 0.0 });
+            }
+            None => {}
+        }
+        (transfer, accel)
+    }
+
+    /// Advances the car by `dt` seconds under `controls` on `ground`, in TORCS's order:
+    /// gearbox, engine torque, tyre forces, the drivetrain's spin, the body.
     pub fn substep(&mut self, spec: &CarSpec, controls: &Controls, ground: &Ground, dt: f64) {
+        let (transfer, accel) = self.gearbox(spec, controls, dt);
+        let engine_torque = self.engine_torque(spec, accel, dt);
         let [vx, vy] = self.velocity;
         let [a, b] = spec.axles;
         let wheelbase = a + b;
-        let speed2 = vx * vx + vy * vy;
-        let mu = spec.mu * ground.friction;
+        let mass = spec.mass + self.fuel;
 
-        // Loads: weight by axle, shifted by the last acceleration, plus downforce.
-        let transfer = spec.mass * self.accel_x * spec.cg_height / wheelbase;
-        let load = [
-            (spec.mass * G * b / wheelbase - transfer + AIR * spec.downforce_area[0] * speed2).max(0.0),
-            (spec.mass * G * a / wheelbase + transfer + AIR * spec.downforce_area[1] * speed2).max(0.0),
+        // Loads: weight by axle, shifted between the axles and across them by the last
+        // substep's acceleration, plus downforce.
+        let shift = mass * self.accel[0] * spec.cg_height / wheelbase;
+        let axle_load = [
+            (mass * G * b / wheelbase - shift + spec.lift[0] * vx * vx).max(0.0),
+            (mass * G * a / wheelbase + shift + spec.lift[1] * vx * vx).max(0.0),
         ];
-
-        self.shift(spec, controls);
-        let ratio = spec.ratio(self.gear);
-        let wheel_omega = vx / spec.wheel_radius[1];
-        // The clutch slips below idle, so a standing car still gets the engine's torque.
-        let coupled = (wheel_omega * ratio).abs();
-        self.engine = coupled.max(spec.idle).min(spec.limiter * 1.02);
-        let throttle = if self.engine >= spec.limiter {
-            0.0
-        } else {
-            controls.accel
-        };
-        let engaged = 1.0 - controls.clutch;
-        // A closed throttle brakes with the engine, harder the faster it turns, as TORCS's does.
-        let engine_braking =
-            spec.engine_brake * ((self.engine - spec.idle) / (spec.revs_max - spec.idle)).clamp(0.0, 1.0);
-        let drive = if ratio == 0.0 {
-            0.0
-        } else {
-            (throttle * (1.0 + engine_braking) - engine_braking)
-                * engaged
-                * spec.torque(self.engine)
-                * ratio
-                * spec.efficiency
-                / spec.wheel_radius[1]
-        };
-
-        // Brakes oppose the wheels' rolling.
-        let rolling_sign = if vx.abs() > 0.1 { vx.signum() } else { 0.0 };
-        let brake_total = controls.brake * spec.brake_force;
-        let brake = [
-            -rolling_sign * brake_total * spec.brake_front,
-            -rolling_sign * brake_total * (1.0 - spec.brake_front),
-        ];
-
-        // Lateral forces from slip angles; the longitudinal ones share each axle's limit.
         let delta = controls.steer * spec.steer_lock;
-        let forward = vx.abs().max(1.0);
-        let slip = [
-            (vy + a * self.yaw_rate).atan2(forward) - delta,
-            (vy - b * self.yaw_rate).atan2(forward),
-        ];
-        let mut lateral = [0.0; 2];
-        let mut longitudinal = [brake[0], brake[1] + drive];
-        for axle in 0..2 {
-            let limit = mu * load[axle];
-            lateral[axle] = -limit * (1.5 * (spec.cornering[axle] * slip[axle]).atan()).sin();
-            let total = lateral[axle].hypot(longitudinal[axle]);
-            if total > limit && total > 0.0 {
-                let scale = limit / total;
-                lateral[axle] *= scale;
-                longitudinal[axle] *= scale;
-            }
+        // Front right, front left, rear right, rear left, as TORCS numbers them.
+        let mut force = [[0.0; 2]; 4];
+        for (k, wheel_force) in force.iter_mut().enumerate() {
+            let axle = k / 2;
+            let tyre = &spec.tyres[axle];
+            let y = if k % 2 == 0 { -tyre.half_track } else { tyre.half_track };
+            let x = if axle == 0 { a } else { -b };
+            let across = mass * self.accel[1] * spec.cg_height / (2.0 * tyre.half_track) * axle_load[axle]
+                / (axle_load[0] + axle_load[1]).max(1.0);
+            let load = (axle_load[axle] / 2.0 - y.signum() * across).max(0.0);
+            let steer = if axle == 0 { delta } else { 0.0 };
+            let velocity = [vx - self.yaw_rate * y, vy + self.yaw_rate * x];
+            let [ft, fn_] = tyre_force(tyre, self.wheel_spin[k], velocity, steer, load, ground.friction);
+            let relaxed = &mut self.relaxed[k];
+            *wheel_force = [relax(ft, &mut relaxed.longitudinal), relax(fn_, &mut relaxed.lateral)];
         }
-        // At a standstill brakes and surface resistance hold the car; they never push it.
-        let resist = (ground.rolling + 0.015) * spec.mass * G * rolling_sign;
-        let drag = 0.5 * AIR * spec.drag_area * vx * vx.abs();
 
+        // The wheels' spin: the rear through the differential, against the tyres and the
+        // brakes, setting the engine's speed when the clutch is closed; the front freely.
+        let mut spin = self.wheel_spin;
+        let rear = &spec.tyres[1];
+        let (gear_inertia, efficiency) = spec.gear_feel(self.gear);
+        let drive = Drive {
+            torque: engine_torque * spec.ratio(self.gear) * (transfer * 3.0).min(1.0),
+            inertia: gear_inertia / 2.0 + rear.inertia / efficiency,
+            wheel_torque: [force[2][0] * rear.radius, force[3][0] * rear.radius],
+            brake: controls.brake * rear.brake_torque,
+        };
+        let [right, left] = drive.spin(spec.differential, [spin[2], spin[3]], dt, |mean| {
+            self.couple_engine(spec, mean, engine_torque, transfer, dt)
+        });
+        (spin[2], spin[3]) = (right, left);
+        let front = &spec.tyres[0];
+        for k in 0..2 {
+            spin[k] -= dt * force[k][0] * front.radius / front.inertia;
+            spin[k] += braked(spin[k], dt * controls.brake * front.brake_torque / front.inertia);
+        }
+        for (k, spin) in spin.iter().enumerate() {
+            self.wheel_spin[k] = relax(*spin, &mut self.relaxed[k].spin);
+        }
+
+        // The body: the wheels' forces in the car's frame, drag, gravity, rolling resistance.
         let (sd, cd) = delta.sin_cos();
-        let fx = longitudinal[0] * cd - lateral[0] * sd + longitudinal[1] - drag - resist;
-        let fy = longitudinal[0] * sd + lateral[0] * cd + lateral[1];
-        let torque = a * (longitudinal[0] * sd + lateral[0] * cd) - b * lateral[1];
-        let inertia = spec.mass * a * b;
-
+        let (mut fx, mut fy, mut torque) = (-spec.drag * vx * vx.abs(), 0.0, 0.0);
+        for (k, [ft, fn_]) in force.iter().enumerate() {
+            let (s, c) = if k < 2 { (sd, cd) } else { (0.0, 1.0) };
+            let (wx, wy) = (ft * c - fn_ * s, ft * s + fn_ * c);
+            let y = if k % 2 == 0 { -spec.tyres[k / 2].half_track } else { spec.tyres[k / 2].half_track };
+            let x = if k < 2 { a } else { -b };
+            fx += wx;
+            fy += wy;
+            torque += -wx * y + wy * x;
+        }
         let (sy, cy) = self.yaw.sin_cos();
         let pull = [
             ground.gravity[0] * cy + ground.gravity[1] * sy,
             -ground.gravity[0] * sy + ground.gravity[1] * cy,
         ];
-        let ax = fx / spec.mass + pull[0];
-        let mut new_vx = vx + (ax + self.yaw_rate * vy) * dt;
-        // Brakes, the engine and rolling resistance stop the car; they do not reverse it.
-        if drive <= 0.0 && vx != 0.0 && new_vx.signum() != vx.signum() {
+        // Rolling resistance opposes the motion and never reverses it.
+        let speed = vx.hypot(vy);
+        let slowing = (ground.rolling * (axle_load[0] + axle_load[1]) / mass * dt).min(speed);
+        let (rx, ry) = if speed > 1e-9 {
+            (slowing * vx / speed, slowing * vy / speed)
+        } else {
+            (0.0, 0.0)
+        };
+        let mut new_vx = vx + (fx / mass + pull[0] + self.yaw_rate * vy) * dt - rx;
+        // Brakes, the engine and the tyres stop the car; without drive they do not reverse it.
+        if accel == 0.0 && vx != 0.0 && new_vx.signum() != vx.signum() {
             new_vx = 0.0;
         }
-        let new_vy = vy + (fy / spec.mass + pull[1] - self.yaw_rate * vx) * dt;
-        self.yaw_rate += torque / inertia * dt;
+        let new_vy = vy + (fy / mass + pull[1] - self.yaw_rate * vx) * dt - ry;
+        self.yaw_rate = (self.yaw_rate + torque / spec.yaw_inertia * dt).clamp(-9.0, 9.0);
         // At walking pace the tyres do not slide: the car follows its steering.
         if vx.abs() < 1.0 {
             self.yaw_rate = vx * delta.tan() / wheelbase;
         }
         // Load shifts with what the tyres and the air push the car by, not with gravity's pull,
         // which acts on every part of the car alike.
-        self.accel_x = fx / spec.mass;
+        self.accel = [fx / mass, fy / mass];
         self.velocity = [new_vx, if vx.abs() < 1.0 { 0.0 } else { new_vy }];
         self.yaw += self.yaw_rate * dt;
         let (s, c) = self.yaw.sin_cos();
@@ -408,15 +668,28 @@ impl CarState {
         if let Some((normal, depth)) = ground.wall {
             self.hit_wall(normal, depth);
         }
-        let front = vx / spec.wheel_radius[0];
-        let rear = if drive > 0.0 && longitudinal[1].abs() < (brake[1] + drive).abs() {
-            // Wheelspin: the driven wheels turn faster than the ground goes by.
-            front * 1.1 + 1.0
-        } else {
-            vx / spec.wheel_radius[1]
-        };
-        self.wheel_spin = [front, front, rear, rear];
-        self.fuel = (self.fuel - throttle * self.engine * 2.5e-7 * dt * 1000.0).max(0.0);
+    }
+
+    /// The engine's speed from the driven wheels' mean spin `mean` when the clutch transfers
+    /// (TORCS's `SimEngineUpdateRpm`): a blend of the wheels' speed through the gears and the
+    /// engine's own, by the clutch's transfer to the fourth power. Returns the wheels' spin the
+    /// rev limit allows, if it had to hold them.
+    fn couple_engine(&mut self, spec: &CarSpec, mean: f64, torque: f64, transfer: f64, dt: f64) -> Option<f64> {
+        let free = self.engine + torque / spec.engine_inertia * dt;
+        if transfer <= 0.01 || self.gear == 0 {
+            self.engine = free;
+            return None;
+        }
+        let ratio = spec.ratio(self.gear);
+        let t4 = transfer.powi(4);
+        self.engine = mean * ratio * t4 + free * (1.0 - t4);
+        if self.engine < spec.idle {
+            self.engine = spec.idle;
+        } else if self.engine > spec.revs_max {
+            self.engine = spec.revs_max;
+            return Some(spec.revs_max / ratio);
+        }
+        None
     }
 
     /// The motion into the wall is lost, the car is put back out of it, and damage follows the
@@ -439,13 +712,120 @@ impl CarState {
         self.position[0] += normal[0] * depth;
         self.position[1] += normal[1] * depth;
     }
+}
 
-    /// The driver's gear, or the automatic gearbox's (`CarSpec::automatic_gear`).
-    fn shift(&mut self, spec: &CarSpec, controls: &Controls) {
-        let top = spec.gears.len() as i32;
-        self.gear = match controls.gear {
-            Some(gear) => gear.clamp(-1, top),
-            None => spec.automatic_gear(self.velocity[0] * 3.6),
+/// A wheel's tyre force `[longitudinal, lateral]` in the wheel's frame (TORCS's
+/// `SimWheelUpdateForce`): the magic formula on the combined slip of the wheel's spin against
+/// the ground and its slip angle. `velocity` is the wheel's over the ground in the car's frame.
+fn tyre_force(tyre: &Tyre, spin: f64, velocity: [f64; 2], steer: f64, load: f64, friction: f64) -> [f64; 2] {
+    let [wx, wy] = velocity;
+    let (sin, cos) = steer.sin_cos();
+    let along = wx * cos + wy * sin;
+    let rolling = spin * tyre.radius;
+    let (sx, sy) = if wx.hypot(wy) < 1e-6 {
+        (rolling, 0.0)
+    } else {
+        let angle = wy.atan2(wx) - steer;
+        ((along - rolling) / along.abs().max(1e-6), angle.sin())
+    };
+    let slip = sx.hypot(sy);
+    if slip <= 1e-6 {
+        return [0.0, 0.0];
+    }
+    let force = tyre.force(slip, load, friction);
+    [-force * sx / slip, -force * sy / slip]
+}
+
+/// What drives the rear wheels in a substep.
+struct Drive {
+    /// Torque into the differential (N·m).
+    torque: f64,
+    /// Each wheel's inertia with what it feels of the gearbox.
+    inertia: f64,
+    /// The tyres' torque against each wheel.
+    wheel_torque: [f64; 2],
+    /// Each wheel's brake torque.
+    brake: f64,
+}
+
+impl Drive {
+    /// The rear wheels' spin after a substep through `differential` (TORCS's
+    /// `SimDifferentialUpdate`); `engine` couples the engine to the wheels' mean spin and
+    /// returns the spin the rev limit allows, if it holds them.
+    fn spin(
+        &self,
+        differential: Differential,
+        spin: [f64; 2],
+        dt: f64,
+        engine: impl FnOnce(f64) -> Option<f64>,
+    ) -> [f64; 2] {
+        let [in0, in1] = self.wheel_torque;
+        let split = match differential {
+            Differential::Spool => None,
+            Differential::LimitedSlip { lock, lock_braking, .. }
+                if self.torque > lock || self.torque < -lock_braking =>
+            {
+                None
+            }
+            _ => Some(()),
         };
+        if split.is_none() {
+            let inertia = 2.0 * self.inertia;
+            let mut both = spin[0] + dt * (self.torque - in0 - in1) / inertia;
+            both += braked(both, dt * 2.0 * self.brake / inertia);
+            if let Some(held) = engine(both) {
+                both = held;
+            }
+            return [both, both];
+        }
+        let [mut s0, mut s1] = spin;
+        let common = s0.abs() + s1.abs();
+        let spider = in1 - in0;
+        let (d0, d1) = if common == 0.0 {
+            (self.torque / 2.0, self.torque / 2.0)
+        } else {
+            let mut bias = 0.0;
+            let mut sign = 1.0;
+            if let Differential::LimitedSlip { max_slip, lock, lock_braking } = differential {
+                let locking = if self.torque >= 0.0 { lock } else { -lock_braking };
+                sign = if self.torque >= 0.0 { 1.0 } else { -1.0 };
+                let ratio = (s0 - s1).abs() / common;
+                let allowed = max_slip - self.torque * max_slip / locking;
+                if ratio > allowed {
+                    let delta = (ratio - allowed) * common / 2.0;
+                    if s0 > s1 {
+                        (s0, s1, bias) = (s0 - delta, s1 + delta, -(ratio - allowed));
+                    } else {
+                        (s0, s1, bias) = (s0 + delta, s1 - delta, ratio - allowed);
+                    }
+                }
+            }
+            (
+                (self.torque * (1.0 + bias * sign) + spider) / 2.0,
+                (self.torque * (1.0 - bias * sign) - spider) / 2.0,
+            )
+        };
+        s0 += dt * (d0 - in0) / self.inertia;
+        s1 += dt * (d1 - in1) / self.inertia;
+        s0 += braked(s0, dt * self.brake / self.inertia);
+        s1 += braked(s1, dt * self.brake / self.inertia);
+        let mean = (s0 + s1) / 2.0;
+        if let Some(held) = engine(mean) {
+            if mean != 0.0 {
+                (s0, s1) = (s0 * held / mean, s1 * held / mean);
+            }
+        }
+        [s0, s1]
+    }
+}
+
+/// The change a brake of `step` (rad/s this substep) makes to a wheel spinning at `spin`:
+/// against the spin, and never past a standstill.
+fn braked(spin: f64, step: f64) -> f64 {
+    let change = -spin.signum() * step;
+    if spin == 0.0 || change.abs() > spin.abs() {
+        -spin
+    } else {
+        change
     }
 }

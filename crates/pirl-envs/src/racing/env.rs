@@ -1,7 +1,11 @@
 //! `Racing-v0`: one car racing alone on a TORCS track, observed through the SCR sensors.
 //!
-//! The race starts from a standing start on the start line; control runs at 50 Hz, physics in
-//! substeps of 2 ms. An episode ends (terminated) when the car has been off the track, or
+//! The race starts as TORCS starts one: a countdown, in which the car is held on the grid (on the
+//! centre line 5 m behind the start line, along the track's tangent) and only its engine turns,
+//! revving with the throttle in neutral; then the green light. Control runs at 50 Hz on TORCS's
+//! clock, physics in its substeps of 2 ms: TORCS calls a driver once at least 20 ms have passed,
+//! a floating-point sum of 2 ms steps that sometimes falls short, so some control steps last
+//! 22 ms, at the same steps in every race. An episode ends (terminated) when the car has been off the track, or
 //! facing backwards, for too long, or has stopped making progress, and is truncated when it
 //! finishes its laps (or at the time limit). Readings of chosen sensors can fail: with
 //! probability `p` each returns a null reading (0) at a step, as for the paper's Table 3.
@@ -16,8 +20,12 @@ use thiserror::Error;
 
 /// Control steps per simulated second.
 pub const CONTROL_HZ: f64 = 50.0;
-/// Physics substeps per control step.
-const SUBSTEPS: usize = 10;
+/// TORCS's simulation step (s).
+const SUBSTEP: f64 = 0.002;
+/// TORCS's shortest time between two calls of a driver (s).
+const CONTROL_PERIOD: f64 = 0.02;
+/// The messages an SCR client answers on the grid before the green light, in TORCS.
+pub const COUNTDOWN: usize = 49;
 /// Standard gravity.
 const G: f64 = 9.80665;
 
@@ -87,6 +95,9 @@ pub struct RacingOptions {
     /// Terminate when, after the first 100 steps, the car is slower than this (km/h) for this
     /// many steps in a row.
     pub stalled: (f64, usize),
+    /// The control steps of the countdown before the green light, for a race from the grid
+    /// (TORCS's: [`COUNTDOWN`]); the last of them reaches past the green light.
+    pub countdown: usize,
 }
 
 impl Default for RacingOptions {
@@ -103,6 +114,7 @@ impl Default for RacingOptions {
             off_track_steps: 100,
             backwards_steps: 100,
             stalled: (5.0, 250),
+            countdown: COUNTDOWN,
         }
     }
 }
@@ -116,7 +128,7 @@ pub struct RaceRecord {
     pub distance: f64,
     /// Whether the episode ended before the race did, and where (metres from the start line).
     pub crashed_at: Option<f64>,
-    /// Steps taken.
+    /// Steps taken since the green light.
     pub steps: usize,
 }
 
@@ -135,6 +147,12 @@ pub struct Racing {
     readings: Readings,
     record: RaceRecord,
     lap_start: f64,
+    /// TORCS's clock since the green light (s), a sum of 2 ms steps, and when the driver was
+    /// last called on it.
+    clock: f64,
+    last_call: f64,
+    /// Countdown steps still to come.
+    countdown_left: usize,
     time: f64,
     /// When the focus range finders last answered (s of race time).
     focused_at: f64,
@@ -202,6 +220,9 @@ impl Racing {
             readings: Readings::default(),
             record: RaceRecord::default(),
             lap_start: 0.0,
+            clock: 0.0,
+            last_call: 0.0,
+            countdown_left: 0,
             time: 0.0,
             focused_at: f64::NEG_INFINITY,
             controls: Controls::default(),
@@ -252,17 +273,26 @@ impl Racing {
         &self.record
     }
 
+    /// The control steps of an episode before the one in which the green light comes: the
+    /// countdown's, for a race from the grid. A step limit of so many race steps needs these
+    /// added.
+    pub fn countdown_steps(&self) -> usize {
+        if self.options.random_start {
+            0
+        } else {
+            self.options.countdown.saturating_sub(1)
+        }
+    }
+
     /// Advances one control step with full controls (gear and clutch included), as the SCR
     /// protocol drives the car.
     pub fn drive(&mut self, controls: &Controls, observation: &mut [f64]) -> Result<Step, EnvError> {
         if !self.running {
             return Err(EnvError::NeedsReset("Racing-v0".into()));
         }
-        let dt = 1.0 / CONTROL_HZ / SUBSTEPS as f64;
-        let before = self.readings.dist_raced;
         // The automatic gearbox shifts by the speed the driver saw, once a step, as gym_torcs's
         // client does: a driver across the SCR protocol can then reproduce it exactly.
-        let controls = Controls {
+        let mut controls = Controls {
             gear: Some(
                 controls
                     .gear
@@ -270,15 +300,38 @@ impl Racing {
             ),
             ..*controls
         };
+        if self.countdown_left > 0 {
+            self.countdown_left -= 1;
+            let substeps = (CONTROL_PERIOD / SUBSTEP).round() as usize;
+            for _ in 0..substeps {
+                self.state.rev(&self.car, controls.accel, SUBSTEP);
+            }
+            self.controls = Controls { gear: Some(0), ..controls };
+            if self.countdown_left > 0 {
+                self.readings.cur_lap_time += CONTROL_PERIOD;
+                self.readings.rpm = self.state.engine * 10.0;
+                self.observe(observation);
+                return Ok(Step { reward: 0.0, terminated: false, truncated: false });
+            }
+            // The green light: TORCS held the gear in neutral on the grid, and it stays there
+            // until the driver next answers.
+            controls.gear = Some(0);
+        }
         self.controls = controls;
-        for _ in 0..SUBSTEPS {
+        let before = self.readings.dist_raced;
+        loop {
             let ground = self.ground();
-            self.state.substep(&self.car, &controls, &ground, dt);
+            self.state.substep(&self.car, &controls, &ground, SUBSTEP);
             self.location = self.track.locate(self.state.position, self.location.segment);
+            self.clock += SUBSTEP;
+            if self.clock - self.last_call >= CONTROL_PERIOD {
+                self.last_call = self.clock;
+                break;
+            }
         }
         self.record.steps += 1;
-        // Counted, not summed, so that lap times are whole steps without rounding drift.
-        self.time = self.record.steps as f64 / CONTROL_HZ;
+        // The readings a driver gets were taken at the substep before it is called.
+        self.time = self.clock - SUBSTEP;
         let previous_from_start = self.readings.dist_from_start;
         self.sense(controls.focus);
         let length = self.track.length;
@@ -358,7 +411,7 @@ impl Racing {
             } else {
                 segment.friction[0]
             },
-            rolling: if off { 0.05 } else { 0.0 },
+            rolling: segment.rolling[if off { side } else { 0 }],
             wall,
             gravity: [down * c - across * s, down * s + across * c],
         }
@@ -380,7 +433,8 @@ impl Racing {
         r.fuel = self.state.fuel;
         r.gear = f64::from(self.state.gear);
         r.race_pos = 1.0;
-        r.rpm = self.state.engine * 30.0 / PI;
+        // SCR's `rpm` is ten times the engine's speed in rad/s.
+        r.rpm = self.state.engine * 10.0;
         r.speed = [self.state.velocity[0] * 3.6, self.state.velocity[1] * 3.6, 0.0];
         r.wheel_spin = self.state.wheel_spin;
         r.z = self.car.cg_height;
@@ -454,17 +508,17 @@ impl Env for Racing {
                 i,
             )
         } else {
-            // A standing start a few metres behind the start line, as TORCS's grid places a car.
-            let first = &self.track.segments[0];
-            let behind = [
-                first.origin[0] - 5.0 * first.heading.cos(),
-                first.origin[1] - 5.0 * first.heading.sin(),
-            ];
-            (behind, first.heading, self.track.segments.len() - 1)
+            // A standing start on the centre line 5 m behind the start line, along the track's
+            // tangent there, as TORCS's grid places a car.
+            let (i, along) = self.track.segment_at(self.track.length - 5.0);
+            (self.track.point(i, along, 0.0), self.track.heading_at(i, along), i)
         };
         self.state = CarState::at_rest(&self.car, start, heading);
         self.location = self.track.locate(start, hint);
         self.record = RaceRecord::default();
+        self.clock = 0.0;
+        self.last_call = 0.0;
+        self.countdown_left = if self.options.random_start { 0 } else { self.options.countdown };
         self.time = 0.0;
         self.lap_start = 0.0;
         self.counters = [0; 3];
@@ -479,6 +533,7 @@ impl Env for Racing {
             self.readings.dist_from_start - self.track.length
         };
         self.lap_start = 0.0;
+        self.readings.cur_lap_time = -SUBSTEP - CONTROL_PERIOD * self.countdown_left as f64;
         self.running = true;
         self.observe(observation);
     }

@@ -7,6 +7,7 @@
 //! - [`sensors`]: the SCR sensor set and observation scaling.
 //! - [`env`]: `Racing-v0`, the environment.
 //! - [`driver`]: the reference driver.
+//! - [`recording`]: recordings of races in real TORCS, and what races are compared by.
 //!
 //! The six tracks of the paper and the SCR car ship in the workspace's `data/` folder;
 //! [`find_track`] also looks in an installed TORCS.
@@ -16,6 +17,7 @@ pub mod driver;
 pub mod env;
 pub mod line;
 pub mod params;
+pub mod recording;
 pub mod sensors;
 pub mod track;
 
@@ -44,8 +46,7 @@ pub enum SetupError {
 pub fn race_on(track: &str, options: env::RacingOptions) -> Result<env::Racing, SetupError> {
     let path = find_track(track).ok_or_else(|| SetupError::NoTrack(track.to_string()))?;
     let track = track::Track::load(&path)?;
-    let car = car::CarSpec::load(&scr_car())?;
-    Ok(env::Racing::new(Arc::new(track), Arc::new(car), options)?)
+    Ok(env::Racing::new(Arc::new(track), Arc::new(scr_car_spec()?), options)?)
 }
 
 /// The folder of the data pirl ships (tracks, the SCR car).
@@ -81,7 +82,19 @@ pub fn find_track(name: &str) -> Option<PathBuf> {
     None
 }
 
-/// The shipped SCR car (TORCS's `car1-trb1`).
+/// The shipped SCR car's file (TORCS's `car1-trb1`).
 pub fn scr_car() -> PathBuf {
     data_dir().join("cars/car1-trb1/car1-trb1.xml")
+}
+
+/// The setup TORCS's SCR server robot races the SCR car with, which SCR clients drive.
+pub fn scr_setup() -> PathBuf {
+    data_dir().join("cars/car1-trb1/scr-server-setup.xml")
+}
+
+/// The SCR car as SCR clients drive it: its category's defaults, its own file, and the SCR
+/// server robot's setup, each over the one before.
+pub fn scr_car_spec() -> Result<car::CarSpec, params::ParamsError> {
+    let category = data_dir().join("categories/trb1.xml");
+    car::CarSpec::load_layers(&[&category, &scr_car(), &scr_setup()])
 }

@@ -77,6 +77,24 @@ impl Section {
     pub fn string(&self, name: &str) -> Option<&str> {
         self.strings.get(&name.to_ascii_lowercase()).map(String::as_str)
     }
+
+    /// This section with `setup`'s values put over its own, section by section, as TORCS
+    /// reads a robot's car setup over the car's file.
+    pub fn overlay(&mut self, setup: &Section) {
+        self.numbers.extend(setup.numbers.iter().map(|(k, v)| (k.clone(), *v)));
+        self.strings
+            .extend(setup.strings.iter().map(|(k, v)| (k.clone(), v.clone())));
+        for sub in &setup.sections {
+            match self
+                .sections
+                .iter_mut()
+                .find(|s| s.name.eq_ignore_ascii_case(&sub.name))
+            {
+                Some(own) => own.overlay(sub),
+                None => self.sections.push(sub.clone()),
+            }
+        }
+    }
 }
 
 /// Reads the parameter file at `path`, its external entities included.

@@ -102,7 +102,8 @@ pub struct Readings {
     pub last_lap_time: f64,
     /// Position in the race.
     pub race_pos: f64,
-    /// Engine revolutions per minute.
+    /// Engine speed as SCR reports it: ten times the engine's rad/s (idle at 900 rev/min reads
+    /// 942.48).
     pub rpm: f64,
     /// Velocity forward, left and up (km/h).
     pub speed: [f64; 3],

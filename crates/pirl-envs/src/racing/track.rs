@@ -67,6 +67,9 @@ pub struct Segment {
     pub sides: [f64; 2],
     /// Friction of the main track's surface and of each side's.
     pub friction: [f64; 3],
+    /// Rolling resistance of the main track's surface and of each side's (a fraction of the
+    /// wheels' load).
+    pub rolling: [f64; 3],
     /// Height of the centre line at the beginning and at the end (linear between).
     pub z: [f64; 2],
     /// Banking at the beginning and at the end (rad, positive when the left edge is higher).
@@ -107,6 +110,8 @@ const CLOSURE_SLACK: f64 = 0.1;
 
 /// Friction of a surface not found in the file's surface list: asphalt's.
 const DEFAULT_FRICTION: f64 = 1.0;
+/// Rolling resistance of a surface not found in the file's surface list: asphalt's.
+const DEFAULT_ROLLING: f64 = 0.001;
 
 impl Track {
     /// Reads the TORCS track file at `path`.
@@ -148,20 +153,20 @@ impl Track {
                 .and_then(|s| s.number("width").or_else(|| s.number("end width")))
                 .unwrap_or(inherited)
         };
-        let side_surface = |section: Option<&Section>, inherited: f64| {
+        let side_surface = |section: Option<&Section>, inherited: (f64, f64)| {
             section
                 .and_then(|s| s.string("surface"))
-                .map_or(inherited, |name| surfaces.friction(name))
+                .map_or(inherited, |name| surfaces.of_surface(name))
         };
         let mut sides = [
             side_width(main.section("Left Side"), 0.0),
             side_width(main.section("Right Side"), 0.0),
         ];
-        let mut friction = [
-            main.string("surface")
-                .map_or(DEFAULT_FRICTION, |n| surfaces.friction(n)),
-            side_surface(main.section("Left Side"), DEFAULT_FRICTION),
-            side_surface(main.section("Right Side"), DEFAULT_FRICTION),
+        let asphalt = (DEFAULT_FRICTION, DEFAULT_ROLLING);
+        let mut surface = [
+            main.string("surface").map_or(asphalt, |n| surfaces.of_surface(n)),
+            side_surface(main.section("Left Side"), asphalt),
+            side_surface(main.section("Right Side"), asphalt),
         ];
         let global_step = main.number("profil steps length").unwrap_or(0.0);
         let mut elevation = Elevation::default();
@@ -178,13 +183,15 @@ impl Track {
                 side_width(section.section("Left Side"), sides[0]),
                 side_width(section.section("Right Side"), sides[1]),
             ];
-            friction = [
+            surface = [
                 section
                     .string("surface")
-                    .map_or(friction[0], |n| surfaces.friction(n)),
-                side_surface(section.section("Left Side"), friction[1]),
-                side_surface(section.section("Right Side"), friction[2]),
+                    .map_or(surface[0], |n| surfaces.of_surface(n)),
+                side_surface(section.section("Left Side"), surface[1]),
+                side_surface(section.section("Right Side"), surface[2]),
             ];
+            let friction = surface.map(|s| s.0);
+            let rolling = surface.map(|s| s.1);
             let kind = section.string("type").ok_or_else(|| at("has no `type`"))?;
             // The pieces of this TORCS segment: shape, length, end heading, end point.
             let mut pieces: Vec<(Shape, f64, f64, [f64; 2])> = Vec::new();
@@ -279,6 +286,7 @@ impl Track {
                     heading,
                     sides,
                     friction,
+                    rolling,
                     bound: ([0.0, 0.0], 0.0),
                 });
                 start += length;
@@ -593,10 +601,10 @@ impl<'a> Surfaces<'a> {
         }
     }
 
-    fn friction(&self, name: &str) -> f64 {
-        self.list
-            .and_then(|l| l.section(name))
-            .and_then(|s| s.number("friction"))
-            .unwrap_or(DEFAULT_FRICTION)
+    /// The friction and rolling resistance of the surface called `name`.
+    fn of_surface(&self, name: &str) -> (f64, f64) {
+        let surface = self.list.and_then(|l| l.section(name));
+        let number = |key: &str, default: f64| surface.and_then(|s| s.number(key)).unwrap_or(default);
+        (number("friction", DEFAULT_FRICTION), number("rolling resistance", DEFAULT_ROLLING))
     }
 }
