@@ -169,6 +169,8 @@ pub struct CarSpec {
     pub mu: f64,
     /// The largest steering angle (rad).
     pub steer_lock: f64,
+    /// The fastest the steering turns (rad/s).
+    pub steer_speed: f64,
     /// The front axle's share of braking.
     pub brake_front: f64,
     /// Fuel at the start (litres, a kilogram each as TORCS counts it).
@@ -332,6 +334,7 @@ impl CarSpec {
             mu: tyres[1].mu,
             tyres,
             steer_lock: number("Steer", "steer lock")?,
+            steer_speed: or("Steer", "max steer speed", 1.0),
             brake_front: or("Brake System", "front-rear brake repartition", 0.5),
             fuel: or("Car", "initial fuel", 80.0).min(or("Car", "fuel tank", 80.0)),
         })
@@ -415,6 +418,8 @@ pub struct CarState {
     pub velocity: [f64; 2],
     /// Yaw rate (rad/s).
     pub yaw_rate: f64,
+    /// The steering angle (rad), which follows the command at the steering's speed.
+    pub steer: f64,
     /// Engaged gear (-1 reverse, 0 neutral).
     pub gear: i32,
     /// Engine speed (rad/s).
@@ -492,6 +497,7 @@ impl CarState {
             yaw,
             velocity: [0.0, 0.0],
             yaw_rate: 0.0,
+            steer: 0.0,
             gear: 0,
             engine: spec.idle,
             shifting: None,
@@ -577,7 +583,15 @@ impl CarState {
             (mass * G * b / wheelbase - shift + spec.lift[0] * vx * vx).max(0.0),
             (mass * G * a / wheelbase + shift + spec.lift[1] * vx * vx).max(0.0),
         ];
-        let delta = controls.steer * spec.steer_lock;
+        // The steering follows the command at its speed; the wheel outside of the bend turns
+        // more, as TORCS's geometry has it (`SimSteerUpdate`).
+        let wanted = controls.steer * spec.steer_lock;
+        let most = spec.steer_speed * dt;
+        self.steer += (wanted - self.steer).clamp(-most, most);
+        let delta = self.steer;
+        let track = spec.tyres[0].half_track + spec.tyres[1].half_track;
+        let outer = (wheelbase * delta.tan().abs()).atan2(wheelbase - delta.tan().abs() * track);
+        let steers = if delta > 0.0 { [outer, delta] } else { [delta, -outer] };
         // Front right, front left, rear right, rear left, as TORCS numbers them.
         let mut force = [[0.0; 2]; 4];
         for (k, wheel_force) in force.iter_mut().enumerate() {
@@ -588,7 +602,7 @@ impl CarState {
             let across = mass * self.accel[1] * spec.cg_height / (2.0 * tyre.half_track) * axle_load[axle]
                 / (axle_load[0] + axle_load[1]).max(1.0);
             let load = (axle_load[axle] / 2.0 - y.signum() * across).max(0.0);
-            let steer = if axle == 0 { delta } else { 0.0 };
+            let steer = if axle == 0 { steers[k] } else { 0.0 };
             let velocity = [vx - self.yaw_rate * y, vy + self.yaw_rate * x];
             let [ft, fn_] = tyre_force(tyre, self.wheel_spin[k], velocity, steer, load, ground.friction);
             let relaxed = &mut self.relaxed[k];
@@ -620,10 +634,9 @@ impl CarState {
         }
 
         // The body: the wheels' forces in the car's frame, drag, gravity, rolling resistance.
-        let (sd, cd) = delta.sin_cos();
         let (mut fx, mut fy, mut torque) = (-spec.drag * vx * vx.abs(), 0.0, 0.0);
         for (k, [ft, fn_]) in force.iter().enumerate() {
-            let (s, c) = if k < 2 { (sd, cd) } else { (0.0, 1.0) };
+            let (s, c) = if k < 2 { steers[k].sin_cos() } else { (0.0, 1.0) };
             let (wx, wy) = (ft * c - fn_ * s, ft * s + fn_ * c);
             let y = if k % 2 == 0 { -spec.tyres[k / 2].half_track } else { spec.tyres[k / 2].half_track };
             let x = if k < 2 { a } else { -b };

@@ -94,7 +94,8 @@ impl ReferenceDriver {
         let rear_grip =
             spec.mu * (spec.mass * G * spec.axles[0] / wheelbase + spec.downforce() / 2.0 * speed * speed);
         let gear = readings.gear as i32;
-        let full = spec.full_drive(readings.rpm * PI / 30.0, gear).max(1.0);
+        // SCR reports ten times the engine speed in rad/s.
+        let full = spec.full_drive(readings.rpm / 10.0, gear).max(1.0);
         let traction = (0.9 * rear_grip * reserve.max(0.3) / full).min(1.0);
         let (accel, brake) = if speed < allowed - 0.5 {
             (traction, 0.0)
