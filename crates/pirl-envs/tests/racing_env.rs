@@ -146,7 +146,11 @@ fn racing_is_registered_with_a_track_option() {
 
 #[test]
 fn focus_range_finders_answer_once_a_second_within_ninety_degrees() {
-    let mut env = race(RacingOptions::default());
+    // From the green light: in the countdown the car is held and its sensors frozen.
+    let mut env = race(RacingOptions {
+        countdown: 0,
+        ..RacingOptions::default()
+    });
     let mut observation = vec![0.0; env.observation_space().dim()];
     env.reset(Some(0), &mut observation);
     let ahead = Controls {

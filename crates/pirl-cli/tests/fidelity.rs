@@ -1,0 +1,39 @@
+//! `pirl fidelity`: every recording of real TORCS driven again here by its driver, against the
+//! fidelity targets that hold.
+
+mod common;
+
+use common::pirl;
+use serde_json::Value;
+
+#[test]
+fn our_races_end_as_torcss_and_the_reference_driver_laps_within_three_percent() {
+    let out = pirl(&["fidelity", "--json"], "");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let all: Vec<Value> = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(all.len(), 21);
+    let by_name = |name: &str| all.iter().find(|c| c["name"] == name).unwrap();
+    // Every race ends as it did in TORCS: finished, crashed or at the cap.
+    for c in &all {
+        assert_eq!(c["ours"]["end"], c["torcs"]["end"], "{}", c["name"]);
+    }
+    // The reference driver's laps within 3% on all six tracks.
+    for track in ["g-track-1", "aalborg", "g-track-2", "eroad", "alpine-2", "ruudskogen"] {
+        let c = by_name(&format!("reference.{track}"));
+        let error = c["verdict"]["lap_error"].as_f64().unwrap();
+        assert!(error.abs() <= 0.03, "{track}: {error:+.4}");
+    }
+    // The paper's Aalborg program within 5% of TORCS's 157.3 s.
+    let paper = by_name("paper-aalborg.aalborg");
+    let error = paper["verdict"]["lap_error"].as_f64().unwrap();
+    assert!(error.abs() <= 0.05, "the paper's Aalborg program: {error:+.4}");
+    // At full throttle the car crashes at CG Speedway's first bend, as in TORCS.
+    assert_eq!(by_name("straight-a100.g-track-1")["verdict"]["within"], true);
+}
+
+#[test]
+fn an_unknown_recording_folder_is_the_users_error() {
+    let out = pirl(&["fidelity", "--recordings", "/nonexistent"], "");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("index.json"));
+}

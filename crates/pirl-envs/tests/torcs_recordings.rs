@@ -1,0 +1,103 @@
+//! The racing simulator against real TORCS: the recorded actions of TORCS races (the shipped
+//! recordings) replayed through `Racing-v0`, step for step.
+
+use pirl_envs::racing::recording::{recordings, recordings_dir, Recording, Row};
+use pirl_envs::racing::sensors::Readings;
+
+fn recording(name: &str) -> (Recording, Vec<Row>) {
+    let all = recordings(&recordings_dir()).unwrap();
+    let recording = all.into_iter().find(|r| r.name == name).unwrap();
+    let rows = recording.rows().unwrap();
+    (recording, rows)
+}
+
+fn replay(name: &str) -> (Vec<Row>, Vec<Readings>) {
+    let (recording, rows) = recording(name);
+    let mut race = recording.race().unwrap();
+    let replayed = recording.replay(&mut race, &rows);
+    (rows, replayed)
+}
+
+#[test]
+fn every_recording_reads_and_replays() {
+    let all = recordings(&recordings_dir()).unwrap();
+    assert_eq!(all.len(), 21);
+    for recording in &all {
+        let rows = recording.rows().unwrap();
+        let answered = rows.iter().filter(|r| r.action.is_some()).count();
+        assert!(answered + 1 >= rows.len(), "{}", recording.name);
+        let mut race = recording.race().unwrap();
+        let replayed = recording.replay(&mut race, &rows);
+        // Open loop, a closed-loop driver's actions drift off our track sooner or later; the
+        // first 8 s after the green light they all still drive.
+        assert!(replayed.len() > 450, "{}: {} steps", recording.name, replayed.len());
+    }
+}
+
+#[test]
+fn the_countdown_and_the_start_read_as_in_torcs() {
+    // On the grid the engine revs in neutral with the throttle; the first gear goes in at the
+    // green light, the clutch opens for the shift and closes onto the standing wheels.
+    let (rows, replayed) = replay("straight-a050.g-track-1");
+    for (k, (row, ours)) in rows.iter().zip(&replayed).take(58).enumerate() {
+        let torcs = &row.readings;
+        assert!((ours.rpm - torcs.rpm).abs() <= 1e-5 * torcs.rpm, "row {}: {ours:?}", k + 1);
+        assert_eq!(ours.gear, torcs.gear, "row {}", k + 1);
+        assert!((ours.cur_lap_time - torcs.cur_lap_time).abs() < 1e-9 + 5e-4, "row {}", k + 1);
+    }
+}
+
+#[test]
+fn control_steps_last_as_long_as_on_torcss_clock() {
+    // TORCS's clock sums 2 ms steps: some control steps last 22 ms, at the same steps in every
+    // race; lap one's clock is the same step for step.
+    let (rows, replayed) = replay("straight-a020.g-track-1");
+    let long = rows
+        .windows(2)
+        .filter(|w| w[1].readings.cur_lap_time - w[0].readings.cur_lap_time > 0.021)
+        .count();
+    assert!(long > 200, "{long} steps of 22 ms");
+    for (row, ours) in rows.iter().zip(&replayed) {
+        assert!(
+            (ours.cur_lap_time - row.readings.cur_lap_time).abs() < 1e-3,
+            "{} against {}",
+            ours.cur_lap_time,
+            row.readings.cur_lap_time
+        );
+    }
+}
+
+#[test]
+fn constant_throttle_keeps_torcss_speed_and_engine_speed() {
+    // Recorded throttle and gear on the straight: speed within 2% at 2 and 5 s after the green
+    // light, for every throttle, and engine speed within 5% at 5 s. At 2 s the engine speed
+    // still differs by up to 15%: in first gear the rear wheels slip, and TORCS's slip at a
+    // standing start (its two rear wheels apart, each on its own suspension) is not all ours.
+    for name in ["a020", "a035", "a050", "a075", "a100"] {
+        let (rows, replayed) = replay(&format!("straight-{name}.g-track-1"));
+        for (at, rpm_tolerance) in [(2.0, 0.2), (5.0, 0.05)] {
+            let k = rows.iter().position(|r| r.readings.cur_lap_time >= at).unwrap();
+            let (torcs, ours) = (&rows[k].readings, &replayed[k]);
+            let speed = (ours.speed[0] - torcs.speed[0]) / torcs.speed[0];
+            let rpm = (ours.rpm - torcs.rpm) / torcs.rpm;
+            assert!(speed.abs() < 0.02, "{name} at {at} s: {} km/h against {}", ours.speed[0], torcs.speed[0]);
+            assert!(rpm.abs() < rpm_tolerance, "{name} at {at} s: rpm {} against {}", ours.rpm, torcs.rpm);
+            assert_eq!(ours.gear, torcs.gear, "{name} at {at} s");
+        }
+    }
+}
+
+#[test]
+fn a_throttle_that_alternates_spins_the_wheels_up_as_in_torcs() {
+    // The PID programs' throttle jumps between 0 and 1 from step to step in first gear; in TORCS
+    // the rear wheels then spin up and down with it, and the engine speed jumps by about a
+    // thousand (SCR's units) each step. The recorded throttle must move ours likewise.
+    let (rows, replayed) = replay("pid1.g-track-1");
+    let (mut theirs, mut ours) = (0.0, 0.0);
+    for k in 160..190 {
+        theirs += (rows[k + 1].readings.rpm - rows[k].readings.rpm).abs();
+        ours += (replayed[k + 1].rpm - replayed[k].rpm).abs();
+    }
+    assert!(theirs > 30.0 * 800.0, "TORCS's jumps: {theirs}");
+    assert!((ours - theirs).abs() < 0.25 * theirs, "ours {ours} against TORCS's {theirs}");
+}
