@@ -94,7 +94,10 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         }
     }
     let within = comparisons.iter().filter(|c| c.verdict.within).count();
-    outln!("{within} of {} recordings within the fidelity targets", comparisons.len());
+    outln!(
+        "{within} of {} recordings within the fidelity targets",
+        comparisons.len()
+    );
     Ok(())
 }
 
@@ -115,13 +118,9 @@ pub fn compare(recording: &Recording) -> anyhow::Result<Comparison> {
         .map_or_else(|| "reference".to_string(), |p| p.display().to_string());
     let mut racer = driver(&who, &race)?;
     let mut seen = Vec::new();
-    let report = drive(
-        &mut race,
-        &mut *racer,
-        0,
-        recording.max_seconds,
-        &mut |race| seen.push(race.readings().clone()),
-    );
+    let report = drive(&mut race, &mut *racer, 0, recording.max_seconds, &mut |race| {
+        seen.push(race.readings().clone())
+    });
     let end = if report.crashed {
         End::Crashed
     } else if report.avg_lap.is_some() {

@@ -46,9 +46,10 @@ pub struct Args {
     trace: Option<PathBuf>,
 }
 
-/// The columns of `--trace`.
+/// The columns of `--trace`: `time` is seconds from the green light on TORCS's clock (negative
+/// in the countdown).
 const TRACE_HEADER: &str =
-    "step,dist_raced,dist_from_start,track_pos,angle,track_9,speed_x,rpm,gear,steer,accel,brake\n";
+    "step,time,dist_raced,dist_from_start,track_pos,angle,track_9,speed_x,rpm,gear,steer,accel,brake\n";
 
 /// Who chooses each action: the step's readings (SCR units) are there for the reference driver,
 /// the history of observations for a program or an oracle.
@@ -94,8 +95,9 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             if args.trace.is_some() {
                 step += 1;
                 let (r, c) = (race.readings(), race.controls());
+                let time = r.cur_lap_time + race.record().laps.iter().sum::<f64>();
                 trace.push_str(&format!(
-                    "{step},{:.3},{:.3},{:.5},{:.5},{:.3},{:.3},{:.1},{},{:.5},{:.5},{:.5}\n",
+                    "{step},{time:.3},{:.3},{:.3},{:.5},{:.5},{:.3},{:.3},{:.1},{},{:.5},{:.5},{:.5}\n",
                     r.dist_raced,
                     r.dist_from_start,
                     r.track_pos,

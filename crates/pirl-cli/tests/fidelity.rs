@@ -18,7 +18,7 @@ fn our_races_end_as_torcss_and_the_reference_driver_laps_within_three_percent() 
         assert_eq!(c["ours"]["end"], c["torcs"]["end"], "{}", c["name"]);
     }
     // The reference driver's laps within 3% on all six tracks.
-    for track in ["g-track-1", "aalborg", "g-track-2", "eroad", "alpine-2", "ruudskogen"] {
+    for track in pirl_envs::racing::SHIPPED_TRACKS {
         let c = by_name(&format!("reference.{track}"));
         let error = c["verdict"]["lap_error"].as_f64().unwrap();
         assert!(error.abs() <= 0.03, "{track}: {error:+.4}");

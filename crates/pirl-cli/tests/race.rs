@@ -43,9 +43,15 @@ fn a_trace_holds_every_step_of_the_race() {
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
         .collect();
-    // One row a step: a lap's time at 50 steps a second.
+    // One row a step: the countdown's 48 before the green light, then the lap, on TORCS's
+    // clock (20 ms steps, some of 22).
     let lap = report["avg_lap"].as_f64().unwrap();
-    assert_eq!(rows.len(), (lap * 50.0).round() as usize);
+    let time = header.iter().position(|h| *h == "time").unwrap();
+    assert_eq!(rows.iter().filter(|r| r[time] < 0.0).count(), 48);
+    let last = rows.last().unwrap()[time];
+    assert!((last - lap).abs() < 0.03, "{last} {lap}");
+    let racing = rows.len() - 48;
+    assert!((lap / 0.022..=lap / 0.02 + 1.0).contains(&(racing as f64)), "{racing} steps");
     assert!(rows.iter().all(|r| r.len() == header.len()));
     let raced = header.iter().position(|h| *h == "dist_raced").unwrap();
     let last = rows.last().unwrap()[raced];

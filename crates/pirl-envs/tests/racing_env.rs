@@ -2,7 +2,7 @@
 //! SCR says they mean, and a seed fixes an episode, sensor faults included.
 
 use pirl_core::{Action, Env};
-use pirl_envs::racing::car::{CarSpec, Controls};
+use pirl_envs::racing::car::Controls;
 use pirl_envs::racing::driver::ReferenceDriver;
 use pirl_envs::racing::env::{Racing, RacingError, RacingOptions};
 use pirl_envs::racing::track::Track;

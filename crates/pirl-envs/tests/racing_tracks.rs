@@ -207,14 +207,7 @@ fn the_racing_line_stays_inside_the_margin_takes_the_apexes_and_is_shorter() {
 
 #[test]
 fn the_start_line_has_no_gap_where_the_loop_closes() {
-    for name in [
-        "g-track-1",
-        "aalborg",
-        "g-track-2",
-        "eroad",
-        "alpine-2",
-        "ruudskogen",
-    ] {
+    for name in pirl_envs::racing::SHIPPED_TRACKS {
         let track = shipped(name);
         let first = &track.segments[0];
         let last = track.segments.len() - 1;

@@ -30,7 +30,12 @@ fn every_recording_reads_and_replays() {
         let replayed = recording.replay(&mut race, &rows);
         // Open loop, a closed-loop driver's actions drift off our track sooner or later; the
         // first 8 s after the green light they all still drive.
-        assert!(replayed.len() > 450, "{}: {} steps", recording.name, replayed.len());
+        assert!(
+            replayed.len() > 450,
+            "{}: {} steps",
+            recording.name,
+            replayed.len()
+        );
     }
 }
 
@@ -41,9 +46,17 @@ fn the_countdown_and_the_start_read_as_in_torcs() {
     let (rows, replayed) = replay("straight-a050.g-track-1");
     for (k, (row, ours)) in rows.iter().zip(&replayed).take(58).enumerate() {
         let torcs = &row.readings;
-        assert!((ours.rpm - torcs.rpm).abs() <= 1e-5 * torcs.rpm, "row {}: {ours:?}", k + 1);
+        assert!(
+            (ours.rpm - torcs.rpm).abs() <= 1e-5 * torcs.rpm,
+            "row {}: {ours:?}",
+            k + 1
+        );
         assert_eq!(ours.gear, torcs.gear, "row {}", k + 1);
-        assert!((ours.cur_lap_time - torcs.cur_lap_time).abs() < 1e-9 + 5e-4, "row {}", k + 1);
+        assert!(
+            (ours.cur_lap_time - torcs.cur_lap_time).abs() < 1e-9 + 5e-4,
+            "row {}",
+            k + 1
+        );
     }
 }
 
@@ -80,8 +93,18 @@ fn constant_throttle_keeps_torcss_speed_and_engine_speed() {
             let (torcs, ours) = (&rows[k].readings, &replayed[k]);
             let speed = (ours.speed[0] - torcs.speed[0]) / torcs.speed[0];
             let rpm = (ours.rpm - torcs.rpm) / torcs.rpm;
-            assert!(speed.abs() < 0.02, "{name} at {at} s: {} km/h against {}", ours.speed[0], torcs.speed[0]);
-            assert!(rpm.abs() < rpm_tolerance, "{name} at {at} s: rpm {} against {}", ours.rpm, torcs.rpm);
+            assert!(
+                speed.abs() < 0.02,
+                "{name} at {at} s: {} km/h against {}",
+                ours.speed[0],
+                torcs.speed[0]
+            );
+            assert!(
+                rpm.abs() < rpm_tolerance,
+                "{name} at {at} s: rpm {} against {}",
+                ours.rpm,
+                torcs.rpm
+            );
             assert_eq!(ours.gear, torcs.gear, "{name} at {at} s");
         }
     }
@@ -99,5 +122,8 @@ fn a_throttle_that_alternates_spins_the_wheels_up_as_in_torcs() {
         ours += (replayed[k + 1].rpm - replayed[k].rpm).abs();
     }
     assert!(theirs > 30.0 * 800.0, "TORCS's jumps: {theirs}");
-    assert!((ours - theirs).abs() < 0.25 * theirs, "ours {ours} against TORCS's {theirs}");
+    assert!(
+        (ours - theirs).abs() < 0.25 * theirs,
+        "ours {ours} against TORCS's {theirs}"
+    );
 }

@@ -67,7 +67,8 @@ impl Tyre {
     fn force(&self, slip: f64, load: f64, friction: f64) -> f64 {
         let s = slip.min(1.5);
         let bx = self.b * s;
-        let shape = (self.c * (bx * (1.0 - self.e) + self.e * bx.atan()).atan()).sin() * (1.0 + s * SKID_FACTOR);
+        let shape =
+            (self.c * (bx * (1.0 - self.e) + self.e * bx.atan()).atan()).sin() * (1.0 + s * SKID_FACTOR);
         let (low, high) = self.load_factor;
         let k = ((1.0 - low) / (high - low)).ln();
         let mu = self.mu * (low + (high - low) * (k * load / self.operating_load).exp());
@@ -196,7 +197,11 @@ impl CarSpec {
             top.overlay(&params::read(path)?);
         }
         Self::from_params(&top).map_err(|message| ParamsError::Value {
-            path: paths.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(" + "),
+            path: paths
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(" + "),
             message,
         })
     }
@@ -249,7 +254,12 @@ impl CarSpec {
             (inertia * (ratio * final_drive).powi(2), efficiency)
         };
         let mut gear_inertia = vec![inertia_of("r", reverse), (0.0, 1.0)];
-        gear_inertia.extend(gears.iter().enumerate().map(|(k, &r)| inertia_of(&(k + 1).to_string(), r)));
+        gear_inertia.extend(
+            gears
+                .iter()
+                .enumerate()
+                .map(|(k, &r)| inertia_of(&(k + 1).to_string(), r)),
+        );
 
         let weight = [mass * G * front_share / 2.0, mass * G * (1.0 - front_share) / 2.0];
         let tyre = |axle: usize| -> Result<Tyre, String> {
@@ -264,7 +274,10 @@ impl CarSpec {
             let c = 2.0 - r_factor.asin() * 2.0 / PI;
             let pressure = or("Brake System", "max pressure", 1e6);
             let share = or("Brake System", "front-rear brake repartition", 0.5);
-            let brake_coeff = or(brake, "disk diameter", 0.2) * 0.5 * or(brake, "piston area", 0.002) * or(brake, "mu", 0.3);
+            let brake_coeff = or(brake, "disk diameter", 0.2)
+                * 0.5
+                * or(brake, "piston area", 0.002)
+                * or(brake, "mu", 0.3);
             Ok(Tyre {
                 b: or(wheel, "stiffness", 30.0) / c,
                 c,
@@ -286,10 +299,15 @@ impl CarSpec {
 
         // TORCS's aerodynamics: body drag, ground effect at the setup's ride heights (one
         // factor for the whole car), and the wings, whose downforce the axles share by lever.
-        let ride: f64 = ["Front Right Wheel", "Front Left Wheel", "Rear Right Wheel", "Rear Left Wheel"]
-            .iter()
-            .map(|w| or(w, "ride height", 0.2))
-            .sum();
+        let ride: f64 = [
+            "Front Right Wheel",
+            "Front Left Wheel",
+            "Rear Right Wheel",
+            "Rear Left Wheel",
+        ]
+        .iter()
+        .map(|w| or(w, "ride height", 0.2))
+        .sum();
         let ground_effect = 2.0 * (-3.0 * (1.5 * ride).powi(4)).exp();
         let cg_x = front * front_share + rear * (1.0 - front_share);
         let mut drag = 0.645 * or("Aerodynamics", "Cx", 0.4) * or("Aerodynamics", "front area", 2.5);
@@ -591,13 +609,21 @@ impl CarState {
         let delta = self.steer;
         let track = spec.tyres[0].half_track + spec.tyres[1].half_track;
         let outer = (wheelbase * delta.tan().abs()).atan2(wheelbase - delta.tan().abs() * track);
-        let steers = if delta > 0.0 { [outer, delta] } else { [delta, -outer] };
+        let steers = if delta > 0.0 {
+            [outer, delta]
+        } else {
+            [delta, -outer]
+        };
         // Front right, front left, rear right, rear left, as TORCS numbers them.
         let mut force = [[0.0; 2]; 4];
         for (k, wheel_force) in force.iter_mut().enumerate() {
             let axle = k / 2;
             let tyre = &spec.tyres[axle];
-            let y = if k % 2 == 0 { -tyre.half_track } else { tyre.half_track };
+            let y = if k % 2 == 0 {
+                -tyre.half_track
+            } else {
+                tyre.half_track
+            };
             let x = if axle == 0 { a } else { -b };
             let across = mass * self.accel[1] * spec.cg_height / (2.0 * tyre.half_track) * axle_load[axle]
                 / (axle_load[0] + axle_load[1]).max(1.0);
@@ -606,7 +632,10 @@ impl CarState {
             let velocity = [vx - self.yaw_rate * y, vy + self.yaw_rate * x];
             let [ft, fn_] = tyre_force(tyre, self.wheel_spin[k], velocity, steer, load, ground.friction);
             let relaxed = &mut self.relaxed[k];
-            *wheel_force = [relax(ft, &mut relaxed.longitudinal), relax(fn_, &mut relaxed.lateral)];
+            *wheel_force = [
+                relax(ft, &mut relaxed.longitudinal),
+                relax(fn_, &mut relaxed.lateral),
+            ];
         }
 
         // The wheels' spin: the rear through the differential, against the tyres and the
@@ -638,7 +667,11 @@ impl CarState {
         for (k, [ft, fn_]) in force.iter().enumerate() {
             let (s, c) = if k < 2 { steers[k].sin_cos() } else { (0.0, 1.0) };
             let (wx, wy) = (ft * c - fn_ * s, ft * s + fn_ * c);
-            let y = if k % 2 == 0 { -spec.tyres[k / 2].half_track } else { spec.tyres[k / 2].half_track };
+            let y = if k % 2 == 0 {
+                -spec.tyres[k / 2].half_track
+            } else {
+                spec.tyres[k / 2].half_track
+            };
             let x = if k < 2 { a } else { -b };
             fx += wx;
             fy += wy;
@@ -687,7 +720,14 @@ impl CarState {
     /// (TORCS's `SimEngineUpdateRpm`): a blend of the wheels' speed through the gears and the
     /// engine's own, by the clutch's transfer to the fourth power. Returns the wheels' spin the
     /// rev limit allows, if it had to hold them.
-    fn couple_engine(&mut self, spec: &CarSpec, mean: f64, torque: f64, transfer: f64, dt: f64) -> Option<f64> {
+    fn couple_engine(
+        &mut self,
+        spec: &CarSpec,
+        mean: f64,
+        torque: f64,
+        transfer: f64,
+        dt: f64,
+    ) -> Option<f64> {
         let free = self.engine + torque / spec.engine_inertia * dt;
         if transfer <= 0.01 || self.gear == 0 {
             self.engine = free;
@@ -775,11 +815,9 @@ impl Drive {
         let [in0, in1] = self.wheel_torque;
         let split = match differential {
             Differential::Spool => None,
-            Differential::LimitedSlip { lock, lock_braking, .. }
-                if self.torque > lock || self.torque < -lock_braking =>
-            {
-                None
-            }
+            Differential::LimitedSlip {
+                lock, lock_braking, ..
+            } if self.torque > lock || self.torque < -lock_braking => None,
             _ => Some(()),
         };
         if split.is_none() {
@@ -799,7 +837,12 @@ impl Drive {
         } else {
             let mut bias = 0.0;
             let mut sign = 1.0;
-            if let Differential::LimitedSlip { max_slip, lock, lock_braking } = differential {
+            if let Differential::LimitedSlip {
+                max_slip,
+                lock,
+                lock_braking,
+            } = differential
+            {
                 let locking = if self.torque >= 0.0 { lock } else { -lock_braking };
                 sign = if self.torque >= 0.0 { 1.0 } else { -1.0 };
                 let ratio = (s0 - s1).abs() / common;

@@ -306,12 +306,19 @@ impl Racing {
             for _ in 0..substeps {
                 self.state.rev(&self.car, controls.accel, SUBSTEP);
             }
-            self.controls = Controls { gear: Some(0), ..controls };
+            self.controls = Controls {
+                gear: Some(0),
+                ..controls
+            };
             if self.countdown_left > 0 {
                 self.readings.cur_lap_time += CONTROL_PERIOD;
                 self.readings.rpm = self.state.engine * 10.0;
                 self.observe(observation);
-                return Ok(Step { reward: 0.0, terminated: false, truncated: false });
+                return Ok(Step {
+                    reward: 0.0,
+                    terminated: false,
+                    truncated: false,
+                });
             }
             // The green light: TORCS held the gear in neutral on the grid, and it stays there
             // until the driver next answers.
@@ -511,14 +518,22 @@ impl Env for Racing {
             // A standing start on the centre line 5 m behind the start line, along the track's
             // tangent there, as TORCS's grid places a car.
             let (i, along) = self.track.segment_at(self.track.length - 5.0);
-            (self.track.point(i, along, 0.0), self.track.heading_at(i, along), i)
+            (
+                self.track.point(i, along, 0.0),
+                self.track.heading_at(i, along),
+                i,
+            )
         };
         self.state = CarState::at_rest(&self.car, start, heading);
         self.location = self.track.locate(start, hint);
         self.record = RaceRecord::default();
         self.clock = 0.0;
         self.last_call = 0.0;
-        self.countdown_left = if self.options.random_start { 0 } else { self.options.countdown };
+        self.countdown_left = if self.options.random_start {
+            0
+        } else {
+            self.options.countdown
+        };
         self.time = 0.0;
         self.lap_start = 0.0;
         self.counters = [0; 3];

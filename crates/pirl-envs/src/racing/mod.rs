@@ -25,6 +25,17 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use thiserror::Error;
 
+/// The tracks of the paper, shipped in `data/`: the two it trains on, then the four transfer
+/// tracks.
+pub const SHIPPED_TRACKS: [&str; 6] = [
+    "g-track-1",
+    "aalborg",
+    "g-track-2",
+    "eroad",
+    "alpine-2",
+    "ruudskogen",
+];
+
 /// Why a race could not be set up.
 #[derive(Debug, Error)]
 pub enum SetupError {
@@ -46,7 +57,11 @@ pub enum SetupError {
 pub fn race_on(track: &str, options: env::RacingOptions) -> Result<env::Racing, SetupError> {
     let path = find_track(track).ok_or_else(|| SetupError::NoTrack(track.to_string()))?;
     let track = track::Track::load(&path)?;
-    Ok(env::Racing::new(Arc::new(track), Arc::new(scr_car_spec()?), options)?)
+    Ok(env::Racing::new(
+        Arc::new(track),
+        Arc::new(scr_car_spec()?),
+        options,
+    )?)
 }
 
 /// The folder of the data pirl ships (tracks, the SCR car).

@@ -81,7 +81,8 @@ impl Section {
     /// This section with `setup`'s values put over its own, section by section, as TORCS
     /// reads a robot's car setup over the car's file.
     pub fn overlay(&mut self, setup: &Section) {
-        self.numbers.extend(setup.numbers.iter().map(|(k, v)| (k.clone(), *v)));
+        self.numbers
+            .extend(setup.numbers.iter().map(|(k, v)| (k.clone(), *v)));
         self.strings
             .extend(setup.strings.iter().map(|(k, v)| (k.clone(), v.clone())));
         for sub in &setup.sections {

@@ -605,6 +605,9 @@ impl<'a> Surfaces<'a> {
     fn of_surface(&self, name: &str) -> (f64, f64) {
         let surface = self.list.and_then(|l| l.section(name));
         let number = |key: &str, default: f64| surface.and_then(|s| s.number(key)).unwrap_or(default);
-        (number("friction", DEFAULT_FRICTION), number("rolling resistance", DEFAULT_ROLLING))
+        (
+            number("friction", DEFAULT_FRICTION),
+            number("rolling resistance", DEFAULT_ROLLING),
+        )
     }
 }

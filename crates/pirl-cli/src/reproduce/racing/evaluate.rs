@@ -8,7 +8,7 @@ use crate::InputError;
 use pirl_core::History;
 use pirl_envs::racing::env::{Racing, RacingOptions};
 use pirl_envs::racing::sensors::Readings;
-use pirl_lang::{Program, Style};
+use pirl_lang::{parse_program, Program, Style};
 use pirl_neural::NeuralPolicy;
 
 /// Who drives a race: the oracle or a program.
@@ -89,6 +89,9 @@ fn r_squared(pairs: &[(f64, f64)]) -> f64 {
     1.0 - error / total.max(f64::MIN_POSITIVE)
 }
 
+/// The label of the paper's printed NDPS program, raced beside ours.
+pub(super) const PAPER_PROGRAM: &str = "NDPS (paper's program)";
+
 /// Every race of `t`'s drivers the tables report, into `report`, and its figures.
 pub(super) fn evaluate_track(args: &Args, t: &Trained, report: &mut Report) -> anyhow::Result<()> {
     let track = t.track;
@@ -98,7 +101,10 @@ pub(super) fn evaluate_track(args: &Args, t: &Trained, report: &mut Report) -> a
         .find(|(v, _)| *v == Variant::Ndps)
         .expect("NDPS ran")
         .1;
-    // Table 1 (and 2): every driver on its training track; Figure 3 from the same races.
+    let printed = parse_program(track.paper_program)
+        .map_err(|e| anyhow::anyhow!("the paper's program for {}: {e}", track.name))?;
+    // Table 1 (and 2): every driver on its training track, the paper's printed program after
+    // ours (with the paper's NDPS figure); Figure 3 from the same races.
     let mut steering: Vec<(&str, Vec<(f64, f64)>)> = Vec::new();
     let drivers: Vec<(&'static str, Who, Option<&Program>)> =
         std::iter::once(("DRL", Who::Oracle(&t.oracle), None))
@@ -107,6 +113,11 @@ pub(super) fn evaluate_track(args: &Args, t: &Trained, report: &mut Report) -> a
                     .iter()
                     .map(|(v, p)| (v.label(), Who::Program(p), Some(p))),
             )
+            .chain(std::iter::once((
+                PAPER_PROGRAM,
+                Who::Program(&printed),
+                Some(&printed),
+            )))
             .collect();
     for (k, (label, who, program)) in drivers.into_iter().enumerate() {
         let mut trace = Vec::new();
@@ -124,7 +135,7 @@ pub(super) fn evaluate_track(args: &Args, t: &Trained, report: &mut Report) -> a
             program: program.map(|p| p.to_text(Style::Paper).trim_end().to_string()),
             ifs: program.map(|p| p.outputs.iter().map(|o| o.body.if_count()).sum()),
             race: result,
-            paper: track.table1[k],
+            paper: track.table1[k.min(track.table1.len() - 1)],
         });
     }
     figure3(&args.out, track.name, &steering)?;
@@ -166,7 +177,11 @@ pub(super) fn evaluate_track(args: &Args, t: &Trained, report: &mut Report) -> a
 
     // Tables 4–5: the tracks neither saw.
     for (transfer, paper) in track.transfer.iter().zip(track.transfer_paper) {
-        for (label, who) in [("DRL", Who::Oracle(&t.oracle)), ("NDPS", Who::Program(ndps))] {
+        for (label, who) in [
+            ("DRL", Who::Oracle(&t.oracle)),
+            ("NDPS", Who::Program(ndps)),
+            (PAPER_PROGRAM, Who::Program(&printed)),
+        ] {
             let result = race(transfer, who, &[], 0.0, EVALUATION_SEED, &mut |_| {})?;
             report.transfer.push(Transfer {
                 trained_on: track.name.to_string(),

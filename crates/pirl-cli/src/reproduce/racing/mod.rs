@@ -70,6 +70,8 @@ struct TrainingTrack {
     table3: [[f64; 2]; 2],
     /// Tables 4–5: on each transfer track, where DRL crashed (m), and NDPS's lap and reward.
     transfer_paper: [(f64, f64, f64); 2],
+    /// The program the paper prints as NDPS's for this track, raced beside ours.
+    paper_program: &'static str,
 }
 
 const TRACKS: [TrainingTrack; 2] = [
@@ -87,6 +89,7 @@ const TRACKS: [TrainingTrack; 2] = [
         table2: [0.5981, 0.1312],
         table3: [[21.0, 17.0], [1976.0, 200.0]],
         transfer_paper: [(1608.0, 100.57, 110.18), (1902.0, 111.59, 98.21)],
+        paper_program: include_str!("../../../../../examples/policies/cg-speedway-1.pirl"),
     },
     TrainingTrack {
         name: "aalborg",
@@ -102,6 +105,7 @@ const TRACKS: [TrainingTrack; 2] = [
         table2: [0.9008, 0.2483],
         table3: [[71.0, 20.0], [1477.0, 287.0]],
         transfer_paper: [(1688.0, 196.68, 67.49), (3232.0, 199.77, 57.69)],
+        paper_program: include_str!("../../../../../examples/policies/aalborg.pirl"),
     },
 ];
 

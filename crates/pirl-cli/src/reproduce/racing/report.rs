@@ -1,6 +1,7 @@
 //! What the racing experiment reports: `racing.json`'s records, `racing.md`'s tables with the
 //! paper's figures beside ours, and Figures 3–4.
 
+use super::evaluate::PAPER_PROGRAM;
 use super::{BLOCKED, FAULT_SEEDS, TRACKS};
 use crate::plot::{LineChart, Series};
 use crate::race::RaceReport;
@@ -172,7 +173,7 @@ pub(super) fn markdown(report: &Report) -> String {
     let _ = writeln!(md, "## Table 1: lap time / reward per step\n");
     let _ = writeln!(md, "| | {} |", tracks.join(" | "));
     let _ = writeln!(md, "|---|{}", "---|".repeat(tracks.len()));
-    let drivers = ["DRL", "Naive", "NoAug", "NoSketch", "NoIF", "NDPS"];
+    let drivers = ["DRL", "Naive", "NoAug", "NoSketch", "NoIF", "NDPS", PAPER_PROGRAM];
     for driver in drivers {
         let cells: Vec<String> = tracks
             .iter()
@@ -228,7 +229,7 @@ pub(super) fn markdown(report: &Report) -> String {
     );
     let _ = writeln!(md, "| | {} |", tracks.join(" | "));
     let _ = writeln!(md, "|---|{}", "---|".repeat(tracks.len()));
-    for driver in &drivers[1..] {
+    for driver in &drivers[1..drivers.len() - 1] {
         let cells: Vec<String> = tracks
             .iter()
             .map(|track| {
@@ -276,8 +277,8 @@ pub(super) fn markdown(report: &Report) -> String {
         let _ = writeln!(md, "| {driver} | {} |", cells.join(" | "));
     }
     let _ = writeln!(md, "\n## Tables 4–5: transfer to tracks neither saw\n");
-    let _ = writeln!(md, "| trained on | track | DRL | NDPS |");
-    let _ = writeln!(md, "|---|---|---|---|");
+    let _ = writeln!(md, "| trained on | track | DRL | NDPS | {PAPER_PROGRAM} |");
+    let _ = writeln!(md, "|---|---|---|---|---|");
     for t in TRACKS.iter().filter(|t| tracks.contains(&t.name)) {
         for (track, paper) in t.transfer.iter().zip(t.transfer_paper) {
             let cell = |driver: &str| {
@@ -289,13 +290,14 @@ pub(super) fn markdown(report: &Report) -> String {
             };
             let _ = writeln!(
                 md,
-                "| {} | {track} | {} (crash after {:.0} m) | {} ({} / {:.2}) |",
+                "| {} | {track} | {} (crash after {:.0} m) | {} ({} / {:.2}) | {} |",
                 t.name,
                 cell("DRL"),
                 paper.0,
                 cell("NDPS"),
                 lap(paper.1),
-                paper.2
+                paper.2,
+                cell(PAPER_PROGRAM)
             );
         }
     }
