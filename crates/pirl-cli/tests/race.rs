@@ -51,7 +51,10 @@ fn a_trace_holds_every_step_of_the_race() {
     let last = rows.last().unwrap()[time];
     assert!((last - lap).abs() < 0.03, "{last} {lap}");
     let racing = rows.len() - 48;
-    assert!((lap / 0.022..=lap / 0.02 + 1.0).contains(&(racing as f64)), "{racing} steps");
+    assert!(
+        (lap / 0.022..=lap / 0.02 + 1.0).contains(&(racing as f64)),
+        "{racing} steps"
+    );
     assert!(rows.iter().all(|r| r.len() == header.len()));
     let raced = header.iter().position(|h| *h == "dist_raced").unwrap();
     let last = rows.last().unwrap()[raced];

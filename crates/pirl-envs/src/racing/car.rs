@@ -20,6 +20,7 @@
 //! speed. The state advances in TORCS's 2 ms substeps.
 
 use super::params::{self, ParamsError, Section};
+use super::track::Barrier;
 use std::f64::consts::PI;
 use std::path::Path;
 
@@ -129,6 +130,8 @@ pub struct CarSpec {
     pub axles: [f64; 2],
     /// Moment of inertia about the vertical axis (kg·m²).
     pub yaw_inertia: f64,
+    /// Half the car's overall width (m).
+    pub half_width: f64,
     /// Drag, body and wings, per squared speed (N per (m/s)²).
     pub drag: f64,
     /// Downforce on the front and the rear axle per squared speed (N per (m/s)²): ground effect
@@ -333,6 +336,7 @@ impl CarSpec {
             // that fraction of the wheelbase from the rear axle.
             axles: [wheelbase * (1.0 - front_share), wheelbase * front_share],
             yaw_inertia: mass * (width * width + k * k * length * length) / 12.0,
+            half_width: or("Car", "overall width", width) / 2.0,
             drag,
             lift,
             torque_curve,
@@ -482,8 +486,9 @@ pub struct Ground {
     pub friction: f64,
     /// Rolling resistance of the surface, as a fraction of the wheels' load.
     pub rolling: f64,
-    /// If the car is into a wall: the wall's inward normal (unit, world frame) and how deep.
-    pub wall: Option<([f64; 2], f64)>,
+    /// If the car's side is into a wall: the wall's inward normal (unit, world frame), how
+    /// deep, and the barrier.
+    pub wall: Option<([f64; 2], f64, Barrier)>,
     /// The pull of gravity along the surface (slope and banking), world frame (m/s²).
     pub gravity: [f64; 2],
 }
@@ -711,8 +716,8 @@ impl CarState {
         self.position[0] += (vx * c - vy * s) * dt;
         self.position[1] += (vx * s + vy * c) * dt;
 
-        if let Some((normal, depth)) = ground.wall {
-            self.hit_wall(normal, depth);
+        if let Some((normal, depth, barrier)) = ground.wall {
+            self.hit_wall(normal, depth, barrier);
         }
     }
 
@@ -745,22 +750,20 @@ impl CarState {
         None
     }
 
-    /// The motion into the wall is lost, the car is put back out of it, and damage follows the
+    /// The car is put back out of the wall, and its speed into the wall reduced by the
+    /// barrier's friction and thrown back by its rebound, as TORCS's `SimCarCollideXYScene`
+    /// does at each substep of contact; the speed along the wall is kept. Damage follows the
     /// speed of the impact.
-    fn hit_wall(&mut self, normal: [f64; 2], depth: f64) {
+    fn hit_wall(&mut self, normal: [f64; 2], depth: f64, barrier: Barrier) {
         let (s, c) = self.yaw.sin_cos();
         let [vx, vy] = self.velocity;
         let world = [vx * c - vy * s, vx * s + vy * c];
-        let into = -(world[0] * normal[0] + world[1] * normal[1]);
-        if into > 0.0 {
-            // Half the remaining speed goes in the scrape along the wall.
-            let kept = [
-                (world[0] + into * normal[0]) * 0.5,
-                (world[1] + into * normal[1]) * 0.5,
-            ];
+        let along_normal = world[0] * normal[0] + world[1] * normal[1];
+        if along_normal < 0.0 {
+            let change = along_normal * (barrier.friction + barrier.rebound);
+            let kept = [world[0] - change * normal[0], world[1] - change * normal[1]];
             self.velocity = [kept[0] * c + kept[1] * s, -kept[0] * s + kept[1] * c];
-            self.yaw_rate *= 0.5;
-            self.damage += into * into * 10.0;
+            self.damage += along_normal * along_normal * 10.0;
         }
         self.position[0] += normal[0] * depth;
         self.position[1] += normal[1] * depth;

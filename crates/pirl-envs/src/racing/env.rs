@@ -397,13 +397,14 @@ impl Racing {
             (2, segment.sides[1])
         };
         let off = location.to_middle.abs() > half;
-        let wall_at = half + width;
+        // The car's side meets the barrier beyond the verge (TORCS checks the body's corners).
+        let wall_at = half + width - self.car.half_width;
         let depth = location.to_middle.abs() - wall_at;
         let wall = (depth > 0.0).then(|| {
             // The inward normal: towards the centre line, across the track's direction.
             let (s, c) = location.heading.sin_cos();
             let sign = -location.to_middle.signum();
-            ([-s * sign, c * sign], depth)
+            ([-s * sign, c * sign], depth, segment.barriers[side - 1])
         });
         // Downhill along the track, and down the banking across it.
         let along = (location.from_start - segment.start).rem_euclid(self.track.length);

@@ -70,6 +70,8 @@ pub struct Segment {
     /// Rolling resistance of the main track's surface and of each side's (a fraction of the
     /// wheels' load).
     pub rolling: [f64; 3],
+    /// The barriers beyond the left and the right side.
+    pub barriers: [Barrier; 2],
     /// Height of the centre line at the beginning and at the end (linear between).
     pub z: [f64; 2],
     /// Banking at the beginning and at the end (rad, positive when the left edge is higher).
@@ -107,6 +109,23 @@ pub struct Track {
 /// How far beyond its ends a segment still answers for a point (m): more than the largest gap
 /// where a TORCS track's loop closes (0.08 m over Debian's tracks).
 const CLOSURE_SLACK: f64 = 0.1;
+
+/// What a barrier does to a car that hits it, from its surface (TORCS's `kFriction` and
+/// `kRebound`): of the speed into it, the share `friction` is taken at each contact, and
+/// `rebound` of it thrown back; the speed along it is kept.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Barrier {
+    /// See the type.
+    pub friction: f64,
+    /// See the type.
+    pub rebound: f64,
+}
+
+/// A barrier whose surface the track does not describe: TORCS's defaults.
+const DEFAULT_BARRIER: Barrier = Barrier {
+    friction: 0.8,
+    rebound: 0.5,
+};
 
 /// Friction of a surface not found in the file's surface list: asphalt's.
 const DEFAULT_FRICTION: f64 = 1.0;
@@ -162,6 +181,15 @@ impl Track {
             side_width(main.section("Left Side"), 0.0),
             side_width(main.section("Right Side"), 0.0),
         ];
+        let barrier = |section: Option<&Section>, inherited: Barrier| {
+            section
+                .and_then(|s| s.string("surface"))
+                .map_or(inherited, |name| surfaces.barrier(name))
+        };
+        let mut barriers = [
+            barrier(main.section("Left Barrier"), DEFAULT_BARRIER),
+            barrier(main.section("Right Barrier"), DEFAULT_BARRIER),
+        ];
         let asphalt = (DEFAULT_FRICTION, DEFAULT_ROLLING);
         let mut surface = [
             main.string("surface").map_or(asphalt, |n| surfaces.of_surface(n)),
@@ -189,6 +217,10 @@ impl Track {
                     .map_or(surface[0], |n| surfaces.of_surface(n)),
                 side_surface(section.section("Left Side"), surface[1]),
                 side_surface(section.section("Right Side"), surface[2]),
+            ];
+            barriers = [
+                barrier(section.section("Left Barrier"), barriers[0]),
+                barrier(section.section("Right Barrier"), barriers[1]),
             ];
             let friction = surface.map(|s| s.0);
             let rolling = surface.map(|s| s.1);
@@ -287,6 +319,7 @@ impl Track {
                     sides,
                     friction,
                     rolling,
+                    barriers,
                     bound: ([0.0, 0.0], 0.0),
                 });
                 start += length;
@@ -598,6 +631,16 @@ impl<'a> Surfaces<'a> {
     fn of(top: &'a Section) -> Self {
         Self {
             list: top.section("Surfaces"),
+        }
+    }
+
+    /// What a barrier of the surface called `name` does to a car.
+    fn barrier(&self, name: &str) -> Barrier {
+        let surface = self.list.and_then(|l| l.section(name));
+        let number = |key: &str, default: f64| surface.and_then(|s| s.number(key)).unwrap_or(default);
+        Barrier {
+            friction: number("friction", DEFAULT_BARRIER.friction),
+            rebound: number("rebound", DEFAULT_BARRIER.rebound),
         }
     }
 
