@@ -1,14 +1,16 @@
 //! `Racing-v0`: one car racing alone on a TORCS track, observed through the SCR sensors.
 //!
-//! The race starts as TORCS starts one: a countdown, in which the car is held on the grid (on the
-//! centre line 5 m behind the start line, along the track's tangent) and only its engine turns,
-//! revving with the throttle in neutral; then the green light. Control runs at 50 Hz on TORCS's
-//! clock, physics in its substeps of 2 ms: TORCS calls a driver once at least 20 ms have passed,
-//! a floating-point sum of 2 ms steps that sometimes falls short, so some control steps last
-//! 22 ms, at the same steps in every race. An episode ends (terminated) when the car has been off the track, or
-//! facing backwards, for too long, or has stopped making progress, and is truncated when it
-//! finishes its laps (or at the time limit). Readings of chosen sensors can fail: with
-//! probability `p` each returns a null reading (0) at a step, as for the paper's Table 3.
+//! The race starts as TORCS starts one: a countdown, in which the car is held on the grid (on
+//! the centre line 5 m behind the start line, along the track's tangent) and only its engine
+//! turns, revving with the throttle in neutral; then the green light. Control runs at 50 Hz on
+//! TORCS's clock, physics in its substeps of 2 ms: TORCS calls a driver once at least 20 ms have
+//! passed, a floating-point sum of 2 ms steps that sometimes falls short, so some control steps
+//! last 22 ms, at the same steps in every race. An episode ends (terminated) when the car has
+//! been off the track, or facing backwards, for too long, or has stopped making progress, or (as
+//! TORCS takes a car out of the race) when a lap lasts longer than 84.5 s plus a tenth of a
+//! second per metre of track; it is truncated when the car finishes its laps (or at the time
+//! limit). Readings of chosen sensors can fail: with probability `p` each returns a null
+//! reading (0) at a step, as for the paper's Table 3.
 
 use super::car::{CarSpec, CarState, Controls, Ground};
 use super::sensors::{channel_names, sensor, Readings, Units, DEFAULT_TRACK_ANGLES, PAPER_SENSORS, RANGE};
@@ -381,9 +383,12 @@ impl Racing {
         for (counter, condition) in self.counters.iter_mut().zip([off, backwards, slow]) {
             *counter = if condition { *counter + 1 } else { 0 };
         }
+        // TORCS takes a car out of the race whose lap lasts longer than this.
+        let eliminated = r.cur_lap_time > 84.5 + self.track.length / 10.0;
         self.counters[0] >= self.options.off_track_steps
             || self.counters[1] >= self.options.backwards_steps
             || self.counters[2] >= self.options.stalled.1
+            || eliminated
     }
 
     /// The surface under the car and the walls beside it.
