@@ -28,7 +28,7 @@ pub struct ServerArgs {
     /// Laps to race.
     #[arg(long, default_value_t = 3)]
     laps: usize,
-    /// End the race after this many steps.
+    /// End the race after this many steps after the green light.
     #[arg(long)]
     max_steps: Option<usize>,
     /// Milliseconds to wait for the client's action before stepping with its last one.
@@ -79,7 +79,8 @@ pub fn run_server(args: &ServerArgs) -> anyhow::Result<()> {
     let options = ServerOptions {
         id: args.id.clone(),
         timeout: Duration::from_millis(args.timeout_ms),
-        max_steps: args.max_steps,
+        // The server counts every message; the countdown's come before the green light.
+        max_steps: args.max_steps.map(|steps| steps + race.countdown_steps()),
         realtime: args.realtime,
         seed: args.seed,
     };
@@ -211,11 +212,14 @@ struct RaceSoFar {
 }
 
 impl RaceSoFar {
-    /// New sensors: the result of the step under way, if one was.
+    /// New sensors: the result of the step under way, if one was. The countdown's steps,
+    /// before the green light, are not the race's.
     fn saw(&mut self, readings: &Readings, observation: &[f64], reward: Reward) {
         if let (Some(last), Some(steer)) = (&self.last, self.steer.take()) {
             let gained = readings.dist_raced - last.dist_raced;
-            self.tally.step(steer, reward.value(readings, gained));
+            if readings.cur_lap_time >= 0.0 {
+                self.tally.step(steer, reward.value(readings, gained));
+            }
             if readings.cur_lap_time < last.cur_lap_time {
                 self.laps.push(readings.last_lap_time);
             }

@@ -153,9 +153,20 @@ fn racing_runs_end_to_end_and_its_ablations_search_differently() {
     }
     let report: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("racing.json")).unwrap()).unwrap();
-    assert_eq!(report["table1"].as_array().unwrap().len(), 12);
+    // Six drivers and the paper's printed program on each training track; DRL, NDPS and the
+    // paper's program on each transfer track.
+    let table1 = report["table1"].as_array().unwrap();
+    assert_eq!(table1.len(), 14);
+    assert_eq!(
+        table1
+            .iter()
+            .filter(|e| e["driver"] == "NDPS (paper's program)")
+            .count(),
+        2
+    );
     assert_eq!(report["table3"].as_array().unwrap().len(), 8);
-    assert_eq!(report["transfer"].as_array().unwrap().len(), 8);
+    assert_eq!(report["transfer"].as_array().unwrap().len(), 12);
+    assert!(printed.contains("NDPS (paper's program)"), "{printed}");
     // Every program's fidelity to its oracle: an R² is at most 1 (a perfect copy).
     let imitation = report["imitation"].as_array().unwrap();
     assert_eq!(imitation.len(), 10);

@@ -24,7 +24,8 @@ pub struct ServerOptions {
     pub id: String,
     /// How long it waits for an action before stepping with the last one (SCR's is 10 ms).
     pub timeout: Duration,
-    /// Ends the race after this many steps, if given.
+    /// Ends the race after this many steps (messages answered, the countdown's included), if
+    /// given.
     pub max_steps: Option<usize>,
     /// Whether to pace the race at real time (50 steps a second) rather than the client's speed.
     pub realtime: bool,
