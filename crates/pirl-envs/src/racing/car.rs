@@ -14,10 +14,11 @@
 //! next. Aerodynamics are TORCS's: body drag, the wings' drag and downforce, and ground effect
 //! at the setup's ride heights; rolling resistance is the surface's.
 //!
-//! The body is a single-track model (the two wheels of an axle share its load), with load
-//! transfer between the axles, gravity along slopes and across banking, and walls beyond the
-//! sides, which stop the car's motion into them and do damage in proportion to the impact
-//! speed. The state advances in TORCS's 2 ms substeps.
+//! The body moves in the plane, without TORCS's suspension, roll or pitch: each wheel carries
+//! half its axle's load, shifted along and across the car by the last substep's acceleration.
+//! Gravity pulls along slopes and across banking; beyond the sides are TORCS's barriers, which
+//! take the speed into them by their friction and rebound and keep the speed along them, with
+//! damage by the speed of the impact. The state advances in TORCS's 2 ms substeps.
 
 use super::params::{self, ParamsError, Section};
 use super::track::Barrier;
@@ -46,8 +47,8 @@ pub struct Tyre {
     pub e: f64,
     /// Friction coefficient.
     pub mu: f64,
-    /// Load sensitivity: the friction factor at no load falls from `load_factor.1` towards
-    /// `load_factor.0` as the load grows past `operating_load` (N).
+    /// Load sensitivity: the friction's factor is `load_factor.1` at no load, 1 at
+    /// `operating_load` (N), and falls towards `load_factor.0` beyond it.
     pub load_factor: (f64, f64),
     /// See `load_factor`.
     pub operating_load: f64,
@@ -165,18 +166,12 @@ pub struct CarSpec {
     pub final_drive: f64,
     /// The rear differential.
     pub differential: Differential,
-    /// Front and rear wheel radius.
-    pub wheel_radius: [f64; 2],
     /// Front and rear tyres.
     pub tyres: [Tyre; 2],
-    /// Tyre friction coefficient (the rear's), for drivers' planning.
-    pub mu: f64,
     /// The largest steering angle (rad).
     pub steer_lock: f64,
     /// The fastest the steering turns (rad/s).
     pub steer_speed: f64,
-    /// The front axle's share of braking.
-    pub brake_front: f64,
     /// Fuel at the start (litres, a kilogram each as TORCS counts it).
     pub fuel: f64,
 }
@@ -352,12 +347,9 @@ impl CarSpec {
             shift_time: or("Gearbox", "shift time", 0.2),
             final_drive,
             differential,
-            wheel_radius: [tyres[0].radius, tyres[1].radius],
-            mu: tyres[1].mu,
             tyres,
             steer_lock: number("Steer", "steer lock")?,
             steer_speed: or("Steer", "max steer speed", 1.0),
-            brake_front: or("Brake System", "front-rear brake repartition", 0.5),
             fuel: or("Car", "initial fuel", 80.0).min(or("Car", "fuel tank", 80.0)),
         })
     }
@@ -378,7 +370,7 @@ impl CarSpec {
 
     /// The force full throttle puts on the rear tyres at engine speed `engine` (rad/s) in `gear`.
     pub fn full_drive(&self, engine: f64, gear: i32) -> f64 {
-        (self.torque(engine) * self.ratio(gear) / self.wheel_radius[1]).abs()
+        (self.torque(engine) * self.ratio(gear) / self.tyres[1].radius).abs()
     }
 
     /// The automatic gearbox's gear at `kmh`: gym_torcs's schedule by speed (2nd from 50 km/h,

@@ -88,11 +88,11 @@ impl ReferenceDriver {
         // Speed: the profile a fraction of a second ahead, so braking starts in time.
         let allowed = self.profile[self.line.index_at(here + 0.2 * speed) % self.profile.len()];
         // Grip spent turning is not there for braking or driving: use only what is left.
-        let cornering = (yaw_rate * speed).abs() / (spec.mu * G);
+        let cornering = (yaw_rate * speed).abs() / (spec.tyres[1].mu * G);
         let reserve = (1.0 - cornering * cornering).max(0.0).sqrt();
         // Traction control: no more throttle than the rear tyres can put down.
         let rear_grip =
-            spec.mu * (spec.mass * G * spec.axles[0] / wheelbase + spec.downforce() / 2.0 * speed * speed);
+            spec.tyres[1].mu * (spec.mass * G * spec.axles[0] / wheelbase + spec.downforce() / 2.0 * speed * speed);
         let gear = readings.gear as i32;
         // SCR reports ten times the engine speed in rad/s.
         let full = spec.full_drive(readings.rpm / 10.0, gear).max(1.0);
@@ -120,7 +120,7 @@ impl ReferenceDriver {
         let spec = &self.car;
         let top = spec.gears.len() as i32;
         let gear = engaged.clamp(1, top);
-        let wheel = speed / spec.wheel_radius[1];
+        let wheel = speed / spec.tyres[1].radius;
         let engine_in = |g: i32| wheel * spec.ratio(g);
         if gear < top && engine_in(gear) > 0.96 * spec.limiter {
             gear + 1
@@ -138,8 +138,8 @@ impl ReferenceDriver {
 /// uphill and hindering downhill.
 fn speed_profile(track: &Track, car: &CarSpec, line: &RacingLine) -> Vec<f64> {
     let n = line.len();
-    let grip = GRIP * car.mu * G;
-    let lift = GRIP * car.mu * car.downforce() / car.mass;
+    let grip = GRIP * car.tyres[1].mu * G;
+    let lift = GRIP * car.tyres[1].mu * car.downforce() / car.mass;
     let cornering = |i: usize| {
         let bend = line.curvature(i).abs();
         if bend > lift {
