@@ -4,8 +4,9 @@
 # The main job reproduces the appendix's Table 6 (oracles, NDPS with both fitters, evaluation)
 # into out/, then shows the paper's programs, evaluates the appendix's classic-control programs,
 # verifies the paper's properties of its racing programs, races on the paper's six tracks
-# (directly and through the SCR protocol), trains the DDPG-family Pendulum oracle, and runs the
-# benchmarks, and reproduces the racing experiment's Tables 1–5 and Figures 3–4.
+# (directly and through the SCR protocol), compares the simulator with real TORCS's recorded
+# races, trains the DDPG-family Pendulum oracle, runs the benchmarks, and reproduces the racing
+# experiment's Tables 1–5 and Figures 3–4.
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -43,6 +44,9 @@ for track in g-track-1 aalborg g-track-2 eroad alpine-2 ruudskogen; do
     "$pirl" race --track "$track" --laps 3
 done
 "$pirl" race --track aalborg --driver examples/policies/aalborg.pirl
+echo
+# The simulator against races recorded in real TORCS, recording by recording.
+"$pirl" fidelity
 echo
 # The SCR protocol: the reference driver through pirl's own SCR server on the loopback (a free
 # port, which the server prints first).
