@@ -91,8 +91,8 @@ impl ReferenceDriver {
         let cornering = (yaw_rate * speed).abs() / (spec.tyres[1].mu * G);
         let reserve = (1.0 - cornering * cornering).max(0.0).sqrt();
         // Traction control: no more throttle than the rear tyres can put down.
-        let rear_grip =
-            spec.tyres[1].mu * (spec.mass * G * spec.axles[0] / wheelbase + spec.downforce() / 2.0 * speed * speed);
+        let rear_grip = spec.tyres[1].mu
+            * (spec.mass * G * spec.axles[0] / wheelbase + spec.downforce() / 2.0 * speed * speed);
         let gear = readings.gear as i32;
         // SCR reports ten times the engine speed in rad/s.
         let full = spec.full_drive(readings.rpm / 10.0, gear).max(1.0);
