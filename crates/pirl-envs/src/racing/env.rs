@@ -279,10 +279,15 @@ impl Racing {
     /// countdown's, for a race from the grid. A step limit of so many race steps needs these
     /// added.
     pub fn countdown_steps(&self) -> usize {
+        self.countdown().saturating_sub(1)
+    }
+
+    /// The countdown's steps in an episode: none from a random place.
+    fn countdown(&self) -> usize {
         if self.options.random_start {
             0
         } else {
-            self.options.countdown.saturating_sub(1)
+            self.options.countdown
         }
     }
 
@@ -308,11 +313,11 @@ impl Racing {
             for _ in 0..substeps {
                 self.state.rev(&self.car, controls.accel, SUBSTEP);
             }
-            self.controls = Controls {
-                gear: Some(0),
-                ..controls
-            };
             if self.countdown_left > 0 {
+                self.controls = Controls {
+                    gear: Some(0),
+                    ..controls
+                };
                 self.readings.cur_lap_time += CONTROL_PERIOD;
                 self.readings.rpm = self.state.engine * 10.0;
                 self.observe(observation);
@@ -535,11 +540,7 @@ impl Env for Racing {
         self.record = RaceRecord::default();
         self.clock = 0.0;
         self.last_call = 0.0;
-        self.countdown_left = if self.options.random_start {
-            0
-        } else {
-            self.options.countdown
-        };
+        self.countdown_left = self.countdown();
         self.time = 0.0;
         self.lap_start = 0.0;
         self.counters = [0; 3];

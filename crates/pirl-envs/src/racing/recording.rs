@@ -147,11 +147,6 @@ impl Recording {
         )?)
     }
 
-    /// The race's steps after the time cap: TORCS's cap counts 20 ms control steps.
-    pub fn max_steps(&self) -> usize {
-        (self.max_seconds * 50.0).round() as usize
-    }
-
     /// Every message of the recording.
     pub fn rows(&self) -> Result<Vec<Row>, RecordingError> {
         let path = self.dir.join(&self.trace);
