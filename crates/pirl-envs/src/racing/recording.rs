@@ -426,3 +426,37 @@ impl Recording {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::parse_rows;
+
+    const HEADER: &str = "step,curLapTime,distFromStart,distRaced,speedX,speedY,speedZ,rpm,gear,trackPos,angle,track_9,z,damage,act_steer,act_accel,act_brake,act_gear,act_clutch";
+
+    #[test]
+    fn a_trace_reads_its_rows_and_the_unanswered_last_one() {
+        let text = format!(
+            "{HEADER}\n1,-0.982,2052.5,0,0.03,0,0,942.478,0,0,0,107.3,0.345,0,0.01,0.5,0,1,0\n\
+             2,-0.962,2052.5,0,0.03,0,0,1020.38,0,0,0,107.3,0.345,0,,,,,\n"
+        );
+        let rows = parse_rows(&text).unwrap();
+        assert_eq!(rows.len(), 2);
+        assert_eq!(rows[0].readings.rpm, 942.478);
+        assert_eq!(rows[0].action.unwrap().gear, Some(1));
+        assert_eq!(rows[0].action.unwrap().accel, 0.5);
+        assert!(rows[1].action.is_none());
+    }
+
+    #[test]
+    fn a_malformed_trace_says_what_and_where() {
+        let missing = parse_rows("step,curLapTime\n1,0\n").unwrap_err();
+        assert!(missing.contains("no column `distFromStart`"), "{missing}");
+        let text = format!("{HEADER}\n1,-0.982,2052.5,0,fast,0,0,942,0,0,0,107,0.3,0,0,0.5,0,1,0\n");
+        let bad = parse_rows(&text).unwrap_err();
+        assert!(
+            bad.contains("line 2") && bad.contains("`speedX` is `fast`"),
+            "{bad}"
+        );
+        assert!(parse_rows("").unwrap_err().contains("empty"));
+    }
+}
