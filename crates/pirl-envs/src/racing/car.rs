@@ -50,6 +50,9 @@ pub struct Tyre {
     /// Load sensitivity: the friction's factor is `load_factor.1` at no load, 1 at
     /// `operating_load` (N), and falls towards `load_factor.0` beyond it.
     pub load_factor: (f64, f64),
+    /// The exponent's factor that makes the friction's factor 1 at the operating load
+    /// (TORCS's `lfK`), from `load_factor`.
+    load_exponent: f64,
     /// See `load_factor`.
     pub operating_load: f64,
     /// The force factor of the wheel's camber.
@@ -72,8 +75,7 @@ impl Tyre {
         let shape =
             (self.c * (bx * (1.0 - self.e) + self.e * bx.atan()).atan()).sin() * (1.0 + s * SKID_FACTOR);
         let (low, high) = self.load_factor;
-        let k = ((1.0 - low) / (high - low)).ln();
-        let mu = self.mu * (low + (high - low) * (k * load / self.operating_load).exp());
+        let mu = self.mu * (low + (high - low) * (self.load_exponent * load / self.operating_load).exp());
         shape * load * mu * friction * self.camber
     }
 }
@@ -276,15 +278,17 @@ impl CarSpec {
                 * 0.5
                 * or(brake, "piston area", 0.002)
                 * or(brake, "mu", 0.3);
+            let load_factor = (
+                or(wheel, "load factor min", 0.8).min(0.8),
+                or(wheel, "load factor max", 1.6).max(1.6),
+            );
             Ok(Tyre {
                 b: or(wheel, "stiffness", 30.0) / c,
                 c,
                 e: or(wheel, "elasticity factor", 0.7).min(1.0),
                 mu: or(wheel, "mu", 1.0),
-                load_factor: (
-                    or(wheel, "load factor min", 0.8).min(0.8),
-                    or(wheel, "load factor max", 1.6).max(1.6),
-                ),
+                load_factor,
+                load_exponent: ((1.0 - load_factor.0) / (load_factor.1 - load_factor.0)).ln(),
                 operating_load: or(wheel, "operating load", weight[axle] * 1.2),
                 camber: 1.0 + 0.05 * (-or(wheel, "camber", 0.0) * 18.0).sin(),
                 radius: rim / 2.0 + width * ratio,
