@@ -401,6 +401,16 @@ impl CarSpec {
         self.torque(omega) * (accel * (1.0 + braking) - braking)
     }
 
+    /// Where wheel `k` (front right, front left, rear right, rear left) stands from the centre
+    /// of gravity: forward, and to the left.
+    fn wheel_position(&self, k: usize) -> [f64; 2] {
+        let half_track = self.tyres[k / 2].half_track;
+        [
+            if k < 2 { self.axles[0] } else { -self.axles[1] },
+            if k % 2 == 0 { -half_track } else { half_track },
+        ]
+    }
+
     /// What the driven wheels feel of `gear`: its inertia and efficiency.
     fn gear_feel(&self, gear: i32) -> (f64, f64) {
         let index = (gear + 1).clamp(0, self.gear_inertia.len() as i32 - 1) as usize;
@@ -620,12 +630,7 @@ impl CarState {
         for (k, wheel_force) in force.iter_mut().enumerate() {
             let axle = k / 2;
             let tyre = &spec.tyres[axle];
-            let y = if k % 2 == 0 {
-                -tyre.half_track
-            } else {
-                tyre.half_track
-            };
-            let x = if axle == 0 { a } else { -b };
+            let [x, y] = spec.wheel_position(k);
             let across = mass * self.accel[1] * spec.cg_height / (2.0 * tyre.half_track) * axle_load[axle]
                 / (axle_load[0] + axle_load[1]).max(1.0);
             let load = (axle_load[axle] / 2.0 - y.signum() * across).max(0.0);
@@ -668,12 +673,7 @@ impl CarState {
         for (k, [ft, fn_]) in force.iter().enumerate() {
             let (s, c) = if k < 2 { steers[k].sin_cos() } else { (0.0, 1.0) };
             let (wx, wy) = (ft * c - fn_ * s, ft * s + fn_ * c);
-            let y = if k % 2 == 0 {
-                -spec.tyres[k / 2].half_track
-            } else {
-                spec.tyres[k / 2].half_track
-            };
-            let x = if k < 2 { a } else { -b };
+            let [x, y] = spec.wheel_position(k);
             fx += wx;
             fy += wy;
             torque += -wx * y + wy * x;

@@ -155,7 +155,6 @@ pub struct Racing {
     last_call: f64,
     /// Countdown steps still to come.
     countdown_left: usize,
-    time: f64,
     /// When the focus range finders last answered (s of race time).
     focused_at: f64,
     /// The controls of the last step.
@@ -225,7 +224,6 @@ impl Racing {
             clock: 0.0,
             last_call: 0.0,
             countdown_left: 0,
-            time: 0.0,
             focused_at: f64::NEG_INFINITY,
             controls: Controls::default(),
             counters: [0; 3],
@@ -280,6 +278,12 @@ impl Racing {
     /// added.
     pub fn countdown_steps(&self) -> usize {
         self.countdown().saturating_sub(1)
+    }
+
+    /// The race time of the readings (s from the green light): taken at the substep before the
+    /// driver is called.
+    fn time(&self) -> f64 {
+        self.clock - SUBSTEP
     }
 
     /// The countdown's steps in an episode: none from a random place.
@@ -344,8 +348,6 @@ impl Racing {
             }
         }
         self.record.steps += 1;
-        // The readings a driver gets were taken at the substep before it is called.
-        self.time = self.clock - SUBSTEP;
         let previous_from_start = self.readings.dist_from_start;
         self.sense(controls.focus);
         let length = self.track.length;
@@ -360,11 +362,11 @@ impl Racing {
         self.record.distance = self.readings.dist_raced.max(0.0);
         let laps_done = self.record.laps.len();
         if self.readings.dist_raced >= (laps_done + 1) as f64 * length {
-            self.record.laps.push(self.time - self.lap_start);
-            self.readings.last_lap_time = self.time - self.lap_start;
-            self.lap_start = self.time;
+            self.record.laps.push(self.time() - self.lap_start);
+            self.readings.last_lap_time = self.time() - self.lap_start;
+            self.lap_start = self.time();
         }
-        self.readings.cur_lap_time = self.time - self.lap_start;
+        self.readings.cur_lap_time = self.time() - self.lap_start;
         let reward = self.options.reward.value(&self.readings, gained);
         let terminated = self.check_termination();
         let finished = self.record.laps.len() >= self.options.laps;
@@ -439,6 +441,7 @@ impl Racing {
     /// (degrees from the car's axis) when asked, as SCR's do: at most once a second of race
     /// time, within ±90° and on the track, and read -1 otherwise.
     fn sense(&mut self, focus: Option<f64>) {
+        let now = self.time();
         let location = self.location;
         let half = self.track.width / 2.0;
         let mut angle = location.heading - self.state.yaw;
@@ -471,8 +474,8 @@ impl Racing {
         self.track
             .edge_distances(self.state.position, &absolute, RANGE, &mut r.track);
         if let Some(focus) = focus.filter(|f| f.abs() <= 90.0) {
-            if self.time - self.focused_at >= 1.0 - 1e-9 {
-                self.focused_at = self.time;
+            if now - self.focused_at >= 1.0 - 1e-9 {
+                self.focused_at = now;
                 let absolute: Vec<f64> = (-2..=2)
                     .map(|k| yaw - (focus + f64::from(k)).to_radians())
                     .collect();
@@ -541,7 +544,6 @@ impl Env for Racing {
         self.clock = 0.0;
         self.last_call = 0.0;
         self.countdown_left = self.countdown();
-        self.time = 0.0;
         self.lap_start = 0.0;
         self.counters = [0; 3];
         self.readings = Readings::default();
