@@ -127,3 +127,29 @@ fn a_throttle_that_alternates_spins_the_wheels_up_as_in_torcs() {
         "ours {ours} against TORCS's {theirs}"
     );
 }
+
+#[test]
+fn the_body_rides_the_roads_ripple_as_in_torcs() {
+    // CG Speedway's asphalt has a ripple of 1 cm at a 1 m wavelength, Aalborg's none: at speed,
+    // the height TORCS reads under the car jumps by millimetres from step to step on the one
+    // and stays smooth on the other. The suspension is what carries the ripple to the tyres.
+    let mean_jump = |z: &[f64]| z.windows(2).map(|w| (w[1] - w[0]).abs()).sum::<f64>() / (z.len() - 1) as f64;
+    for name in [
+        "straight-a050.g-track-1",
+        "straight-a075.g-track-1",
+        "pid2.aalborg",
+    ] {
+        let (rows, replayed) = replay(name);
+        let torcs: Vec<f64> = rows[300..500].iter().map(|r| r.readings.z).collect();
+        let ours: Vec<f64> = replayed[300..500].iter().map(|r| r.z).collect();
+        let (torcs, ours) = (mean_jump(&torcs), mean_jump(&ours));
+        if name.ends_with("aalborg") {
+            assert!(torcs < 5e-4 && ours < 5e-4, "{name}: {torcs} / {ours}");
+        } else {
+            assert!(
+                ours > torcs / 2.0 && ours < torcs * 2.0,
+                "{name}: {torcs} / {ours}"
+            );
+        }
+    }
+}

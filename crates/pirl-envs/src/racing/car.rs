@@ -14,19 +14,20 @@
 //! next. Aerodynamics are TORCS's: body drag, the wings' drag and downforce, and ground effect
 //! at the setup's ride heights; rolling resistance is the surface's.
 //!
-//! The body moves in the plane, without TORCS's suspension, roll or pitch: each wheel carries
-//! half its axle's load, shifted along and across the car by the last substep's acceleration.
-//! Gravity pulls along slopes and across banking; beyond the sides are TORCS's barriers, which
+//! Each wheel's load is its suspension's force (`suspension`: TORCS's springs, dampers and
+//! anti-roll bars, and the body's heave, roll and pitch over the road's ripple), so load moves
+//! between the wheels as the body rolls and pitches, and jumps on a rough surface. Gravity pulls along slopes and across banking; beyond the sides are TORCS's barriers, which
 //! take the speed into them by their friction and rebound and keep the speed along them, with
 //! damage by the speed of the impact. The state advances in TORCS's 2 ms substeps.
 
 use super::params::{self, ParamsError, Section};
+use super::suspension::{Body, BodyForces, Chassis, Suspension, WheelRide};
 use super::track::Barrier;
 use std::f64::consts::PI;
 use std::path::Path;
 
 /// Standard gravity.
-const G: f64 = 9.80665;
+pub(crate) const G: f64 = 9.80665;
 /// Speeds (km/h) above which the automatic gearbox engages 2nd, 3rd, … gear.
 const AUTOMATIC_UPSHIFTS: [f64; 5] = [50.0, 80.0, 110.0, 140.0, 170.0];
 /// The share of a change per substep that TORCS's relaxation keeps (`RELAXATION2`, rate 50).
@@ -170,6 +171,8 @@ pub struct CarSpec {
     pub differential: Differential,
     /// Front and rear tyres.
     pub tyres: [Tyre; 2],
+    /// The suspension and the body's roll and pitch.
+    pub chassis: Chassis,
     /// The largest steering angle (rad).
     pub steer_lock: f64,
     /// The fastest the steering turns (rad/s).
@@ -298,6 +301,28 @@ impl CarSpec {
             })
         };
         let tyres = [tyre(0)?, tyre(1)?];
+        let cg_height = number("Car", "GC height")?;
+        let (length, width) = (or("Car", "body length", 4.7), or("Car", "body width", 1.9));
+        let height = or("Car", "body height", 1.2);
+        let chassis = Chassis {
+            suspension: [
+                Suspension::from_params(top, "Front Right Wheel", "Front Right Suspension", weight[0]),
+                Suspension::from_params(top, "Rear Right Wheel", "Rear Right Suspension", weight[1]),
+            ],
+            anti_roll: [
+                or("Front Anti-Roll Bar", "spring", 0.0),
+                or("Rear Anti-Roll Bar", "spring", 0.0),
+            ],
+            roll_centre: [
+                or("Front Axle", "roll center height", 0.15),
+                or("Rear Axle", "roll center height", 0.15),
+            ],
+            cg_height,
+            inertia: [
+                mass * (width * width + height * height) / 12.0,
+                mass * (length * length + height * height) / 12.0,
+            ],
+        };
 
         // TORCS's aerodynamics: body drag, ground effect at the setup's ride heights (one
         // factor for the whole car), and the wings, whose downforce the axles share by lever.
@@ -327,10 +352,9 @@ impl CarSpec {
             lift[1] += down * (1.0 - to_front);
         }
         let k = or("Car", "mass repartition coefficient", 1.0);
-        let (length, width) = (or("Car", "body length", 4.7), or("Car", "body width", 1.9));
         Ok(Self {
             mass,
-            cg_height: number("Car", "GC height")?,
+            cg_height,
             // The front axle carries `front_share` of the weight: the centre of gravity sits
             // that fraction of the wheelbase from the rear axle.
             axles: [wheelbase * (1.0 - front_share), wheelbase * front_share],
@@ -352,6 +376,7 @@ impl CarSpec {
             final_drive,
             differential,
             tyres,
+            chassis,
             steer_lock: number("Steer", "steer lock")?,
             steer_speed: or("Steer", "max steer speed", 1.0),
             fuel: or("Car", "initial fuel", 80.0).min(or("Car", "fuel tank", 80.0)),
@@ -403,7 +428,7 @@ impl CarSpec {
 
     /// Where wheel `k` (front right, front left, rear right, rear left) stands from the centre
     /// of gravity: forward, and to the left.
-    fn wheel_position(&self, k: usize) -> [f64; 2] {
+    pub fn wheel_position(&self, k: usize) -> [f64; 2] {
         let half_track = self.tyres[k / 2].half_track;
         [
             if k < 2 { self.axles[0] } else { -self.axles[1] },
@@ -461,9 +486,10 @@ pub struct CarState {
     pub damage: f64,
     /// Fuel left (litres).
     pub fuel: f64,
-    /// Force per unit mass from the tyres and the air in the last substep, forward and to the
-    /// left, for load transfer.
-    pub accel: [f64; 2],
+    /// The body's height over the road, roll and pitch.
+    pub body: Body,
+    /// Each wheel's suspension.
+    rides: [WheelRide; 4],
     /// Each wheel's spin before relaxation and its tyre's longitudinal and lateral force in the
     /// last substep, which TORCS's relaxation averages with the next.
     relaxed: [Relaxed; 4],
@@ -497,6 +523,9 @@ pub struct Ground {
     pub wall: Option<([f64; 2], f64, Barrier)>,
     /// The pull of gravity along the surface (slope and banking), world frame (m/s²).
     pub gravity: [f64; 2],
+    /// The road's height under each wheel over the road's plane (its ripple), front right,
+    /// front left, rear right, rear left (m).
+    pub road: [f64; 4],
 }
 
 impl Controls {
@@ -519,8 +548,10 @@ impl Controls {
 }
 
 impl CarState {
-    /// A car at rest at `position` facing `yaw`, in neutral with the engine idling.
+    /// A car at rest at `position` facing `yaw`, in neutral with the engine idling, standing
+    /// at its ride height.
     pub fn at_rest(spec: &CarSpec, position: [f64; 2], yaw: f64) -> Self {
+        let (body, rides) = spec.chassis.at_rest();
         Self {
             position,
             yaw,
@@ -533,8 +564,28 @@ impl CarState {
             wheel_spin: [0.0; 4],
             damage: 0.0,
             fuel: spec.fuel,
-            accel: [0.0; 2],
+            body,
+            rides,
             relaxed: [Relaxed::default(); 4],
+        }
+    }
+
+    /// Lets the body settle on its suspension over `road` (the road's height under each wheel)
+    /// for `substeps` substeps of `dt`, the car held where it stands, as TORCS does before a
+    /// race with the brakes on.
+    pub fn settle(&mut self, spec: &CarSpec, road: &[f64; 4], substeps: usize, dt: f64) {
+        let forces = BodyForces {
+            wheels: std::array::from_fn(|k| spec.wheel_position(k)),
+            tyres: [[0.0; 2]; 4],
+            downforce: [0.0; 2],
+            mass: spec.mass + self.fuel,
+        };
+        for _ in 0..substeps {
+            let loads = spec
+                .chassis
+                .loads(&self.body, &mut self.rides, &forces.wheels, road, dt);
+            spec.chassis
+                .move_body(&mut self.body, &self.rides, &loads, &forces, dt);
         }
     }
 
@@ -605,13 +656,11 @@ impl CarState {
         let wheelbase = a + b;
         let mass = spec.mass + self.fuel;
 
-        // Loads: weight by axle, shifted between the axles and across them by the last
-        // substep's acceleration, plus downforce.
-        let shift = mass * self.accel[0] * spec.cg_height / wheelbase;
-        let axle_load = [
-            (mass * G * b / wheelbase - shift + spec.lift[0] * vx * vx).max(0.0),
-            (mass * G * a / wheelbase + shift + spec.lift[1] * vx * vx).max(0.0),
-        ];
+        // Loads: each wheel's suspension over the road's ripple under it, carrying the body.
+        let wheels: [[f64; 2]; 4] = std::array::from_fn(|k| spec.wheel_position(k));
+        let loads = spec
+            .chassis
+            .loads(&self.body, &mut self.rides, &wheels, &ground.road, dt);
         // The steering follows the command at its speed; the wheel outside of the bend turns
         // more, as TORCS's geometry has it (`SimSteerUpdate`).
         let wanted = controls.steer * spec.steer_lock;
@@ -630,10 +679,8 @@ impl CarState {
         for (k, wheel_force) in force.iter_mut().enumerate() {
             let axle = k / 2;
             let tyre = &spec.tyres[axle];
-            let [x, y] = spec.wheel_position(k);
-            let across = mass * self.accel[1] * spec.cg_height / (2.0 * tyre.half_track) * axle_load[axle]
-                / (axle_load[0] + axle_load[1]).max(1.0);
-            let load = (axle_load[axle] / 2.0 - y.signum() * across).max(0.0);
+            let [x, y] = wheels[k];
+            let load = loads[k].tyre;
             let steer = if axle == 0 { steers[k] } else { 0.0 };
             let velocity = [vx - self.yaw_rate * y, vy + self.yaw_rate * x];
             let [ft, fn_] = tyre_force(tyre, self.wheel_spin[k], velocity, steer, load, ground.friction);
@@ -670,10 +717,12 @@ impl CarState {
 
         // The body: the wheels' forces in the car's frame, drag, gravity, rolling resistance.
         let (mut fx, mut fy, mut torque) = (-spec.drag * vx * vx.abs(), 0.0, 0.0);
+        let mut tyres = [[0.0; 2]; 4];
         for (k, [ft, fn_]) in force.iter().enumerate() {
             let (s, c) = if k < 2 { steers[k].sin_cos() } else { (0.0, 1.0) };
             let (wx, wy) = (ft * c - fn_ * s, ft * s + fn_ * c);
-            let [x, y] = spec.wheel_position(k);
+            tyres[k] = [wx, wy];
+            let [x, y] = wheels[k];
             fx += wx;
             fy += wy;
             torque += -wx * y + wy * x;
@@ -685,7 +734,8 @@ impl CarState {
         ];
         // Rolling resistance opposes the motion and never reverses it.
         let speed = vx.hypot(vy);
-        let slowing = (ground.rolling * (axle_load[0] + axle_load[1]) / mass * dt).min(speed);
+        let carried: f64 = loads.iter().map(|l| l.tyre).sum();
+        let slowing = (ground.rolling * carried / mass * dt).min(speed);
         let (rx, ry) = if speed > 1e-9 {
             (slowing * vx / speed, slowing * vy / speed)
         } else {
@@ -702,9 +752,14 @@ impl CarState {
         if vx.abs() < 1.0 {
             self.yaw_rate = vx * delta.tan() / wheelbase;
         }
-        // Load shifts with what the tyres and the air push the car by, not with gravity's pull,
-        // which acts on every part of the car alike.
-        self.accel = [fx / mass, fy / mass];
+        let forces = BodyForces {
+            wheels,
+            tyres,
+            downforce: [spec.lift[0] * vx * vx, spec.lift[1] * vx * vx],
+            mass,
+        };
+        spec.chassis
+            .move_body(&mut self.body, &self.rides, &loads, &forces, dt);
         self.velocity = [new_vx, if vx.abs() < 1.0 { 0.0 } else { new_vy }];
         self.yaw += self.yaw_rate * dt;
         let (s, c) = self.yaw.sin_cos();

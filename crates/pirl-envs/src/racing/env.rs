@@ -30,6 +30,9 @@ const CONTROL_PERIOD: f64 = 0.02;
 pub const COUNTDOWN: usize = 49;
 /// Standard gravity.
 const G: f64 = 9.80665;
+/// The substeps TORCS runs before the race with the brakes on, in which the car settles on its
+/// suspension (one, then a second's worth).
+const SETTLING_SUBSTEPS: usize = 501;
 
 /// Why a racing environment could not be built.
 #[derive(Debug, Error, PartialEq, Eq)]
@@ -425,6 +428,18 @@ impl Racing {
         let banking = segment.banking[0] + (segment.banking[1] - segment.banking[0]) * u;
         let (s, c) = location.heading.sin_cos();
         let (down, across) = (-G * slope, -G * banking.sin());
+        // The road under each wheel: the wheel's place in the track's frame, from the car's
+        // (a wheel stands within 2.5 m of the centre of gravity, where the track's bend is
+        // negligible), and the ripple of the surface there.
+        let (ys, yc) = (self.state.yaw - location.heading).sin_cos();
+        let road = std::array::from_fn(|k| {
+            let [x, y] = self.car.wheel_position(k);
+            self.track.ripple_at(
+                location.segment,
+                along + x * yc - y * ys,
+                location.to_middle + x * ys + y * yc,
+            )
+        });
         Ground {
             friction: if off {
                 segment.friction[side] * 0.8
@@ -434,6 +449,7 @@ impl Racing {
             rolling: segment.rolling[if off { side } else { 0 }],
             wall,
             gravity: [down * c - across * s, down * s + across * c],
+            road,
         }
     }
 
@@ -458,7 +474,10 @@ impl Racing {
         r.rpm = self.state.engine * 10.0;
         r.speed = [self.state.velocity[0] * 3.6, self.state.velocity[1] * 3.6, 0.0];
         r.wheel_spin = self.state.wheel_spin;
-        r.z = self.car.cg_height;
+        // Over the road under the centre of gravity, its ripple included, as TORCS measures it.
+        let along =
+            (location.from_start - self.track.segments[location.segment].start).rem_euclid(self.track.length);
+        r.z = self.state.body.height - self.track.ripple_at(location.segment, along, location.to_middle);
         r.focus = [-1.0; 5];
         if r.track_pos.abs() > 1.0 {
             r.track = [-1.0; 19];
@@ -540,6 +559,8 @@ impl Env for Racing {
         };
         self.state = CarState::at_rest(&self.car, start, heading);
         self.location = self.track.locate(start, hint);
+        self.state
+            .settle(&self.car, &self.ground().road, SETTLING_SUBSTEPS, SUBSTEP);
         self.record = RaceRecord::default();
         self.clock = 0.0;
         self.last_call = 0.0;

@@ -4,6 +4,7 @@
 //! - [`params`]: TORCS's parameter-file format.
 //! - [`track`]: tracks, their geometry and the queries a car needs.
 //! - [`car`]: the vehicle model and its parameters.
+//! - [`suspension`]: the car's suspension and its body's heave, roll and pitch.
 //! - [`sensors`]: the SCR sensor set and observation scaling.
 //! - [`env`]: `Racing-v0`, the environment.
 //! - [`driver`]: the reference driver.
@@ -19,6 +20,7 @@ pub mod line;
 pub mod params;
 pub mod recording;
 pub mod sensors;
+pub mod suspension;
 pub mod track;
 
 use std::path::{Path, PathBuf};

@@ -47,6 +47,9 @@ pub struct Section {
     pub name: String,
     /// `attnum`s by name, in SI units.
     pub numbers: BTreeMap<String, f64>,
+    /// Each `attnum`'s range (`min` and `max`, SI units; its value where the file gives none),
+    /// which bounds what a file read over this one may set it to.
+    pub limits: BTreeMap<String, (f64, f64)>,
     /// `attstr`s by name.
     pub strings: BTreeMap<String, String>,
     /// Subsections, in file order.
@@ -79,10 +82,25 @@ impl Section {
     }
 
     /// This section with `setup`'s values put over its own, section by section, as TORCS
-    /// reads a robot's car setup over the car's file.
+    /// reads a car's file over its category's and a robot's setup over both
+    /// (`GfParmMergeHandles`): a number is held within the ranges of both files, its lower
+    /// bound checked first (so where the ranges do not meet, the upper one wins).
     pub fn overlay(&mut self, setup: &Section) {
-        self.numbers
-            .extend(setup.numbers.iter().map(|(k, v)| (k.clone(), *v)));
+        for (name, &value) in &setup.numbers {
+            let (mut low, mut high) = setup.limits.get(name).copied().unwrap_or((value, value));
+            let mut value = value;
+            if let Some(&(own_low, own_high)) = self.limits.get(name) {
+                (low, high) = (low.max(own_low), high.min(own_high));
+                if value < low {
+                    value = low;
+                }
+                if value > high {
+                    value = high;
+                }
+            }
+            self.numbers.insert(name.clone(), value);
+            self.limits.insert(name.clone(), (low, high));
+        }
         self.strings
             .extend(setup.strings.iter().map(|(k, v)| (k.clone(), v.clone())));
         for sub in &setup.sections {
@@ -164,7 +182,21 @@ fn fill(
                 let factor = si_factor(unit).ok_or_else(|| {
                     Malformed::Value(format!("{at}: `{name}` has the unknown unit `{unit}`"))
                 })?;
-                section.numbers.insert(name.to_ascii_lowercase(), number * factor);
+                let bound = |key: &str| -> Result<f64, Malformed> {
+                    match child.attribute(key) {
+                        None => Ok(number),
+                        Some(text) => self::number(text).ok_or_else(|| {
+                            Malformed::Value(format!(
+                                "{at}: `{name}` has the {key} `{text}`, which is not a number"
+                            ))
+                        }),
+                    }
+                };
+                // As TORCS: a missing bound is the value, and the range always holds it.
+                let (low, high) = (bound("min")?.min(number), bound("max")?.max(number));
+                let key = name.to_ascii_lowercase();
+                section.numbers.insert(key.clone(), number * factor);
+                section.limits.insert(key, (low * factor, high * factor));
             }
             "attstr" => {
                 let value = child.attribute("val").unwrap_or_default();
@@ -187,11 +219,12 @@ fn number(text: &str) -> Option<f64> {
     }
 }
 
-/// What one `unit` is in SI, for every unit TORCS's own data files use.
+/// What one `unit` is in SI, for every unit TORCS's own data files use, as TORCS converts it
+/// (`GfParmUnit2SI`): a pound is a mass there, so the springs' `lbs/in` become N/m without
+/// gravity's factor, 9.8 times softer than pounds-force per inch would be.
 fn si_factor(unit: &str) -> Option<f64> {
     const POUND: f64 = 0.453_592_37;
     const INCH: f64 = 0.0254;
-    const G: f64 = 9.80665;
     Some(match unit.trim().to_ascii_lowercase().as_str() {
         "" | "m" | "kg" | "s" | "rad" | "m/s" | "n" | "n.m" | "kg.m2" | "m2" | "l" | "rad/s" => 1.0,
         "cm" => 0.01,
@@ -204,8 +237,7 @@ fn si_factor(unit: &str) -> Option<f64> {
         "deg/s" => std::f64::consts::PI / 180.0,
         "%" => 0.01,
         "lbs" => POUND,
-        "lbs/in" => POUND * G / INCH,
-        "lbs/in/s" => POUND * G / INCH,
+        "lbs/in" | "lbs/in/s" => POUND / INCH,
         "h" | "hour" | "hours" => 3600.0,
         "min" => 60.0,
         "km/h" => 1.0 / 3.6,
@@ -317,5 +349,41 @@ mod tests {
         };
         assert_eq!(message, "1:9: `lg` has the unknown unit `parsec`");
         assert!(matches!(parse("<params><section>"), Err(Malformed::Xml(_))));
+    }
+
+    #[test]
+    fn a_setup_is_held_within_the_ranges_of_the_files_below_it() {
+        let parsed = |text: &str| match parse(text) {
+            Ok(top) => top,
+            Err(_) => panic!("parses"),
+        };
+        let mut car = parsed(
+            r#"<params><section name="Susp">
+              <attnum name="course" unit="m" min="0.2" max="0.3" val="0.2"/>
+              <attnum name="bellcrank" min="1" max="1.5" val="1.1"/>
+              <attnum name="mass" unit="kg" val="1150"/>
+              <attnum name="spring" unit="lbs/in" min="0" max="10000" val="5500"/>
+            </section></params>"#,
+        );
+        let setup = parsed(
+            r#"<params><section name="Susp">
+              <attnum name="course" unit="m" min="0" max="0.2" val="0.07"/>
+              <attnum name="bellcrank" min="0.1" max="5" val="0.9"/>
+              <attnum name="mass" unit="kg" val="900"/>
+              <attnum name="spring" unit="lbs/in" min="0" max="10000" val="4000"/>
+              <attnum name="packers" unit="mm" min="0" max="50" val="10"/>
+            </section></params>"#,
+        );
+        car.overlay(&setup);
+        let susp = car.section("Susp").unwrap();
+        // TORCS's `GfParmMergeHandles`: each value is clamped into both files' ranges, the
+        // lower bound first; a range that is a single value (no `min`/`max`) on both sides does
+        // not meet the other, and the upper bound, the setup's value, wins.
+        assert_eq!(susp.number("course"), Some(0.2));
+        assert_eq!(susp.number("bellcrank"), Some(1.0));
+        assert_eq!(susp.number("mass"), Some(900.0));
+        assert!((susp.number("packers").unwrap() - 0.01).abs() < 1e-15);
+        // Pounds are a mass in TORCS, so a spring's lbs/in is (0.4536 kg)/(0.0254 m) per N/m.
+        assert!((susp.number("spring").unwrap() - 4000.0 * 0.453_592_37 / 0.0254).abs() < 1e-9);
     }
 }

@@ -70,6 +70,8 @@ pub struct Segment {
     /// Rolling resistance of the main track's surface and of each side's (a fraction of the
     /// wheels' load).
     pub rolling: [f64; 3],
+    /// The road's ripple on the main track's surface and on each side's.
+    pub ripple: [Ripple; 3],
     /// The barriers beyond the left and the right side.
     pub barriers: [Barrier; 2],
     /// Height of the centre line at the beginning and at the end (linear between).
@@ -119,6 +121,36 @@ pub struct Barrier {
     pub friction: f64,
     /// See the type.
     pub rebound: f64,
+}
+
+/// TORCS's ripple on a surface's height (`RtTrackHeightL`): its `roughness` halved, times the
+/// sines of the distances across (from the surface's right edge) and along (from the segment's
+/// start) in its `roughness wavelength`. It is what a car's suspension feels of a rough surface.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Ripple {
+    /// The ripple's height at its crests (m).
+    pub amplitude: f64,
+    /// Radians of the sines per metre: 2π over the wavelength.
+    pub wave_number: f64,
+}
+
+impl Ripple {
+    /// The ripple's height `across` metres from the surface's right edge and `along` metres
+    /// from the segment's start.
+    pub fn height(&self, across: f64, along: f64) -> f64 {
+        if self.amplitude == 0.0 {
+            return 0.0;
+        }
+        self.amplitude * (self.wave_number * across).sin() * (self.wave_number * along).sin()
+    }
+}
+
+/// What a surface is, for a car on it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Surface {
+    friction: f64,
+    rolling: f64,
+    ripple: Ripple,
 }
 
 /// A barrier whose surface the track does not describe: TORCS's defaults.
@@ -172,7 +204,7 @@ impl Track {
                 .and_then(|s| s.number("width").or_else(|| s.number("end width")))
                 .unwrap_or(inherited)
         };
-        let side_surface = |section: Option<&Section>, inherited: (f64, f64)| {
+        let side_surface = |section: Option<&Section>, inherited: Surface| {
             section
                 .and_then(|s| s.string("surface"))
                 .map_or(inherited, |name| surfaces.of_surface(name))
@@ -190,7 +222,11 @@ impl Track {
             barrier(main.section("Left Barrier"), DEFAULT_BARRIER),
             barrier(main.section("Right Barrier"), DEFAULT_BARRIER),
         ];
-        let asphalt = (DEFAULT_FRICTION, DEFAULT_ROLLING);
+        let asphalt = Surface {
+            friction: DEFAULT_FRICTION,
+            rolling: DEFAULT_ROLLING,
+            ripple: Ripple::default(),
+        };
         let mut surface = [
             main.string("surface").map_or(asphalt, |n| surfaces.of_surface(n)),
             side_surface(main.section("Left Side"), asphalt),
@@ -222,8 +258,9 @@ impl Track {
                 barrier(section.section("Left Barrier"), barriers[0]),
                 barrier(section.section("Right Barrier"), barriers[1]),
             ];
-            let friction = surface.map(|s| s.0);
-            let rolling = surface.map(|s| s.1);
+            let friction = surface.map(|s| s.friction);
+            let rolling = surface.map(|s| s.rolling);
+            let ripple = surface.map(|s| s.ripple);
             let kind = section.string("type").ok_or_else(|| at("has no `type`"))?;
             // The pieces of this TORCS segment: shape, length, end heading, end point.
             let mut pieces: Vec<(Shape, f64, f64, [f64; 2])> = Vec::new();
@@ -319,6 +356,7 @@ impl Track {
                     sides,
                     friction,
                     rolling,
+                    ripple,
                     barriers,
                     bound: ([0.0, 0.0], 0.0),
                 });
@@ -373,6 +411,21 @@ impl Track {
                     center[1] - r * heading.cos() * sign,
                 ]
             }
+        }
+    }
+
+    /// The road's ripple (`Ripple`) at a point of `segment`, `along` metres into it and
+    /// `to_middle` metres left of the centre line, on whichever surface is there: the main
+    /// track's or a side's.
+    pub fn ripple_at(&self, segment: usize, along: f64, to_middle: f64) -> f64 {
+        let segment = &self.segments[segment];
+        let to_right = self.width / 2.0 - to_middle;
+        if to_right < 0.0 {
+            segment.ripple[2].height(to_right + segment.sides[1], along)
+        } else if to_right > self.width {
+            segment.ripple[1].height(to_right - self.width, along)
+        } else {
+            segment.ripple[0].height(to_right, along)
         }
     }
 
@@ -644,13 +697,17 @@ impl<'a> Surfaces<'a> {
         }
     }
 
-    /// The friction and rolling resistance of the surface called `name`.
-    fn of_surface(&self, name: &str) -> (f64, f64) {
+    /// The friction, rolling resistance and ripple of the surface called `name`.
+    fn of_surface(&self, name: &str) -> Surface {
         let surface = self.list.and_then(|l| l.section(name));
         let number = |key: &str, default: f64| surface.and_then(|s| s.number(key)).unwrap_or(default);
-        (
-            number("friction", DEFAULT_FRICTION),
-            number("rolling resistance", DEFAULT_ROLLING),
-        )
+        Surface {
+            friction: number("friction", DEFAULT_FRICTION),
+            rolling: number("rolling resistance", DEFAULT_ROLLING),
+            ripple: Ripple {
+                amplitude: number("roughness", 0.0) / 2.0,
+                wave_number: 2.0 * std::f64::consts::PI / number("roughness wavelength", 1.0),
+            },
+        }
     }
 }
