@@ -16,8 +16,9 @@
 //!
 //! Each wheel's load is its suspension's force (`suspension`: TORCS's springs, dampers and
 //! anti-roll bars, and the body's heave, roll and pitch over the road's ripple), so load moves
-//! between the wheels as the body rolls and pitches, and jumps on a rough surface. Gravity pulls along slopes and across banking; beyond the sides are TORCS's barriers, which
-//! take the speed into them by their friction and rebound and keep the speed along them, with
+//! between the wheels as the body rolls and pitches, and jumps on a rough surface. Gravity
+//! pulls along slopes and across banking; beyond the sides are TORCS's barriers, which take
+//! the speed into them by their friction and rebound and keep the speed along them, with
 //! damage by the speed of the impact. The state advances in TORCS's 2 ms substeps.
 
 use super::params::{self, ParamsError, Section};
@@ -128,8 +129,6 @@ impl Differential {
 pub struct CarSpec {
     /// Mass without fuel.
     pub mass: f64,
-    /// Height of the centre of gravity.
-    pub cg_height: f64,
     /// Distance from the centre of gravity to the front axle and to the rear axle.
     pub axles: [f64; 2],
     /// Moment of inertia about the vertical axis (kg·m²).
@@ -301,7 +300,6 @@ impl CarSpec {
             })
         };
         let tyres = [tyre(0)?, tyre(1)?];
-        let cg_height = number("Car", "GC height")?;
         let (length, width) = (or("Car", "body length", 4.7), or("Car", "body width", 1.9));
         let height = or("Car", "body height", 1.2);
         let chassis = Chassis {
@@ -317,7 +315,7 @@ impl CarSpec {
                 or("Front Axle", "roll center height", 0.15),
                 or("Rear Axle", "roll center height", 0.15),
             ],
-            cg_height,
+            cg_height: number("Car", "GC height")?,
             inertia: [
                 mass * (width * width + height * height) / 12.0,
                 mass * (length * length + height * height) / 12.0,
@@ -354,7 +352,6 @@ impl CarSpec {
         let k = or("Car", "mass repartition coefficient", 1.0);
         Ok(Self {
             mass,
-            cg_height,
             // The front axle carries `front_share` of the weight: the centre of gravity sits
             // that fraction of the wheelbase from the rear axle.
             axles: [wheelbase * (1.0 - front_share), wheelbase * front_share],

@@ -422,7 +422,7 @@ impl Racing {
             ([-s * sign, c * sign], depth, segment.barriers[side - 1])
         });
         // Downhill along the track, and down the banking across it.
-        let along = (location.from_start - segment.start).rem_euclid(self.track.length);
+        let along = self.track.along_segment(&location);
         let u = (along / segment.length).clamp(0.0, 1.0);
         let slope = (segment.z[1] - segment.z[0]) / segment.length;
         let banking = segment.banking[0] + (segment.banking[1] - segment.banking[0]) * u;
@@ -475,8 +475,7 @@ impl Racing {
         r.speed = [self.state.velocity[0] * 3.6, self.state.velocity[1] * 3.6, 0.0];
         r.wheel_spin = self.state.wheel_spin;
         // Over the road under the centre of gravity, its ripple included, as TORCS measures it.
-        let along =
-            (location.from_start - self.track.segments[location.segment].start).rem_euclid(self.track.length);
+        let along = self.track.along_segment(&location);
         r.z = self.state.body.height - self.track.ripple_at(location.segment, along, location.to_middle);
         r.focus = [-1.0; 5];
         if r.track_pos.abs() > 1.0 {

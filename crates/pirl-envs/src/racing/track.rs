@@ -414,6 +414,11 @@ impl Track {
         }
     }
 
+    /// How far into its segment `location` is, along the centre line.
+    pub fn along_segment(&self, location: &Location) -> f64 {
+        (location.from_start - self.segments[location.segment].start).rem_euclid(self.length)
+    }
+
     /// The road's ripple (`Ripple`) at a point of `segment`, `along` metres into it and
     /// `to_middle` metres left of the centre line, on whichever surface is there: the main
     /// track's or a side's.
