@@ -10,10 +10,10 @@ use std::time::{Duration, Instant};
 #[derive(clap::Args)]
 pub struct Args {
     /// How many histories the batch evaluator runs over.
-    #[arg(long, default_value_t = 100_000)]
+    #[arg(long, default_value_t = 100_000, value_parser = crate::args::count)]
     histories: usize,
     /// Seconds to spend on each measurement.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, value_parser = crate::args::seconds)]
     seconds: f64,
     /// Also train every default oracle (seed 0) on one core and report the wall-clock time.
     #[arg(long)]
@@ -30,7 +30,6 @@ const PID_IF_TEMPLATE: &str = "if (?0 + ?1 * peek(h_TrackPos, -1) > 0) and (?2 +
      else ?8 * peek((?9 - h_RPM), -1) + ?10 * fold(+, (?9 - h_RPM)) + ?11 * (peek(h_RPM, -2) - peek(h_RPM, -1))";
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    anyhow::ensure!(args.histories > 0, "--histories must be at least 1");
     let budget = Duration::from_secs_f64(args.seconds.max(0.01));
     environments(budget)?;
     program_episodes(budget)?;

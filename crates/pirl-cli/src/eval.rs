@@ -19,13 +19,13 @@ pub struct Args {
     #[arg(long)]
     policy: PathBuf,
     /// How many episodes to play.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 100, value_parser = crate::args::episodes)]
     episodes: usize,
     /// The run's seed: episode i is seeded from it and i.
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Truncate episodes after this many steps instead of the environment's own limit.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::args::count)]
     max_steps: Option<usize>,
     /// For Racing-v0: the track, by name or file (default g-track-1).
     #[arg(long)]
@@ -67,9 +67,6 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             .into())
         }
     };
-    if args.episodes == 0 {
-        return Err(InputError("--episodes must be at least 1".into()).into());
-    }
     let options = EnvOptions {
         max_steps: args.max_steps,
         track: args.track.clone(),

@@ -9,6 +9,7 @@ macro_rules! outln {
     }};
 }
 
+mod args;
 mod bench;
 mod eval;
 mod fidelity;
@@ -77,6 +78,18 @@ impl std::fmt::Display for InputError {
 
 impl std::error::Error for InputError {}
 
+/// Takes `dir` for this run (see `pirl_core::lock_dir`): another run writing into it is the
+/// user's to fix, with another `--out`.
+pub fn lock_out(dir: &std::path::Path) -> anyhow::Result<pirl_core::DirLock> {
+    use anyhow::Context as _;
+    match pirl_core::lock_dir(dir) {
+        Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {
+            Err(InputError(format!("{e}: give this run another --out, or wait for that one")).into())
+        }
+        locked => locked.with_context(|| format!("taking {} for this run", dir.display())),
+    }
+}
+
 /// The user stopped a long run (Ctrl-C) after it saved what it had: exit code 130, as for SIGINT.
 #[derive(Debug)]
 pub struct Interrupted;
@@ -91,6 +104,10 @@ impl std::error::Error for Interrupted {}
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Err(error) = interrupt::install() {
+        eprintln!("error: {error:#}");
+        return ExitCode::FAILURE;
+    }
     let result = match cli.command {
         Command::Show(args) => show::run(&args),
         Command::Eval(args) => eval::run(&args),
@@ -108,7 +125,9 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) if is_closed_pipe(&error) => ExitCode::SUCCESS,
-        Err(error) if error.is::<Interrupted>() => ExitCode::from(130),
+        Err(error) if error.is::<Interrupted>() || interrupt::requested() => {
+            ExitCode::from(interrupt::EXIT_CODE as u8)
+        }
         Err(error) if error.is::<verify::Unproved>() => ExitCode::FAILURE,
         Err(error) => match error.downcast_ref::<InputError>() {
             Some(input) => {

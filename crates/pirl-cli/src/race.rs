@@ -23,10 +23,10 @@ pub struct Args {
     #[arg(long, default_value = "reference")]
     driver: String,
     /// Laps to race.
-    #[arg(long, default_value_t = 3)]
+    #[arg(long, default_value_t = 3, value_parser = crate::args::laps)]
     laps: usize,
     /// Give up after this many simulated seconds.
-    #[arg(long, default_value_t = 900.0)]
+    #[arg(long, default_value_t = 900.0, value_parser = crate::args::seconds)]
     max_seconds: f64,
     /// The seed (sensor faults are the only randomness).
     #[arg(long, default_value_t = 0)]
@@ -36,7 +36,7 @@ pub struct Args {
     #[arg(long, value_delimiter = ',', requires = "block_p")]
     block: Vec<String>,
     /// The probability that each blocked sensor fails at a step.
-    #[arg(long, requires = "block")]
+    #[arg(long, requires = "block", value_parser = crate::args::probability)]
     block_p: Option<f64>,
     /// Print the result as JSON.
     #[arg(long)]

@@ -16,7 +16,7 @@ pub struct Args {
     #[arg(long, default_value = "reference")]
     driver: String,
     /// Laps to drive.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = crate::args::laps)]
     laps: usize,
     /// The SVG file to write.
     #[arg(long)]

@@ -1,7 +1,7 @@
 //! `pirl scr-server` serves the simulator over SCR's UDP protocol; `pirl drive` drives any SCR
 //! server with the reference driver, a program or an oracle.
 
-use crate::interrupt::{requested, stop_flag};
+use crate::interrupt::requested;
 use crate::race::{driver, print_report, race_on, Tally};
 use crate::{InputError, Interrupted};
 use pirl_core::{Env, History};
@@ -26,10 +26,10 @@ pub struct ServerArgs {
     #[arg(long, default_value = "127.0.0.1")]
     host: String,
     /// Laps to race.
-    #[arg(long, default_value_t = 3)]
+    #[arg(long, default_value_t = 3, value_parser = crate::args::laps)]
     laps: usize,
     /// End the race after this many steps after the green light.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::args::count)]
     max_steps: Option<usize>,
     /// Milliseconds to wait for the client's action before stepping with its last one.
     #[arg(long, default_value_t = 10)]
@@ -57,16 +57,16 @@ pub struct DriveArgs {
     #[arg(long, default_value = "g-track-1")]
     track: String,
     /// Laps the race should have, to tell a finished race from one ended early.
-    #[arg(long, default_value_t = 3)]
+    #[arg(long, default_value_t = 3, value_parser = crate::args::laps)]
     laps: usize,
     /// Stop after this many steps.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::args::count)]
     steps: Option<usize>,
     /// The client's id in the handshake.
     #[arg(long, default_value = "SCR")]
     id: String,
     /// Seconds to keep trying to reach the server, and to wait for it in a race.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = 10.0, value_parser = crate::args::seconds)]
     timeout: f64,
     /// Print the result as JSON.
     #[arg(long)]
@@ -86,7 +86,6 @@ pub fn run_server(args: &ServerArgs) -> anyhow::Result<()> {
     };
     let address = format!("{}:{}", args.host, args.port);
     let mut server = Server::bind(&address, race, options)?;
-    let flag = stop_flag()?;
     outln!(
         "listening on {} ({track}, laps: {})",
         server.local_addr()?,
@@ -95,9 +94,7 @@ pub fn run_server(args: &ServerArgs) -> anyhow::Result<()> {
     std::io::stdout().flush()?;
     let started = Instant::now();
     let served = server
-        .serve(&|| requested(&flag), &mut |warning| {
-            eprintln!("warning: {warning}")
-        })
+        .serve(&requested, &mut |warning| eprintln!("warning: {warning}"))
         .map_err(interrupted)?;
     let seconds = started.elapsed().as_secs_f64();
     let laps: Vec<String> = served.record.laps.iter().map(|t| format!("{t:.2}")).collect();
@@ -134,8 +131,7 @@ pub fn run_drive(args: &DriveArgs) -> anyhow::Result<()> {
     let mut client =
         Client::new(&args.scr, &args.id, options.track_angles).map_err(|e| InputError(e.to_string()))?;
     client.patience = patience;
-    let flag = stop_flag()?;
-    let stop = || requested(&flag);
+    let stop = requested;
     client.handshake(patience, &stop).map_err(interrupted)?;
 
     let started = Instant::now();

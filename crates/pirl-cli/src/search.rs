@@ -40,13 +40,13 @@ pub struct Args {
     #[arg(long)]
     sketch: Option<PathBuf>,
     /// Iterations at most.
-    #[arg(long, default_value_t = Budget::default().iterations)]
+    #[arg(long, default_value_t = Budget::default().iterations, value_parser = crate::args::count)]
     iterations: usize,
     /// Episodes each program's reward is averaged over.
-    #[arg(long, default_value_t = Budget::default().reward_episodes)]
+    #[arg(long, default_value_t = Budget::default().reward_episodes, value_parser = crate::args::episodes)]
     reward_episodes: usize,
     /// Every template parameter is searched within ±this.
-    #[arg(long, default_value_t = Budget::default().bound)]
+    #[arg(long, default_value_t = Budget::default().bound, value_parser = crate::args::positive)]
     bound: f64,
 }
 
@@ -90,6 +90,7 @@ impl Default for Budget {
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
+    let _out = crate::lock_out(&args.out)?;
     let (manifest, network) = load_oracle(&args.oracle).map_err(|e| InputError(e.to_string()))?;
     if let Some(env) = &args.env {
         if *env != manifest.config.env {
@@ -100,9 +101,6 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             ))
             .into());
         }
-    }
-    if !(args.bound > 0.0 && args.bound.is_finite()) {
-        return Err(InputError(format!("--bound must be a positive number, not {}", args.bound)).into());
     }
     let spec = env_spec(&manifest.config)?;
     let sketch = match &args.sketch {
@@ -196,7 +194,6 @@ pub fn record_search(
     out: &Path,
     run: &mut Run,
 ) -> anyhow::Result<Found> {
-    let stop = interrupt::stop_flag()?;
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     let log_path = out.join("search.jsonl");
     let mut log =
@@ -217,7 +214,7 @@ pub fn record_search(
         if let Err(e) = writeln!(log, "{line}").and_then(|()| log.flush()) {
             failure.get_or_insert(e);
         }
-        if interrupt::requested(&stop) {
+        if interrupt::requested() {
             ControlFlow::Break(())
         } else {
             ControlFlow::Continue(())
@@ -230,7 +227,7 @@ pub fn record_search(
         Ok(found) => found,
         Err(SearchError::Stopped { iteration }) => {
             eprintln!(
-                "stopped after iteration {iteration}; {} holds its log",
+                "stopped at iteration {iteration}; {} holds the log of the iterations before",
                 log_path.display()
             );
             return Err(Interrupted.into());

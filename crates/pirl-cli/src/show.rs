@@ -41,14 +41,26 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
 
 /// The text of `path` (or of standard input for `-`), with the name to report it under.
 pub fn read_source(path: &PathBuf) -> anyhow::Result<(String, String)> {
-    if path.as_os_str() == "-" {
-        let mut text = String::new();
+    let (name, bytes) = if path.as_os_str() == "-" {
+        let mut bytes = Vec::new();
         std::io::stdin()
-            .read_to_string(&mut text)
+            .read_to_end(&mut bytes)
             .context("reading standard input")?;
-        Ok(("<stdin>".to_string(), text))
+        ("<stdin>".to_string(), bytes)
     } else {
-        let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-        Ok((path.display().to_string(), text))
+        let name = path.display().to_string();
+        // A file that is missing, a directory or unreadable is the user's to fix.
+        let bytes = std::fs::read(path).map_err(|e| InputError(format!("{name}: cannot read it: {e}")))?;
+        (name, bytes)
+    };
+    match String::from_utf8(bytes) {
+        Ok(text) => Ok((name, text)),
+        Err(e) => {
+            let valid = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+            let line = valid.iter().filter(|&&b| b == b'\n').count() + 1;
+            let start = valid.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
+            let col = String::from_utf8_lossy(&valid[start..]).chars().count() + 1;
+            Err(InputError(format!("{name}:{line}:{col}: the text is not UTF-8")).into())
+        }
     }
 }

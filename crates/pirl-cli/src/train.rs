@@ -34,7 +34,7 @@ pub struct Args {
     #[arg(long)]
     config: Option<PathBuf>,
     /// Override the step budget.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::args::count)]
     steps: Option<usize>,
     /// For Racing-v0: the track to train on, instead of the configuration's.
     #[arg(long)]
@@ -43,7 +43,7 @@ pub struct Args {
     #[arg(long)]
     resume: bool,
     /// Steps between checkpoints.
-    #[arg(long, default_value_t = 10_000)]
+    #[arg(long, default_value_t = 10_000, value_parser = crate::args::count)]
     checkpoint_every: usize,
 }
 
@@ -72,6 +72,7 @@ struct EvalReport<'a> {
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let started = Instant::now();
+    let _out = crate::lock_out(&args.out)?;
     let (config, trained) = if args.resume {
         if args.config.is_some() || args.algo.is_some() {
             return Err(InputError(
@@ -134,7 +135,6 @@ fn drive(
     checkpoint_every: usize,
     start: impl FnOnce(RunOptions) -> Result<Outcome, pirl_neural::TrainError>,
 ) -> anyhow::Result<TrainedOracle> {
-    let stop = interrupt::stop_flag()?;
     let bar = ProgressBar::new(0);
     bar.set_style(
         ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} steps {per_sec} {msg}")
@@ -153,7 +153,7 @@ fn drive(
                 show(p.eval_return)
             ));
         }
-        !interrupt::requested(&stop)
+        !interrupt::requested()
     };
     let options = RunOptions {
         dir,
@@ -161,7 +161,14 @@ fn drive(
         final_episodes: 100,
         progress: &mut progress,
     };
-    let outcome = start(options)?;
+    // A checkpoint that does not read back (damaged, or not pirl's) is the user's to fix.
+    let outcome = start(options).map_err(|e| match e {
+        pirl_neural::TrainError::Checkpoint(
+            e
+            @ (pirl_neural::CheckpointError::Manifest { .. } | pirl_neural::CheckpointError::Tensors { .. }),
+        ) => InputError(e.to_string()).into(),
+        e => anyhow::Error::from(e),
+    })?;
     bar.finish_and_clear();
     match outcome {
         Outcome::Interrupted { step } => {
@@ -183,7 +190,12 @@ fn resumed_config(dir: &Path) -> anyhow::Result<OracleConfig> {
         config: OracleConfig,
     }
     let path = dir.join(format!("{}.json", pirl_neural::TRAIN_STATE_FILE));
-    let text = std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        InputError(format!(
+            "{}: cannot read it ({e}): --resume needs the directory of a checkpointed run",
+            path.display()
+        ))
+    })?;
     let head: Head =
         serde_json::from_str(&text).map_err(|e| InputError(format!("{}: {e}", path.display())))?;
     Ok(head.config)
@@ -193,8 +205,8 @@ fn resumed_config(dir: &Path) -> anyhow::Result<OracleConfig> {
 fn configuration(args: &Args) -> anyhow::Result<OracleConfig> {
     let mut config = match &args.config {
         Some(path) => {
-            let text =
-                std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| InputError(format!("{}: cannot read it: {e}", path.display())))?;
             OracleConfig::from_toml(&text).map_err(|e| InputError(format!("{}: {e}", path.display())))?
         }
         None => OracleConfig::default_for(&args.env).map_err(|e| InputError(e.to_string()))?,

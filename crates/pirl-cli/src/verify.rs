@@ -6,12 +6,14 @@
 //! `pirl eval --policy POLICY --history FILE`.
 
 use crate::show::read_source;
-use crate::InputError;
+use crate::{InputError, Interrupted};
 use anyhow::Context;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::ast::Node;
 use pirl_lang::{parse_program, Program, SensorRef, Seq};
-use pirl_smt::{bounds, prove, smoothness, Extremum, Outcome, Property, Range, Subject, Term, Verdict};
+use pirl_smt::{
+    bounds, contradictory, prove, smoothness, Extremum, Outcome, Property, Range, Subject, Term, Verdict,
+};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -34,7 +36,7 @@ pub struct Args {
     #[arg(long)]
     env: Option<String>,
     /// Seconds the solver may spend on each question.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = 10.0, value_parser = crate::args::seconds)]
     timeout: f64,
     /// Write each counterexample's history to DIR/line-N.json, for `pirl eval --history`.
     #[arg(long)]
@@ -59,6 +61,8 @@ struct Report<'a> {
     property: Option<&'a str>,
     sensors: &'a [String],
     window: usize,
+    /// The assumptions contradict each other: every goal holds, vacuously.
+    contradictory: bool,
     goals: Vec<GoalReport>,
     bounds: Vec<RangeReport>,
     smoothness: Vec<RangeReport>,
@@ -125,13 +129,6 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         )
         .into());
     }
-    if !(args.timeout > 0.0 && args.timeout.is_finite()) {
-        return Err(InputError(format!(
-            "--timeout must be a positive number of seconds, not {}",
-            args.timeout
-        ))
-        .into());
-    }
     let timeout_ms = (args.timeout * 1000.0).min(f64::from(u32::MAX)) as u32;
     let sensors = sensors(args.env.as_deref(), &program, &property, &name)?;
     let window = program.header.window.unwrap_or(pirl_core::DEFAULT_WINDOW);
@@ -140,12 +137,13 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         sensors: &sensors,
         window,
     };
-    let located = |e: pirl_smt::VerifyError| {
+    let located = |e: pirl_smt::VerifyError| -> anyhow::Error {
         let file = match &e {
             pirl_smt::VerifyError::Property(_) => property_name.as_deref().unwrap_or(&name),
             pirl_smt::VerifyError::Program(_) => &name,
+            pirl_smt::VerifyError::Interrupted => return Interrupted.into(),
         };
-        InputError(format!("{file}:{e}"))
+        InputError(format!("{file}:{e}")).into()
     };
     let verdicts = prove(&subject, &property, timeout_ms).map_err(located)?;
     let ranges = if args.bounds {
@@ -161,7 +159,10 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     if let Some(dir) = &args.counterexamples {
         save_counterexamples(dir, &sensors, &verdicts)?;
     }
+    let contradictory = !property.assumptions.is_empty()
+        && contradictory(&subject, &property, timeout_ms).map_err(located)? == Some(true);
     let report = Report {
+        contradictory,
         policy: &name,
         property: property_name.as_deref(),
         sensors: &sensors,
@@ -334,6 +335,9 @@ fn print_text(report: &Report) -> anyhow::Result<()> {
         report.window,
         report.sensors.join(", ")
     );
+    if report.contradictory {
+        outln!("  warning: the assumptions contradict each other, so every goal holds vacuously");
+    }
     for goal in &report.goals {
         outln!("  prove {}: {} ({:.3} s)", goal.goal, goal.result, goal.seconds);
         if let Some(reason) = &goal.reason {

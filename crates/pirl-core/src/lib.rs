@@ -18,10 +18,11 @@ mod policy;
 mod rollout;
 mod seed;
 mod space;
+pub mod stop;
 
 pub use action::Action;
 pub use env::{Env, EnvError, Step, TimeLimit};
-pub use files::write_atomically;
+pub use files::{lock_dir, write_atomically, DirLock, LOCK_FILE};
 pub use history::{History, DEFAULT_WINDOW};
 pub use policy::Policy;
 pub use rollout::{rollout, run_episode, Episode, ReturnStats};

@@ -84,6 +84,10 @@ pub(crate) struct Token {
 /// Longest text a single number or name may have; longer ones are refused, not parsed.
 const MAX_WORD: usize = 256;
 
+/// Parameter indices run below this: a program or template holds one θ slot per index up to its
+/// largest, so an index is also an allocation.
+pub const MAX_PARAMS: usize = 100_000;
+
 pub(crate) fn tokenize(text: &str) -> Result<Vec<Token>, ParseError> {
     let chars: Vec<char> = text.chars().collect();
     let mut tokens = Vec::new();
@@ -150,8 +154,13 @@ pub(crate) fn tokenize(text: &str) -> Result<Vec<Token>, ParseError> {
                 check_length(&word, pos)?;
                 let tok = match c {
                     '?' | 'θ' if word.bytes().all(|b| b.is_ascii_digit()) => {
-                        Tok::ParamIndex(word.parse().map_err(|_| {
-                            ParseError::new(pos, format!("parameter index `{word}` is too large"))
+                        Tok::ParamIndex(word.parse().ok().filter(|&i| i < MAX_PARAMS).ok_or_else(|| {
+                            ParseError::new(
+                                pos,
+                                format!(
+                                    "parameter index `{word}` is too large: indices run below {MAX_PARAMS}"
+                                ),
+                            )
                         })?)
                     }
                     'θ' => {

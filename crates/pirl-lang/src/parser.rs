@@ -31,6 +31,9 @@ pub fn parse_program(text: &str) -> Result<Program, ParseError> {
         _ => Header::default(),
     };
     let mut outputs = Vec::new();
+    // Output names bind to actions without regard to ASCII case, as every name does, so
+    // `steer` and `STEER` are one output defined twice.
+    let mut names = std::collections::HashSet::new();
     let named = matches!(parser.peek(), Tok::Ident(_)) && parser.peek_at(1) == &Tok::Assign;
     if named {
         while let Tok::Ident(name) = parser.peek().clone() {
@@ -41,10 +44,7 @@ pub fn parse_program(text: &str) -> Result<Program, ParseError> {
                     format!("`{name}` cannot name an output: it is a keyword or a sensor"),
                 ));
             }
-            if outputs
-                .iter()
-                .any(|o: &Output| o.name.as_deref() == Some(name.as_str()))
-            {
+            if !names.insert(name.to_ascii_lowercase()) {
                 return Err(ParseError::new(pos, format!("output `{name}` is defined twice")));
             }
             parser.bump();

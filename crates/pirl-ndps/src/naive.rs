@@ -57,11 +57,17 @@ pub fn naive_search(
         };
         let mut failure = None;
         let found = minimize(
-            |theta| match score(spec, &candidate_of(theta), config) {
-                Ok(value) => -value,
-                Err(e) => {
-                    failure.get_or_insert(e);
-                    f64::INFINITY
+            // Once a stop is asked for, the remaining evaluations cost nothing.
+            |theta| {
+                if pirl_core::stop::requested() {
+                    return f64::INFINITY;
+                }
+                match score(spec, &candidate_of(theta), config) {
+                    Ok(value) => -value,
+                    Err(e) => {
+                        failure.get_or_insert(e);
+                        f64::INFINITY
+                    }
                 }
             },
             &vec![-config.bound; total],
@@ -72,6 +78,9 @@ pub fn naive_search(
                 ..bayes.clone()
             },
         );
+        if pirl_core::stop::requested() {
+            return Err(SearchError::Stopped { iteration: i });
+        }
         if let Some(e) = failure {
             return Err(e);
         }

@@ -65,10 +65,11 @@ pub enum SearchError {
     /// The sketch derives no template within its bounds.
     #[error("the sketch derives no template within its bounds")]
     NoTemplates,
-    /// The caller's report asked the search to stop.
-    #[error("the search was stopped after iteration {iteration}")]
+    /// The caller's report, or a stop request of the process (`pirl_core::stop`, Ctrl-C),
+    /// ended the search.
+    #[error("the search was stopped at iteration {iteration}")]
     Stopped {
-        /// The last iteration finished.
+        /// The iteration under way, or just finished when the report stopped it.
         iteration: usize,
     },
 }
@@ -225,8 +226,18 @@ pub fn search(
     let mut set = LabelledHistories::new(spec, config.window, config.capacity);
     set.create(spec, oracle, config.create_episodes, config.seed)?;
 
-    let initial = initial_candidates(&templates, outputs, &sensors, &set, config)?;
-    let (mut best, mut best_reward) = best_by_score(spec, initial, config.initial_simulated, config)?;
+    let stopped_in = |iteration| {
+        move |e: SearchError| {
+            if pirl_core::stop::requested() {
+                SearchError::Stopped { iteration }
+            } else {
+                e
+            }
+        }
+    };
+    let initial = initial_candidates(&templates, outputs, &sensors, &set, config).map_err(stopped_in(0))?;
+    let (mut best, mut best_reward) =
+        best_by_score(spec, initial, config.initial_simulated, config).map_err(stopped_in(0))?;
     let mut log = vec![step_log(
         0,
         &set,
@@ -253,8 +264,10 @@ pub fn search(
             config.update_episodes,
             episode_seed(config.seed, iteration as u64),
         )?;
-        let (pool, fitted) = neighbourhood_pool(&best, &templates, &shapes, &sensors, &set, config)?;
-        let (chosen, chosen_reward) = best_by_score(spec, fitted, config.simulated_per_iteration, config)?;
+        let (pool, fitted) = neighbourhood_pool(&best, &templates, &shapes, &sensors, &set, config)
+            .map_err(stopped_in(iteration))?;
+        let (chosen, chosen_reward) = best_by_score(spec, fitted, config.simulated_per_iteration, config)
+            .map_err(stopped_in(iteration))?;
         let entry = step_log(iteration, &set, pool, &chosen, chosen_reward);
         if report(&entry).is_break() {
             return Err(SearchError::Stopped { iteration });
@@ -387,6 +400,7 @@ fn best_by_score(
 ) -> Result<(Candidate, f64), SearchError> {
     let mut best: Option<(Candidate, f64)> = None;
     for candidate in fitted.into_iter().take(count.max(1)) {
+        stop_point()?;
         let reward = score(spec, &candidate, config)?;
         let wins = match &best {
             None => true,
@@ -462,7 +476,8 @@ fn fit_parts(
         .par_iter()
         .enumerate()
         .map(|(i, (output, template, start))| {
-            let scales = parameter_scales(&template.expr, sensors, set)?;
+            stop_point()?;
+            let scales = parameter_scales(&template.expr, sensors, set).map_err(FitError::from)?;
             let options = FitOptions {
                 low: scales.iter().map(|s| -config.bound * s).collect(),
                 high: scales.iter().map(|s| config.bound * s).collect(),
@@ -479,7 +494,17 @@ fn fit_parts(
                 distance: found.distance,
             })
         })
-        .collect::<Result<Vec<_>, FitError>>()?)
+        .collect::<Result<Vec<_>, SearchError>>()?)
+}
+
+/// Ends the work under way once the process is asked to stop; the search's caller names the
+/// iteration (`search` rewrites what this returns).
+fn stop_point() -> Result<(), SearchError> {
+    if pirl_core::stop::requested() {
+        Err(SearchError::Stopped { iteration: 0 })
+    } else {
+        Ok(())
+    }
 }
 
 /// The fitter for one fit of a pool: its own seed, and the search's bound on parameters.

@@ -1,8 +1,10 @@
 //! Checkpoints: named f32 tensors in a safetensors file beside a JSON manifest.
 //!
-//! Both files are written to temporary names and renamed into place, manifest last, so a
-//! checkpoint is either the old one or the new one, never half of each. Reading checks every
-//! tensor's presence, type and length, and says which is wrong.
+//! Both files are written to temporary names and renamed into place, manifest last. The tensor
+//! file's metadata holds a CRC-32 of the tensors and one of the manifest, so a flipped bit in
+//! either file, or the halves of two checkpoints, are refused rather than loaded. Reading checks
+//! every tensor's presence, type, length and finiteness, and says which is wrong. (Files from
+//! before the checksums, without them, are read unchecked.)
 
 use crate::mlp::{Mlp, Output};
 use crate::normalize::Normalizer;
@@ -43,6 +45,10 @@ pub enum CheckpointError {
         message: String,
     },
 }
+
+/// The tensor file's metadata keys of the checksums.
+const TENSORS_CRC: &str = "pirl.crc32.tensors";
+const MANIFEST_CRC: &str = "pirl.crc32.manifest";
 
 /// Named one-dimensional f32 tensors.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -105,17 +111,35 @@ impl Store {
                     })
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let serialized = safetensors::serialize(views, None).map_err(|e| CheckpointError::Tensors {
-            path: tensor_path.clone(),
-            message: e.to_string(),
-        })?;
-        write_atomically(&tensor_path, &serialized)?;
         let manifest_path = dir.join(format!("{stem}.json"));
         let text = serde_json::to_vec_pretty(manifest).map_err(|e| CheckpointError::Manifest {
             path: manifest_path.clone(),
             message: e.to_string(),
         })?;
+        let checksums = std::collections::HashMap::from([
+            (TENSORS_CRC.to_string(), self.checksum().to_string()),
+            (MANIFEST_CRC.to_string(), crc32fast::hash(&text).to_string()),
+        ]);
+        let serialized =
+            safetensors::serialize(views, Some(checksums)).map_err(|e| CheckpointError::Tensors {
+                path: tensor_path.clone(),
+                message: e.to_string(),
+            })?;
+        write_atomically(&tensor_path, &serialized)?;
         write_atomically(&manifest_path, &text)
+    }
+
+    /// The CRC-32 of every tensor's name and values, in name order.
+    fn checksum(&self) -> u32 {
+        let mut hasher = crc32fast::Hasher::new();
+        for (name, values) in &self.tensors {
+            hasher.update(name.as_bytes());
+            hasher.update(&(values.len() as u64).to_le_bytes());
+            for v in values {
+                hasher.update(&v.to_le_bytes());
+            }
+        }
+        hasher.finalize()
     }
 
     /// Reads `dir/stem.json` as `M` and `dir/stem.safetensors`.
@@ -124,10 +148,6 @@ impl Store {
         let text = std::fs::read(&manifest_path).map_err(|source| CheckpointError::Io {
             path: manifest_path.clone(),
             source,
-        })?;
-        let manifest = serde_json::from_slice(&text).map_err(|e| CheckpointError::Manifest {
-            path: manifest_path.clone(),
-            message: e.to_string(),
         })?;
         let tensor_path = dir.join(format!("{stem}.safetensors"));
         let bytes = std::fs::read(&tensor_path).map_err(|source| CheckpointError::Io {
@@ -138,6 +158,22 @@ impl Store {
             path: tensor_path.clone(),
             message,
         };
+        let (_, header) = safetensors::SafeTensors::read_metadata(&bytes)
+            .map_err(|e| bad(format!("not a safetensors file: {e}")))?;
+        let recorded = |key: &str| header.metadata().as_ref().and_then(|m| m.get(key)).cloned();
+        if let Some(crc) = recorded(MANIFEST_CRC) {
+            if crc != crc32fast::hash(&text).to_string() {
+                return Err(CheckpointError::Manifest {
+                    path: manifest_path,
+                    message: "does not match its tensor file's checksum: damaged, or from another checkpoint"
+                        .into(),
+                });
+            }
+        }
+        let manifest = serde_json::from_slice(&text).map_err(|e| CheckpointError::Manifest {
+            path: manifest_path.clone(),
+            message: e.to_string(),
+        })?;
         let file = safetensors::SafeTensors::deserialize(&bytes)
             .map_err(|e| bad(format!("not a safetensors file: {e}")))?;
         let mut store = Store {
@@ -148,12 +184,22 @@ impl Store {
             if view.dtype() != Dtype::F32 {
                 return Err(bad(format!("tensor `{name}` is {:?}, not F32", view.dtype())));
             }
-            let values = view
+            let values: Vec<f32> = view
                 .data()
                 .chunks_exact(4)
                 .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
                 .collect();
+            if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+                return Err(bad(format!("tensor `{name}` holds {} at index {i}", values[i])));
+            }
             store.tensors.insert(name, values);
+        }
+        if let Some(crc) = recorded(TENSORS_CRC) {
+            if crc != store.checksum().to_string() {
+                return Err(bad(
+                    "the tensors do not match their checksum: the file is damaged".into(),
+                ));
+            }
         }
         Ok((manifest, store))
     }
@@ -230,7 +276,13 @@ impl Network {
         if sizes.len() < 2 || sizes.contains(&0) {
             return Err(store.error(format!("network `{name}` has layer sizes {sizes:?}")));
         }
-        let count = sizes.windows(2).map(|w| w[0] * w[1] + w[1]).sum();
+        // Checked, so that no sizes can wrap around to the length of the tensor at hand.
+        let count = sizes
+            .windows(2)
+            .try_fold(0usize, |sum, w| {
+                w[0].checked_mul(w[1])?.checked_add(w[1])?.checked_add(sum)
+            })
+            .ok_or_else(|| store.error(format!("network `{name}`'s layer sizes {sizes:?} are too large")))?;
         let params = store.take(name, Some(count))?;
         let net = Mlp::from_params(sizes, output, params).expect("length checked");
         let check = |normalizer: &Normalizer| {
@@ -238,6 +290,13 @@ impl Network {
                 Err(store.error(format!(
                     "network `{name}`'s normaliser does not have {} channels",
                     sizes[0]
+                )))
+            } else if let Some(i) = (0..sizes[0]).find(|&i| {
+                !(normalizer.mean[i].is_finite() && normalizer.std[i].is_finite() && normalizer.std[i] > 0.0)
+            }) {
+                Err(store.error(format!(
+                    "network `{name}`'s normaliser has mean {} and std {} in channel {i}: a finite mean and a positive, finite std are needed",
+                    normalizer.mean[i], normalizer.std[i]
                 )))
             } else {
                 Ok(normalizer.clone())
@@ -258,6 +317,14 @@ impl Network {
                     return Err(store.error(format!(
                         "network `{name}`'s action bounds do not have {} outputs",
                         net.outputs()
+                    )));
+                }
+                if let Some(i) =
+                    (0..low.len()).find(|&i| !(low[i].is_finite() && high[i].is_finite() && low[i] < high[i]))
+                {
+                    return Err(store.error(format!(
+                        "network `{name}`'s action bounds [{}, {}] for output {i} are not a finite range",
+                        low[i], high[i]
                     )));
                 }
                 Network::Actor(Actor {

@@ -161,8 +161,9 @@ impl ScrAction {
         if fields.focus.is_some() {
             self.focus = fields.focus;
         }
+        // SCR's server reads `meta` into an integer, so `0.5` is 0 and `1.7` is 1.
         if let Some(v) = fields.meta {
-            self.meta = v.round() == 1.0;
+            self.meta = v.trunc() == 1.0;
         }
     }
 }

@@ -4,7 +4,8 @@
 //! steps the race once for each action it receives, and sends the sensors after each step. A
 //! client that stays silent for longer than the timeout gets the step anyway, with its last
 //! action, as SCR's server does. `(meta 1)` restarts the race (`***restart***`, then a new
-//! handshake); the end of the race, or of `max_steps`, sends `***shutdown***`.
+//! handshake, which, as in SCR's server, may come from any address: a restart ends the
+//! client's session); the end of the race, or of `max_steps`, sends `***shutdown***`.
 //!
 //! Packets that are malformed, oversized, or from any address but the identified client's are
 //! ignored and counted: they never stop, stall or take over a session.

@@ -63,6 +63,18 @@ fn a_silent_client_gets_a_step_with_its_last_action_after_each_timeout() {
     assert_eq!(sensors, 21, "the first sensors, then one per step");
 }
 
+/// Sends on a connected socket, accepting that the server may have shut down since its last
+/// message: after the last sensors it says `***shutdown***` and closes, and a send that
+/// follows is refused (the port's ICMP answer to the previous datagram), however fast the
+/// client was.
+fn send_unless_gone(socket: &UdpSocket, bytes: &[u8]) {
+    match socket.send(bytes) {
+        Ok(_) => {}
+        Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused => {}
+        Err(e) => panic!("{e}"),
+    }
+}
+
 #[test]
 fn hostile_packets_are_counted_and_never_take_over() {
     let (address, server) = serve(ServerOptions {
@@ -112,9 +124,9 @@ fn hostile_packets_are_counted_and_never_take_over() {
                     .send_to(encode_action(&steer_left).as_bytes(), &address)
                     .unwrap();
                 // The client stutters: a malformed packet is skipped, not taken as an answer.
-                client.send(b"(steer 1").unwrap();
+                send_unless_gone(&client, b"(steer 1");
                 std::thread::sleep(Duration::from_millis(2));
-                client.send(encode_action(&straight).as_bytes()).unwrap();
+                send_unless_gone(&client, encode_action(&straight).as_bytes());
                 last = Some(readings);
             }
             ServerMessage::Shutdown => break,

@@ -15,6 +15,7 @@
 #![warn(missing_docs)]
 
 mod closure;
+mod interrupt;
 mod maxsmt;
 mod number;
 mod optimum;
@@ -22,8 +23,11 @@ mod property;
 mod symbolic;
 mod verify;
 
+pub use interrupt::interrupt;
 pub use maxsmt::{fit_maxsmt, MaxSmtError, MaxSmtFit, MaxSmtOptions, Target};
 pub use optimum::{supremum, Extremum};
 pub use property::{Formula, Index, Property, Relation, Statement, Term};
 pub use symbolic::{symbolic, Reals, Terms};
-pub use verify::{bounds, prove, smoothness, Counterexample, Outcome, Range, Subject, Verdict, VerifyError};
+pub use verify::{
+    bounds, contradictory, prove, smoothness, Counterexample, Outcome, Range, Subject, Verdict, VerifyError,
+};

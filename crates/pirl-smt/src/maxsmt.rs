@@ -1,12 +1,13 @@
 //! MaxSMT fitting: the θ satisfying the most weight of "the template imitates the oracle here".
 
+use crate::interrupt::{in_fresh_context, no_ctrl_c, stopped};
 use crate::number::real;
 use crate::symbolic::on_history;
 use pirl_core::History;
 use pirl_lang::{EvalError, Expr};
 use thiserror::Error;
 use z3::ast::{Bool, Real};
-use z3::{with_z3_config, Config, Optimize, Params, SatResult};
+use z3::{Optimize, SatResult};
 
 /// What the template must reproduce on each history.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -82,6 +83,9 @@ pub enum MaxSmtError {
     /// Z3 found no model within its budget.
     #[error("Z3 found no model within its budget (rlimit {0})")]
     NoModel(u32),
+    /// The process was asked to stop (Ctrl-C) before the fit finished.
+    #[error("the fit was interrupted")]
+    Interrupted,
 }
 
 /// Fits the parameters of `template` so that it reproduces `target` on as much weight of
@@ -108,9 +112,11 @@ pub fn fit_maxsmt(
     }
     // A fresh Z3 context per fit: results then depend on this fit's constraints alone, not
     // on what earlier fits left in the thread's context.
-    with_z3_config(&Config::new(), || {
-        solve(template, sensor_names, histories, target, weights, options)
-    })
+    match in_fresh_context(|| solve(template, sensor_names, histories, target, weights, options)) {
+        Some(solved) if !stopped() => solved,
+        // Not started, or a check cut short, which answers with whatever it had: not a fit.
+        _ => Err(MaxSmtError::Interrupted),
+    }
 }
 
 fn solve(
@@ -125,7 +131,7 @@ fn solve(
         .map(|i| Real::new_const(format!("theta{i}")))
         .collect();
     let optimize = Optimize::new();
-    let mut z3_params = Params::new();
+    let mut z3_params = no_ctrl_c();
     z3_params.set_u32("rlimit", options.rlimit);
     z3_params.set_u32("timeout", options.timeout_ms);
     optimize.set_params(&z3_params);

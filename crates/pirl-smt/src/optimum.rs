@@ -49,6 +49,11 @@ pub fn supremum(constraints: &[Bool], objective: &Real, timeout_ms: u32) -> Opti
             if let Some(symbol) = Z3_mk_string_symbol(z3, key.as_ptr()) {
                 Z3_params_set_uint(z3, params, symbol, timeout_ms);
             }
+            // SIGINT stays the caller's (see `crate::interrupt`).
+            let key = CString::new("ctrl_c").expect("no NUL");
+            if let Some(symbol) = Z3_mk_string_symbol(z3, key.as_ptr()) {
+                Z3_params_set_bool(z3, params, symbol, false);
+            }
             Z3_optimize_set_params(z3, opt, params);
             Z3_params_dec_ref(z3, params);
         }

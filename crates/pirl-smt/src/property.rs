@@ -150,7 +150,13 @@ impl Property {
     /// Parses a property file.
     pub fn parse(text: &str) -> Result<Self, ParseError> {
         let tokens = lex(text)?;
-        let mut parser = Parser { tokens, at: 0, text };
+        let mut parser = Parser {
+            tokens,
+            at: 0,
+            text,
+            depth: 0,
+            expansion: 1,
+        };
         let mut property = Property {
             assumptions: Vec::new(),
             goals: Vec::new(),
@@ -271,10 +277,18 @@ fn lex(text: &str) -> Result<Vec<Token>, ParseError> {
                     message: format!("`{literal}` is too large"),
                 })?
             } else {
-                Tok::Number(literal.parse().map_err(|_| ParseError {
+                let value: f64 = literal.parse().map_err(|_| ParseError {
                     pos,
                     message: format!("`{literal}` is not a number"),
-                })?)
+                })?;
+                // Past the largest float no float is near; below the least, 0 is nearest.
+                if !value.is_finite() {
+                    return Err(ParseError {
+                        pos,
+                        message: format!("`{literal}` is too large for a 64-bit float"),
+                    });
+                }
+                Tok::Number(value)
             };
             for _ in 0..literal.chars().count() {
                 advance(&mut chars, &mut col);
@@ -335,15 +349,75 @@ fn number_len(text: &str) -> usize {
     end
 }
 
+/// Deepest nesting a property may have: the passes that walk a formula recurse, so a bound on
+/// depth keeps any input from exhausting the stack. A chain of `+` or `and` nests a level per
+/// operator; long sums are written `sum i in a..b: …`.
+pub const MAX_NESTING: u32 = 256;
+
+/// Most instances a statement's `forall`s and `sum`s may expand to along any nesting (their
+/// ranges' lengths multiplied): each is a term the solver holds.
+pub const MAX_EXPANSION: u128 = 100_000;
+
 struct Parser<'a> {
     tokens: Vec<Token>,
     at: usize,
     text: &'a str,
+    /// Levels of the tree above what is being parsed (an upper bound).
+    depth: u32,
+    /// Instances the enclosing `forall`s and `sum`s expand what is being parsed to.
+    expansion: u128,
 }
 
 impl Parser<'_> {
     fn peek(&self) -> Option<&Token> {
         self.tokens.get(self.at)
+    }
+
+    /// One level deeper, refused past [`MAX_NESTING`].
+    fn descend(&mut self) -> Result<(), ParseError> {
+        if self.depth >= MAX_NESTING {
+            let pos = self.peek().map_or_else(|| self.end_pos(), |t| t.pos);
+            return Err(ParseError {
+                pos,
+                message: format!(
+                    "the formula nests more than {MAX_NESTING} deep (each `+`, `and` or bracket is a level; write long sums as `sum i in a..b: …`)"
+                ),
+            });
+        }
+        self.depth += 1;
+        Ok(())
+    }
+
+    /// Parses `inner` one level deeper.
+    fn nested<T>(&mut self, inner: impl FnOnce(&mut Self) -> Result<T, ParseError>) -> Result<T, ParseError> {
+        self.descend()?;
+        let parsed = inner(self)?;
+        self.depth -= 1;
+        Ok(parsed)
+    }
+
+    /// Parses `body` under a range of `from..to`, refused where the instances it expands to
+    /// would pass [`MAX_EXPANSION`]; `pos` is the range's.
+    fn ranged<T>(
+        &mut self,
+        (from, to): (i64, i64),
+        pos: Pos,
+        body: impl FnOnce(&mut Self) -> Result<T, ParseError>,
+    ) -> Result<T, ParseError> {
+        let length = (i128::from(to) - i128::from(from)).max(0) as u128;
+        let outer = self.expansion;
+        self.expansion = outer.saturating_mul(length.max(1));
+        if self.expansion > MAX_EXPANSION {
+            return Err(ParseError {
+                pos,
+                message: format!(
+                    "`{from}..{to}` expands the statement to more than {MAX_EXPANSION} instances"
+                ),
+            });
+        }
+        let parsed = self.nested(body)?;
+        self.expansion = outer;
+        Ok(parsed)
     }
 
     fn error_here(&self, message: &str) -> ParseError {
@@ -424,56 +498,70 @@ impl Parser<'_> {
     fn formula(&mut self) -> Result<Formula, ParseError> {
         let lhs = self.disjunction()?;
         if self.eat_sym("=>") {
-            Ok(Formula::Implies(Box::new(lhs), Box::new(self.formula()?)))
+            let rhs = self.nested(Self::formula)?;
+            Ok(Formula::Implies(Box::new(lhs), Box::new(rhs)))
         } else {
             Ok(lhs)
         }
     }
 
     fn disjunction(&mut self) -> Result<Formula, ParseError> {
+        let depth = self.depth;
         let mut lhs = self.conjunction()?;
         while self.eat_word("or") {
+            self.descend()?;
             lhs = Formula::Or(Box::new(lhs), Box::new(self.conjunction()?));
         }
+        self.depth = depth;
         Ok(lhs)
     }
 
     fn conjunction(&mut self) -> Result<Formula, ParseError> {
+        let depth = self.depth;
         let mut lhs = self.negation()?;
         while self.eat_word("and") {
+            self.descend()?;
             lhs = Formula::And(Box::new(lhs), Box::new(self.negation()?));
         }
+        self.depth = depth;
         Ok(lhs)
     }
 
     fn negation(&mut self) -> Result<Formula, ParseError> {
         if self.eat_word("not") {
-            return Ok(Formula::Not(Box::new(self.negation()?)));
+            let inner = self.nested(Self::negation)?;
+            return Ok(Formula::Not(Box::new(inner)));
         }
         if self.eat_word("forall") {
             let var = self.name("a variable after `forall`")?;
             let range = if self.eat_word("in") {
-                Some(self.range()?)
+                let pos = self.peek().map_or_else(|| self.end_pos(), |t| t.pos);
+                Some((self.range()?, pos))
             } else {
                 None
             };
             self.expect_sym(":")?;
+            // Without a range, `forall` runs over the readings, which the window bounds.
+            let body = match range {
+                Some((range, pos)) => self.ranged(range, pos, Self::formula)?,
+                None => self.nested(Self::formula)?,
+            };
             return Ok(Formula::Forall {
                 var,
-                range,
-                body: Box::new(self.formula()?),
+                range: range.map(|(range, _)| range),
+                body: Box::new(body),
             });
         }
         // `(` opens either a formula or a term; a term is tried first, as chains are commoner.
-        let start = self.at;
+        let (start, depth) = (self.at, self.depth);
         match self.chain() {
             Ok(chain) => Ok(chain),
             Err(error) => {
-                self.at = start;
+                (self.at, self.depth) = (start, depth);
                 if !self.eat_sym("(") {
                     return Err(error);
                 }
-                let inner = self.formula()?;
+                let inner = self.nested(Self::formula)?;
                 self.expect_sym(")")?;
                 Ok(inner)
             }
@@ -508,6 +596,7 @@ impl Parser<'_> {
     }
 
     fn term(&mut self) -> Result<Term, ParseError> {
+        let depth = self.depth;
         let mut lhs = self.product()?;
         loop {
             let op = if self.eat_sym("+") {
@@ -515,13 +604,16 @@ impl Parser<'_> {
             } else if self.eat_sym("-") {
                 BinOp::Sub
             } else {
+                self.depth = depth;
                 return Ok(lhs);
             };
+            self.descend()?;
             lhs = Term::Binary(op, Box::new(lhs), Box::new(self.product()?));
         }
     }
 
     fn product(&mut self) -> Result<Term, ParseError> {
+        let depth = self.depth;
         let mut lhs = self.unary()?;
         loop {
             let op = if self.eat_sym("*") {
@@ -529,15 +621,18 @@ impl Parser<'_> {
             } else if self.eat_sym("/") {
                 BinOp::Div
             } else {
+                self.depth = depth;
                 return Ok(lhs);
             };
+            self.descend()?;
             lhs = Term::Binary(op, Box::new(lhs), Box::new(self.unary()?));
         }
     }
 
     fn unary(&mut self) -> Result<Term, ParseError> {
         if self.eat_sym("-") {
-            return Ok(Term::Neg(Box::new(self.unary()?)));
+            let inner = self.nested(Self::unary)?;
+            return Ok(Term::Neg(Box::new(inner)));
         }
         self.atom()
     }
@@ -551,12 +646,12 @@ impl Parser<'_> {
             Tok::Number(v) => Ok(Term::Number(v)),
             Tok::Int(v) => Ok(Term::Number(v as f64)),
             Tok::Sym("|") => {
-                let inner = self.term()?;
+                let inner = self.nested(Self::term)?;
                 self.expect_sym("|")?;
                 Ok(Term::Abs(Box::new(inner)))
             }
             Tok::Sym("(") => {
-                let inner = self.term()?;
+                let inner = self.nested(Self::term)?;
                 self.expect_sym(")")?;
                 Ok(inner)
             }
@@ -565,13 +660,15 @@ impl Parser<'_> {
                 if !self.eat_word("in") {
                     return Err(self.error_here("expected `in` and a range `a..b`"));
                 }
+                let pos = self.peek().map_or_else(|| self.end_pos(), |t| t.pos);
                 let (from, to) = self.range()?;
                 self.expect_sym(":")?;
+                let body = self.ranged((from, to), pos, Self::term)?;
                 Ok(Term::Sum {
                     var,
                     from,
                     to,
-                    body: Box::new(self.term()?),
+                    body: Box::new(body),
                 })
             }
             Tok::Word(w) if !is_keyword(&w) => {

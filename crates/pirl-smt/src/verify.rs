@@ -19,7 +19,7 @@ use pirl_lang::{
 use std::time::Instant;
 use thiserror::Error;
 use z3::ast::{Bool, Real};
-use z3::{with_z3_config, Config, Params, SatResult, Solver};
+use z3::{SatResult, Solver};
 
 /// What is verified: a program, the sensors its histories hold, and their window.
 #[derive(Clone, Copy, Debug)]
@@ -53,6 +53,9 @@ pub enum VerifyError {
     /// The program does not run on the subject's histories.
     #[error(transparent)]
     Program(#[from] EvalError),
+    /// The process was asked to stop (Ctrl-C) before the answers were in.
+    #[error("verification was interrupted")]
+    Interrupted,
 }
 
 /// The answer for one goal.
@@ -192,6 +195,23 @@ pub fn prove(subject: &Subject, property: &Property, timeout_ms: u32) -> Result<
     })
 }
 
+/// Whether the assumptions contradict each other, so that every goal holds vacuously: `Some`
+/// of the solver's answer, `None` if it gave up.
+pub fn contradictory(
+    subject: &Subject,
+    property: &Property,
+    timeout_ms: u32,
+) -> Result<Option<bool>, VerifyError> {
+    in_fresh_context(|| {
+        let encoding = Encoding::new(subject, &Reals::default())?;
+        let assumed = assumptions(subject, &property.assumptions, &encoding, &Reals::default())?;
+        let truth = Bool::from_bool(true);
+        Ok(find(&assumed, &truth, timeout_ms)
+            .ok()
+            .map(|model| model.is_none()))
+    })
+}
+
 /// How far inside every comparison a sought counterexample lies.
 const ROBUST_MARGIN: f64 = 1e-9;
 
@@ -204,7 +224,7 @@ fn margin(m: f64) -> Reals {
 /// A model of `region` where `extra` holds, `None` if there is none, or why the solver gave up.
 fn find(region: &[Bool], extra: &Bool, timeout_ms: u32) -> Result<Option<z3::Model>, String> {
     let solver = Solver::new();
-    let mut params = Params::new();
+    let mut params = crate::interrupt::no_ctrl_c();
     params.set_u32("timeout", timeout_ms);
     solver.set_params(&params);
     for a in region {
@@ -320,6 +340,14 @@ impl Check<'_> {
                 Some(false) => 0.0,
                 None => return Extremum::Unknown,
             },
+            // Beyond the floats (a constant such as `1e308 * 1e308`): as good as unbounded.
+            Some(Extremum::Attained(v) | Extremum::Approached(v) | Extremum::Bound(v)) if !v.is_finite() => {
+                return if v > 0.0 {
+                    Extremum::Unbounded
+                } else {
+                    Extremum::Unknown
+                };
+            }
             Some(Extremum::Attained(v) | Extremum::Approached(v) | Extremum::Bound(v)) => v,
         };
         match exceeds(start) {
@@ -361,8 +389,15 @@ impl Check<'_> {
 }
 
 /// A fresh Z3 context for one verification, so that runs do not share solver state.
-fn in_fresh_context<T: Send + Sync>(f: impl FnOnce() -> T + Send + Sync) -> T {
-    with_z3_config(&Config::new(), f)
+/// `f` in a fresh Z3 context; interrupted if the process was asked to stop before or during it
+/// (a check cut short answers "unknown", which is not the solver's verdict).
+fn in_fresh_context<T: Send + Sync>(
+    f: impl FnOnce() -> Result<T, VerifyError> + Send + Sync,
+) -> Result<T, VerifyError> {
+    match crate::interrupt::in_fresh_context(f) {
+        Some(answer) if !crate::interrupt::stopped() => answer,
+        _ => Err(VerifyError::Interrupted),
+    }
 }
 
 fn assumptions<A: Arithmetic<Num = Real>>(
@@ -517,9 +552,12 @@ impl<A: Arithmetic> Values<'_, A> {
                     Index::Fixed(i) => *i,
                     Index::Var { name, offset, pos } => {
                         let value = bound.iter().rev().find(|(v, _)| v == name).map(|(_, v)| *v);
-                        value.ok_or_else(|| {
+                        let value = value.ok_or_else(|| {
                             located(*pos, format!("`{name}` is not bound by a `forall` or `sum`"))
-                        })? + offset
+                        })?;
+                        value.checked_add(*offset).ok_or_else(|| {
+                            located(*pos, format!("`{name}` {offset:+} is beyond any reading's index"))
+                        })?
                     }
                 };
                 let last = self.subject.window as i64;
@@ -533,7 +571,7 @@ impl<A: Arithmetic> Values<'_, A> {
             }
             Term::Output { name, next, pos } => {
                 let names = self.subject.output_names();
-                let Some(i) = names.iter().position(|n| n == name) else {
+                let Some(i) = names.iter().position(|n| n.eq_ignore_ascii_case(name)) else {
                     return Err(located(
                         *pos,
                         format!(

@@ -33,7 +33,7 @@ pub struct Args {
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Episodes each program and oracle is evaluated over.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 100, value_parser = crate::args::episodes)]
     episodes: usize,
     /// Redo every stage instead of reusing what an earlier run finished.
     #[arg(long)]
@@ -132,9 +132,7 @@ struct Report {
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    if args.episodes == 0 {
-        return Err(InputError("--episodes must be at least 1".into()).into());
-    }
+    let _out = crate::lock_out(&args.out)?;
     let started = Instant::now();
     let mut stages = Vec::new();
     let mut oracles = Vec::new();

@@ -269,6 +269,7 @@ struct Trained {
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
+    let _out = crate::lock_out(&args.out)?;
     let started = Instant::now();
     let mut stages = Vec::new();
     if let Some(only) = &args.track {
