@@ -135,11 +135,27 @@ fn main() -> ExitCode {
                 ExitCode::from(2)
             }
             None => {
-                eprintln!("error: {error:#}");
+                eprintln!("error: {}", chain(&error));
                 ExitCode::FAILURE
             }
         },
     }
+}
+
+/// The error and its causes, `: `-separated, each said once: a library error that names its
+/// cause in its own message (`{path}: {source}`) is not followed by that cause again.
+fn chain(error: &anyhow::Error) -> String {
+    let mut message = String::new();
+    for cause in error.chain() {
+        let text = cause.to_string();
+        if !message.ends_with(&text) {
+            if !message.is_empty() {
+                message.push_str(": ");
+            }
+            message.push_str(&text);
+        }
+    }
+    message
 }
 
 /// Whether the error is the reader of our output having gone away.

@@ -26,6 +26,17 @@ fn errors_say_where_and_what() {
             "2:1",
             "output `steer` is defined twice",
         ),
+        (
+            "steer = 0.1\naccel = 1\nSTEER = -0.5",
+            "3:1",
+            "output `STEER` is defined twice",
+        ),
+        (
+            "if hd(h0) > ?18446744073709551615 then 1 else 0",
+            "1:13",
+            "parameter index `18446744073709551615` is too large",
+        ),
+        ("?100000 + 1", "1:1", "indices run below 100000"),
         ("", "1:1", "the text has none"),
         ("1 == 2", "1:3", "`==` is not part of the language"),
         ("hd(h0) hd(h1)", "1:8", "expected an operator or the end"),

@@ -197,3 +197,70 @@ fn damaged_or_mismatched_checkpoints_are_clear_errors() {
         .to_string()
         .contains("No such file"));
 }
+
+/// Rewrites the oracle in `dir` with `edit` applied to its manifest, checksums made anew, as a
+/// careless or hostile writer would.
+fn rewritten(dir: &Path, edit: impl FnOnce(&mut serde_json::Value)) {
+    let (mut manifest, store) = pirl_neural::Store::read::<serde_json::Value>(dir, "oracle").unwrap();
+    edit(&mut manifest);
+    store.write(dir, "oracle", &manifest).unwrap();
+}
+
+#[test]
+fn hostile_checkpoints_are_refused_not_loaded() {
+    let config = tiny("CartPole-v0", 1_200);
+    let dir = scratch_dir("hostile");
+    let result = trained(train(&config, 3, &dir, None));
+    let original = std::fs::read(dir.join("oracle.json")).unwrap();
+    let refused = |dir: &Path, wanted: &str| {
+        let error = load_oracle(dir).unwrap_err().to_string();
+        assert!(error.contains(wanted), "{error}");
+    };
+
+    // Layer sizes whose parameter count, 8 × 2305843009213694536 + 3, wraps around to the
+    // real one (4675).
+    assert_eq!(params(&result.network).len(), 4675, "CartPole's default network");
+    rewritten(&dir, |m| {
+        m["network"]["sizes"] = serde_json::json!([4, 2305843009213694536u64, 3])
+    });
+    refused(&dir, "are too large");
+
+    // A normaliser that divides by zero, or flips a channel.
+    for std in [0.0, -1.0] {
+        save_oracle(&dir, &config, 3, 1_200, &result.network).unwrap();
+        rewritten(&dir, |m| {
+            m["network"]["normalizer"]["std"][0] = serde_json::json!(std)
+        });
+        refused(&dir, "a finite mean and a positive, finite std are needed");
+    }
+
+    // A NaN weight.
+    save_oracle(&dir, &config, 3, 1_200, &result.network).unwrap();
+    let (manifest, mut store) = pirl_neural::Store::read::<serde_json::Value>(&dir, "oracle").unwrap();
+    let mut weights = store.take("params", None).unwrap();
+    weights[7] = f32::NAN;
+    store.put("params", &weights);
+    store.write(&dir, "oracle", &manifest).unwrap();
+    refused(&dir, "tensor `params` holds NaN at index 7");
+
+    // One flipped bit anywhere in either file.
+    save_oracle(&dir, &config, 3, 1_200, &result.network).unwrap();
+    let tensors = std::fs::read(dir.join("oracle.safetensors")).unwrap();
+    let mut flipped = tensors.clone();
+    *flipped.last_mut().unwrap() ^= 0x10;
+    std::fs::write(dir.join("oracle.safetensors"), &flipped).unwrap();
+    refused(&dir, "the tensors do not match their checksum");
+    std::fs::write(dir.join("oracle.safetensors"), &tensors).unwrap();
+    let manifest = std::fs::read(dir.join("oracle.json")).unwrap();
+    let digit = manifest.iter().rposition(u8::is_ascii_digit).unwrap();
+    let mut flipped = manifest.clone();
+    flipped[digit] = if flipped[digit] == b'1' { b'2' } else { b'1' };
+    std::fs::write(dir.join("oracle.json"), &flipped).unwrap();
+    refused(&dir, "does not match its tensor file's checksum");
+
+    // The manifest of one checkpoint beside the tensors of another.
+    save_oracle(&dir, &config, 4, 1_200, &result.network).unwrap();
+    std::fs::write(dir.join("oracle.json"), &original).unwrap();
+    refused(&dir, "does not match its tensor file's checksum");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -180,3 +180,99 @@ fn names_and_indices_outside_the_program_are_refused_with_their_place() {
         }
     }
 }
+
+#[test]
+fn hostile_property_files_are_refused_with_their_place_not_a_crash() {
+    let deep =
+        |open: &str, close: &str, n: usize| format!("prove {}steer{} < 1", open.repeat(n), close.repeat(n));
+    let cases = [
+        (
+            "prove steer < 1e400".to_string(),
+            "1:15: `1e400` is too large for a 64-bit float",
+        ),
+        (
+            "assume h_TrackPos[0] < 1e400\nprove steer < 1".to_string(),
+            "1:24: `1e400` is too large",
+        ),
+        (deep("(", ")", 10_000), "nests more than 256 deep"),
+        (deep("|", "|", 10_000), "nests more than 256 deep"),
+        (deep("-", "", 100_000), "nests more than 256 deep"),
+        (
+            format!("prove {}steer < 1", "not ".repeat(20_000)),
+            "nests more than 256 deep",
+        ),
+        (
+            format!("prove {}", vec!["steer < 1"; 20_000].join(" => ")),
+            "nests more than 256 deep",
+        ),
+        (
+            format!("prove {} < 1", vec!["steer"; 100_000].join(" + ")),
+            "nests more than 256 deep",
+        ),
+        (
+            format!("prove {}", vec!["steer < 1"; 100_000].join(" and ")),
+            "nests more than 256 deep",
+        ),
+        (
+            "prove sum i in 0..9223372036854775807: steer < 1".to_string(),
+            "1:16: `0..9223372036854775807` expands the statement to more than 100000 instances",
+        ),
+        (
+            "prove forall i in 0..1000: forall j in 0..1000: steer < 1".to_string(),
+            "1:40: `0..1000` expands the statement to more than 100000 instances",
+        ),
+    ];
+    for (text, message) in cases {
+        let error = Property::parse(&text).unwrap_err().to_string();
+        assert!(
+            error.contains(message),
+            "{}…: {error}",
+            &text[..text.len().min(60)]
+        );
+    }
+    // A flat sum of a hundred terms is well within bounds.
+    let sum = format!("prove {} < 101", vec!["steer"; 100].join(" + "));
+    assert!(Property::parse(&sum).is_ok());
+}
+
+#[test]
+fn an_index_offset_past_the_integers_is_refused() {
+    let (p, s) = (program(FIGURE_5), sensors(&["TrackPos"]));
+    let text = "prove forall i in 9223372036854775806..9223372036854775807: h_TrackPos[i + 9223372036854775807] < steer";
+    let property = Property::parse(text).unwrap();
+    let error = prove(&subject(&p, &s), &property, 10_000)
+        .unwrap_err()
+        .to_string();
+    assert!(error.contains("is beyond any reading's index"), "{error}");
+}
+
+#[test]
+fn a_constant_beyond_the_floats_is_unbounded_not_a_crash() {
+    let (p, s) = (program("torque = 1e308 * 1e308"), sensors(&["theta"]));
+    let ranges = bounds(&subject(&p, &s), &[], 10_000).unwrap();
+    assert_eq!(ranges[0].high, Extremum::Unbounded);
+}
+
+#[test]
+fn properties_name_outputs_as_programs_bind_them_without_regard_to_case() {
+    let (p, s) = (program(FIGURE_5), sensors(&["TrackPos"]));
+    let text = format!("{TRACK_POS_BOUNDS}prove -101.08 <= STEER <= 101.08\n");
+    let verdicts = prove(&subject(&p, &s), &Property::parse(&text).unwrap(), 10_000).unwrap();
+    assert_eq!(verdicts[0].outcome, Outcome::Proved, "{verdicts:?}");
+}
+
+#[test]
+fn contradictory_assumptions_are_told_apart_from_consistent_ones() {
+    let (p, s) = (program(FIGURE_5), sensors(&["TrackPos"]));
+    let vacuous =
+        Property::parse("assume h_TrackPos[0] > 1 and h_TrackPos[0] < 0\nprove steer < -1000").unwrap();
+    assert_eq!(
+        pirl_smt::contradictory(&subject(&p, &s), &vacuous, 10_000),
+        Ok(Some(true))
+    );
+    let consistent = Property::parse(TRACK_POS_BOUNDS).unwrap();
+    assert_eq!(
+        pirl_smt::contradictory(&subject(&p, &s), &consistent, 10_000),
+        Ok(Some(false))
+    );
+}
