@@ -160,9 +160,16 @@ impl Store {
         };
         let (_, header) = safetensors::SafeTensors::read_metadata(&bytes)
             .map_err(|e| bad(format!("not a safetensors file: {e}")))?;
-        let recorded = |key: &str| header.metadata().as_ref().and_then(|m| m.get(key)).cloned();
-        if let Some(crc) = recorded(MANIFEST_CRC) {
-            if crc != crc32fast::hash(&text).to_string() {
+        // A file with metadata carries both checksums; one without any is from before them.
+        let checksums = match header.metadata() {
+            None => None,
+            Some(metadata) => match (metadata.get(TENSORS_CRC), metadata.get(MANIFEST_CRC)) {
+                (Some(tensors), Some(manifest)) => Some((tensors.clone(), manifest.clone())),
+                _ => return Err(bad("the checksums are missing: the file is damaged".into())),
+            },
+        };
+        if let Some((_, crc)) = &checksums {
+            if *crc != crc32fast::hash(&text).to_string() {
                 return Err(CheckpointError::Manifest {
                     path: manifest_path,
                     message: "does not match its tensor file's checksum: damaged, or from another checkpoint"
@@ -194,8 +201,8 @@ impl Store {
             }
             store.tensors.insert(name, values);
         }
-        if let Some(crc) = recorded(TENSORS_CRC) {
-            if crc != store.checksum().to_string() {
+        if let Some((crc, _)) = &checksums {
+            if *crc != store.checksum().to_string() {
                 return Err(bad(
                     "the tensors do not match their checksum: the file is damaged".into(),
                 ));

@@ -1,4 +1,4 @@
-//! Every message round-trips through the codec, and no input makes it panic.
+//! Every message round-trips through the codec (`tests/fuzz.rs` feeds it what does not).
 
 use pirl_envs::racing::sensors::Readings;
 use pirl_scr::codec::{
@@ -110,34 +110,6 @@ proptest! {
     fn handshakes_round_trip_exactly(angles in prop::array::uniform19(-180.0..=180.0f64), id in "SCR[a-z0-9]{0,8}") {
         let text = encode_init(&id, &angles);
         prop_assert_eq!(parse_client(text.as_bytes(), "SCR"), Ok(ClientMessage::Init { id, angles }));
-    }
-
-    #[test]
-    fn random_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..1200)) {
-        let _ = parse_client(&bytes, "SCR");
-        let _ = parse_server(&bytes);
-    }
-
-    #[test]
-    fn mutated_messages_never_panic(
-        r in readings(),
-        a in action(),
-        edits in prop::collection::vec((any::<prop::sample::Index>(), any::<u8>(), 0..3u8), 1..8),
-    ) {
-        for text in [encode_server(&ServerMessage::Sensors(Box::new(r.clone()))), encode_action(&a)] {
-            let mut bytes = text.into_bytes();
-            for (at, byte, kind) in &edits {
-                if bytes.is_empty() { break; }
-                let i = at.index(bytes.len());
-                match kind {
-                    0 => bytes[i] = *byte,
-                    1 => { bytes.remove(i); }
-                    _ => bytes.insert(i, *byte),
-                }
-            }
-            let _ = parse_client(&bytes, "SCR");
-            let _ = parse_server(&bytes);
-        }
     }
 }
 
