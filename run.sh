@@ -23,7 +23,7 @@ for program in examples/policies/*.pirl; do
     "$pirl" show --style appendix "$program"
 done
 echo
-# The appendix's programs in today's Gymnasium dynamics (SPEC.md: they fall short of Table 6).
+# The appendix's programs in today's Gymnasium dynamics (they fall short of the paper's Table 6).
 "$pirl" eval --policy examples/policies/cartpole.pirl --episodes 100
 "$pirl" eval --policy examples/policies/acrobot.pirl --episodes 100 --max-steps 200
 "$pirl" eval --policy examples/policies/mountaincar.pirl --episodes 100

@@ -142,7 +142,7 @@ fn drive(
             .progress_chars("=> "),
     );
     let mut progress = |p: &Progress| {
-        if p.step % 250 == 0 || p.step == p.total {
+        if p.step.is_multiple_of(250) || p.step == p.total {
             bar.set_length(p.total as u64);
             bar.set_position(p.step as u64);
             let show = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1}"));

@@ -472,7 +472,7 @@ fn fit_parts(
     set: &LabelledHistories,
     config: &SearchConfig,
 ) -> Result<Vec<Part>, SearchError> {
-    Ok(entries
+    entries
         .par_iter()
         .enumerate()
         .map(|(i, (output, template, start))| {
@@ -494,7 +494,7 @@ fn fit_parts(
                 distance: found.distance,
             })
         })
-        .collect::<Result<Vec<_>, SearchError>>()?)
+        .collect::<Result<Vec<_>, SearchError>>()
 }
 
 /// Ends the work under way once the process is asked to stop; the search's caller names the

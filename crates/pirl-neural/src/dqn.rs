@@ -231,7 +231,7 @@ impl Agent for DqnAgent {
     }
 
     fn learn(&mut self, step: usize, replay: &Replay, rng: &mut SplitMix64) {
-        if step % self.config.train_every.max(1) == 0 {
+        if step.is_multiple_of(self.config.train_every.max(1)) {
             for _ in 0..self.config.gradient_steps {
                 replay.sample(rng, self.config.batch, &mut self.batch);
                 update(
@@ -244,7 +244,7 @@ impl Agent for DqnAgent {
                 );
             }
         }
-        if step % self.config.target_update.max(1) == 0 {
+        if step.is_multiple_of(self.config.target_update.max(1)) {
             soft_update(
                 &mut self.target.params,
                 &self.online.net.params,

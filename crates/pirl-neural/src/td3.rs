@@ -270,7 +270,7 @@ impl Agent for Td3Agent {
 
     fn learn(&mut self, _step: usize, replay: &Replay, rng: &mut SplitMix64) {
         replay.sample(rng, self.config.batch, &mut self.batch);
-        let update_actor = self.updates % self.config.policy_delay.max(1) == 0;
+        let update_actor = self.updates.is_multiple_of(self.config.policy_delay.max(1));
         let nets = Nets {
             actor: &mut self.actor,
             critic: &mut self.critic,

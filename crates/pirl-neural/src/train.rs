@@ -317,7 +317,7 @@ impl<M: Model> Evaluator<M> {
 
     /// Whether an evaluation falls on `step`.
     fn is_due(&self, step: usize, total: usize) -> bool {
-        step % self.config.every.max(1) == 0 || step == total
+        step.is_multiple_of(self.config.every.max(1)) || step == total
     }
 
     /// Evaluates `model` at `step`; says whether the target is reached.

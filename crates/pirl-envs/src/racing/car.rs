@@ -429,7 +429,11 @@ impl CarSpec {
         let half_track = self.tyres[k / 2].half_track;
         [
             if k < 2 { self.axles[0] } else { -self.axles[1] },
-            if k % 2 == 0 { -half_track } else { half_track },
+            if k.is_multiple_of(2) {
+                -half_track
+            } else {
+                half_track
+            },
         ]
     }
 

@@ -49,7 +49,7 @@ pub enum RacingError {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Reward {
     /// `speedX cos(angle) - |speedX sin(angle)| - speedX |trackPos|` (km/h), the formula used
-    /// with gym_torcs and SPEC.md's default.
+    /// with gym_torcs, the default the paper's racing experiment describes.
     #[default]
     Progress,
     /// gym_torcs's own first form: `speedX cos(angle)`, speed along the track only.
