@@ -118,7 +118,7 @@ fn unknown_tracks_and_wrong_outputs_are_refused() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("unknown sensor `speed`"));
     let out = pirl(&["race", "--block", "rpm", "--block-p", "1.5"], "");
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("must be in [0, 1], not 1.5"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("`1.5` is not a probability from 0 to 1"));
     let out = pirl(&["race", "--block", "rpm"], "");
     assert_eq!(
         out.status.code(),
@@ -132,7 +132,7 @@ fn unknown_tracks_and_wrong_outputs_are_refused() {
     assert_eq!(out.status.code(), Some(2));
     let out = pirl(&["race", "--laps", "0"], "");
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--laps must be at least 1"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("`0` is not a whole number from 1 to 1000"));
 }
 
 #[test]

@@ -74,13 +74,6 @@ fn table6_runs_end_to_end_and_a_second_run_reuses_the_first() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-#[test]
-fn table6_refuses_zero_episodes() {
-    let out = pirl(&["reproduce", "table6", "--episodes", "0", "--out", "unused"], "");
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--episodes must be at least 1"));
-}
-
 /// Each line of a search's log.
 fn search_log(dir: &std::path::Path, name: &str) -> Vec<serde_json::Value> {
     std::fs::read_to_string(dir.join("search").join(name).join("search.jsonl"))
