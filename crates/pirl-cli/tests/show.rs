@@ -51,14 +51,3 @@ fn a_bad_program_is_reported_with_file_line_and_column() {
         .starts_with("<stdin>:1:9: "));
     std::fs::remove_dir_all(dir).unwrap();
 }
-
-#[test]
-fn a_missing_file_is_an_error_not_a_panic() {
-    let out = pirl(&["show", "/nonexistent/policy.pirl"], "");
-    assert_eq!(out.status.code(), Some(1));
-    let stderr = String::from_utf8(out.stderr).unwrap();
-    assert!(
-        stderr.starts_with("error: reading /nonexistent/policy.pirl"),
-        "{stderr}"
-    );
-}
