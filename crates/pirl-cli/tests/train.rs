@@ -72,14 +72,14 @@ fn unusable_requests_are_refused_with_exit_code_2() {
         (&["--env", "CartPole-v0", "--resume"], "train-state.json"),
         (
             &["--env", "CartPole-v0", "--config", "/nonexistent.toml"],
-            "reading /nonexistent.toml",
+            "/nonexistent.toml: cannot read it",
         ),
     ];
     for (args, message) in cases {
         let mut full = vec!["train-oracle", "--out", out_dir];
         full.extend_from_slice(args);
         let out = pirl(&full, "");
-        assert_ne!(out.status.code(), Some(0), "{args:?}");
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
         let stderr = String::from_utf8(out.stderr).unwrap();
         assert!(stderr.contains(message), "{args:?}: {stderr}");
     }
