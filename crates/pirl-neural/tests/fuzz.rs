@@ -1,7 +1,8 @@
 //! Fuzzing checkpoint loading: an oracle's two files with random byte edits, truncations and
 //! splices, and manifests with random values in every field. Loading must give a clear error
-//! or a network that acts, never a panic or an unbounded allocation; and any change to either
-//! file's bytes is refused, since both carry checksums.
+//! or a network that acts, never a panic or an unbounded allocation; and any change to what
+//! either file says is refused, since both carry checksums (the one change that loads is white
+//! space for white space in the tensor file's JSON header, which loads the original oracle).
 //!
 //! CI runs a fixed budget. To fuzz longer: `PROPTEST_CASES=100000 cargo test --release -p
 //! pirl-neural --test fuzz`. A failing input is kept by proptest in `fuzz.proptest-regressions`
@@ -9,7 +10,8 @@
 
 use pirl_core::{History, Policy, SplitMix64};
 use pirl_neural::{
-    load_oracle, save_oracle, Mlp, Network, NeuralPolicy, Normalizer, OracleConfig, Output, QNetwork,
+    load_oracle, save_oracle, Mlp, Network, NeuralPolicy, Normalizer, OracleConfig, OracleManifest, Output,
+    QNetwork,
 };
 use proptest::prelude::*;
 use proptest::test_runner::Config;
@@ -77,18 +79,35 @@ fn edited(mut bytes: Vec<u8>, edits: &[(prop::sample::Index, u8, u8)]) -> Vec<u8
     bytes
 }
 
-/// Loads the files; an oracle that loads must act.
-fn load(dir: &Path) -> bool {
-    match load_oracle(dir) {
-        Ok((_, network)) => {
-            let mut policy = NeuralPolicy::new(network);
+/// What an oracle that loads says and does: its manifest and its actions on a few
+/// observations (so loading one must not panic when it acts).
+type Loaded = (OracleManifest, Vec<pirl_core::Action>);
+
+fn load(dir: &Path) -> Option<Loaded> {
+    let (manifest, network) = load_oracle(dir).ok()?;
+    let mut policy = NeuralPolicy::new(network);
+    let actions = [[0.1, -0.2, 0.03, 0.5], [-2.0, 1.0, 0.2, -0.7], [0.0; 4]]
+        .iter()
+        .map(|observation| {
             let mut history = History::new(4, 1);
-            history.reset(&[0.1, -0.2, 0.03, 0.5]);
-            let _ = policy.act(&history);
-            true
-        }
-        Err(_) => false,
-    }
+            history.reset(observation);
+            policy.act(&history)
+        })
+        .collect();
+    Some((manifest, actions))
+}
+
+/// The oracle the unedited files hold.
+fn loaded_original() -> &'static Loaded {
+    static LOADED: OnceLock<Loaded> = OnceLock::new();
+    LOADED.get_or_init(|| {
+        let dir = scratch();
+        std::fs::write(dir.join("oracle.json"), &original().0).unwrap();
+        std::fs::write(dir.join("oracle.safetensors"), &original().1).unwrap();
+        let loaded = load(&dir).unwrap();
+        std::fs::remove_dir_all(dir).unwrap();
+        loaded
+    })
 }
 
 proptest! {
@@ -110,8 +129,12 @@ proptest! {
         std::fs::write(dir.join("oracle.safetensors"), &tensors2).unwrap();
         let loaded = load(&dir);
         std::fs::remove_dir_all(&dir).unwrap();
-        let unchanged = manifest2 == manifest && tensors2 == tensors;
-        prop_assert_eq!(loaded, unchanged, "a changed file was loaded");
+        // An edit is refused, unless it changed nothing that is read (the tensor file's header
+        // is JSON, padded with spaces that may become other white space): what loads is then
+        // the original oracle, to the bit.
+        if let Some(loaded) = loaded {
+            prop_assert_eq!(&loaded, loaded_original(), "a changed checkpoint was loaded");
+        }
     }
 
     #[test]
