@@ -141,6 +141,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         let file = match &e {
             pirl_smt::VerifyError::Property(_) => property_name.as_deref().unwrap_or(&name),
             pirl_smt::VerifyError::Program(_) => &name,
+            pirl_smt::VerifyError::TooLarge => property_name.as_deref().unwrap_or(&name),
             pirl_smt::VerifyError::Interrupted => return Interrupted.into(),
         };
         InputError(format!("{file}:{e}")).into()

@@ -56,6 +56,13 @@ pub enum VerifyError {
     /// The process was asked to stop (Ctrl-C) before the answers were in.
     #[error("verification was interrupted")]
     Interrupted,
+    /// The property's `forall`s and `sum`s, over this program's window, expand to more
+    /// instances than the solver is given.
+    #[error(
+        "the property expands to more than {} instances over the window",
+        crate::property::MAX_EXPANSION
+    )]
+    TooLarge,
 }
 
 /// The answer for one goal.
@@ -424,6 +431,7 @@ fn symbolic_formula<A: Arithmetic<Num = Real>>(
         reading: &|sensor, i| encoding.readings[sensor][i].clone(),
         now: &encoding.now,
         next: &encoding.next,
+        expanded: std::cell::Cell::new(0),
     };
     values.formula(formula, &mut Vec::new())
 }
@@ -461,6 +469,7 @@ fn replay(subject: &Subject, goal: &Formula, readings: Vec<Vec<f64>>) -> Result<
         reading: &|sensor, i| readings[sensor][i],
         now: &outputs,
         next: &next_outputs,
+        expanded: std::cell::Cell::new(0),
     };
     let holds = values.formula(goal, &mut Vec::new())?;
     Ok(Counterexample {
@@ -479,6 +488,9 @@ struct Values<'a, A: Arithmetic> {
     reading: &'a dyn Fn(usize, usize) -> A::Num,
     now: &'a [A::Num],
     next: &'a [A::Num],
+    /// Instances of `forall` and `sum` bodies built so far: bounded, since a window makes
+    /// unranged `forall`s as long as it is.
+    expanded: std::cell::Cell<u128>,
 }
 
 impl<A: Arithmetic> Values<'_, A> {
@@ -514,6 +526,7 @@ impl<A: Arithmetic> Values<'_, A> {
                 let (from, to) = range.unwrap_or((0, self.subject.window as i64 + 1));
                 let mut all = self.truth();
                 for value in from..to {
+                    self.expand()?;
                     bound.push((var.clone(), value));
                     let holds = self.formula(body, bound);
                     bound.pop();
@@ -522,6 +535,16 @@ impl<A: Arithmetic> Values<'_, A> {
                 all
             }
         })
+    }
+
+    /// Counts one more instance, refused past `MAX_EXPANSION`.
+    fn expand(&self) -> Result<(), VerifyError> {
+        self.expanded.set(self.expanded.get() + 1);
+        if self.expanded.get() > crate::property::MAX_EXPANSION {
+            Err(VerifyError::TooLarge)
+        } else {
+            Ok(())
+        }
     }
 
     fn truth(&self) -> A::Bool {
@@ -596,6 +619,7 @@ impl<A: Arithmetic> Values<'_, A> {
             Term::Sum { var, from, to, body } => {
                 let mut sum = a.constant(0.0);
                 for value in *from..*to {
+                    self.expand()?;
                     bound.push((var.clone(), value));
                     let summand = self.term(body, bound);
                     bound.pop();

@@ -276,3 +276,17 @@ fn contradictory_assumptions_are_told_apart_from_consistent_ones() {
         Ok(Some(false))
     );
 }
+
+#[test]
+fn foralls_nested_over_a_long_window_are_refused_not_a_blow_up() {
+    let (p, s) = (program(FIGURE_5), sensors(&["TrackPos"]));
+    let text = "prove forall i: forall j: forall k: h_TrackPos[i] + h_TrackPos[j] + h_TrackPos[k] < steer";
+    let property = Property::parse(text).unwrap();
+    let long = Subject {
+        window: 100,
+        ..subject(&p, &s)
+    };
+    assert_eq!(prove(&long, &property, 10_000), Err(VerifyError::TooLarge));
+    // Over the paper's window of 5 the same property is 216 instances.
+    assert!(prove(&subject(&p, &s), &property, 10_000).is_ok());
+}
