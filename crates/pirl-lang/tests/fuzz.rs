@@ -3,28 +3,16 @@
 //! edits, and nestings thousands deep. Nothing may panic, overflow the stack or hang; a program
 //! that parses must compile, run on histories and print back to itself.
 //!
-//! CI runs a fixed budget. To fuzz longer: `PROPTEST_CASES=200000 cargo test --release -p
-//! pirl-lang --test fuzz`. A failing input is kept by proptest in `fuzz.proptest-regressions`
-//! and replayed first by every later run.
+//! The test command runs a fixed budget on a fixed seed (`pirl_fuzz::budget`). To fuzz
+//! longer, on fresh inputs: `PROPTEST_CASES=200000 cargo test --release -p pirl-lang --test fuzz`.
+//! A failing input is kept by proptest in `fuzz.proptest-regressions` and replayed first by
+//! every later run.
 
 mod common;
 
 use pirl_core::History;
 use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, Program, Scope, Sketch, Style, Workspace};
 use proptest::prelude::*;
-use proptest::test_runner::Config;
-
-/// The budget: `PROPTEST_CASES`, or CI's.
-fn config() -> Config {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(10_000);
-    Config {
-        cases,
-        ..Config::default()
-    }
-}
 
 const TOKENS: &[&str] = &[
     "if",
@@ -183,7 +171,7 @@ fn run_outputs(program: &Program, names: &[String], window: usize, history: &His
 }
 
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(pirl_fuzz::budget(10000, 1))]
 
     #[test]
     fn arbitrary_text(text in "\\PC{0,200}") {
@@ -203,7 +191,7 @@ proptest! {
 
 proptest! {
     // Each input is up to a few hundred kilobytes: fewer cases.
-    #![proptest_config(Config { cases: config().cases / 20 + 1, ..config() })]
+    #![proptest_config(pirl_fuzz::budget(500, 20))]
 
     #[test]
     fn nestings_past_every_limit(text in deep()) {

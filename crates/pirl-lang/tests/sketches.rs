@@ -197,6 +197,14 @@ fn enumeration_errors_name_the_culprit() {
         cycle.templates(&[], 0),
         Err(TemplateError::UnitCycle(_))
     ));
+    // Found by fuzzing: each rule is well-sorted, but `E + E` can derive an action inside a sum.
+    let mixed = Sketch::parse("max_size 11\nE ::= ?c | E + E | if B then @a else E\nB ::= E > 0").unwrap();
+    let error = mixed.templates(&names(&["x"]), 2).unwrap_err();
+    assert!(
+        matches!(&error, TemplateError::IllSorted(_))
+            && error.to_string().contains("an action can only stand"),
+        "{error}"
+    );
 }
 
 #[test]

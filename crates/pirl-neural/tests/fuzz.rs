@@ -4,9 +4,10 @@
 //! either file says is refused, since both carry checksums (the one change that loads is white
 //! space for white space in the tensor file's JSON header, which loads the original oracle).
 //!
-//! CI runs a fixed budget. To fuzz longer: `PROPTEST_CASES=100000 cargo test --release -p
-//! pirl-neural --test fuzz`. A failing input is kept by proptest in `fuzz.proptest-regressions`
-//! and replayed first by every later run.
+//! The test command runs a fixed budget on a fixed seed (`pirl_fuzz::budget`). To fuzz
+//! longer, on fresh inputs: `PROPTEST_CASES=100000 cargo test --release -p pirl-neural --test fuzz`.
+//! A failing input is kept by proptest in `fuzz.proptest-regressions` and replayed first by
+//! every later run.
 
 use pirl_core::{History, Policy, SplitMix64};
 use pirl_neural::{
@@ -14,22 +15,9 @@ use pirl_neural::{
     QNetwork,
 };
 use proptest::prelude::*;
-use proptest::test_runner::Config;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::OnceLock;
-
-/// The budget: `PROPTEST_CASES`, or CI's.
-fn config() -> Config {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(2_000);
-    Config {
-        cases,
-        ..Config::default()
-    }
-}
 
 /// A CartPole oracle's files, as `save_oracle` writes them: (manifest, tensors).
 fn original() -> &'static (Vec<u8>, Vec<u8>) {
@@ -111,7 +99,7 @@ fn loaded_original() -> &'static Loaded {
 }
 
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(pirl_fuzz::budget(2000, 1))]
 
     #[test]
     fn edited_files_are_refused(

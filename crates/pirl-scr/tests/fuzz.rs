@@ -2,9 +2,10 @@
 //! messages (a race's sensors, actions, handshakes) mangled by a few byte edits. Nothing may
 //! panic; whatever parses as an action must leave controls within their ranges.
 //!
-//! CI runs a fixed budget. To fuzz longer: `PROPTEST_CASES=200000 cargo test --release -p
-//! pirl-scr --test fuzz`. A failing input is kept by proptest in `fuzz.proptest-regressions`
-//! and replayed first by every later run.
+//! The test command runs a fixed budget on a fixed seed (`pirl_fuzz::budget`). To fuzz
+//! longer, on fresh inputs: `PROPTEST_CASES=200000 cargo test --release -p pirl-scr --test fuzz`.
+//! A failing input is kept by proptest in `fuzz.proptest-regressions` and replayed first by
+//! every later run.
 
 use pirl_envs::racing::sensors::{Readings, DEFAULT_TRACK_ANGLES};
 use pirl_scr::codec::{
@@ -12,19 +13,6 @@ use pirl_scr::codec::{
     ServerMessage,
 };
 use proptest::prelude::*;
-use proptest::test_runner::Config;
-
-/// The budget: `PROPTEST_CASES`, or CI's.
-fn config() -> Config {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(20_000);
-    Config {
-        cases,
-        ..Config::default()
-    }
-}
 
 const WORDS: &[&str] = &[
     "(",
@@ -124,7 +112,7 @@ fn exercise(bytes: &[u8]) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(pirl_fuzz::budget(20000, 1))]
 
     #[test]
     fn random_bytes(bytes in prop::collection::vec(any::<u8>(), 0..1200)) {

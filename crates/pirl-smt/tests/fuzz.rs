@@ -5,27 +5,16 @@
 //! float64 interpreter computes on readings within the assumptions lies within the bounds the
 //! verifier proves.
 //!
-//! CI runs a fixed budget. To fuzz longer: `PROPTEST_CASES=100000 cargo test --release -p
-//! pirl-smt --test fuzz`. A failing input is kept by proptest in `fuzz.proptest-regressions`
-//! and replayed first by every later run.
+//! The test command runs a fixed budget on a fixed seed (`pirl_fuzz::budget`). To fuzz
+//! longer, on fresh inputs: `PROPTEST_CASES=100000 cargo test --release -p pirl-smt --test fuzz`.
+//! A failing input is kept by proptest in `fuzz.proptest-regressions` and replayed first by
+//! every later run.
 
 use pirl_core::History;
 use pirl_lang::{parse_program, Program, Scope};
 use pirl_smt::{bounds, prove, Extremum, Property, Subject};
 use proptest::prelude::*;
-use proptest::test_runner::Config;
 use std::path::PathBuf;
-
-/// The budget: `PROPTEST_CASES` (divided by `cost`), or CI's.
-fn config(ci: u32, cost: u32) -> Config {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse::<u32>().ok());
-    Config {
-        cases: cases.map_or(ci, |c| (c / cost).max(1)),
-        ..Config::default()
-    }
-}
 
 /// The paper's Aalborg program (`examples/policies/aalborg.pirl`), over TrackPos and RPM.
 fn aalborg() -> Program {
@@ -163,7 +152,7 @@ fn exercise(text: &str) {
 }
 
 proptest! {
-    #![proptest_config(config(2_000, 1))]
+    #![proptest_config(pirl_fuzz::budget(2_000, 1))]
 
     #[test]
     fn arbitrary_text(text in "\\PC{0,160}") {
@@ -178,7 +167,7 @@ proptest! {
 
 proptest! {
     // Most of these parse, and each is then verified.
-    #![proptest_config(config(500, 4))]
+    #![proptest_config(pirl_fuzz::budget(500, 4))]
 
     #[test]
     fn shipped_properties_mangled(text in mangled()) {
@@ -187,7 +176,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(config(100, 20))]
+    #![proptest_config(pirl_fuzz::budget(100, 20))]
 
     #[test]
     fn nestings_and_ranges_past_every_limit(text in deep()) {
@@ -236,7 +225,7 @@ fn within(value: f64, low: &Extremum, high: &Extremum) -> bool {
 }
 
 proptest! {
-    #![proptest_config(config(100, 50))]
+    #![proptest_config(pirl_fuzz::budget(100, 50))]
 
     #[test]
     fn verified_bounds_hold_for_what_execution_computes(

@@ -7,6 +7,7 @@
 
 use super::Sketch;
 use crate::ast::{Expr, SensorRef};
+use crate::error::ParseError;
 use crate::term::{Term, TermKind};
 use crate::typer::Typer;
 use std::collections::{BTreeMap, HashMap, HashSet};
@@ -55,6 +56,10 @@ pub enum TemplateError {
     /// The bounds let through too many templates.
     #[error("the sketch derives more than {0} expressions within its bounds: lower max_size or restrict its choices")]
     TooMany(usize),
+    /// A derivation mixes sorts that the sketch's rules each allow, such as an action inside
+    /// arithmetic (`E ::= E + E | if B then @a else E`).
+    #[error("the sketch derives an expression that is not a program: {0}")]
+    IllSorted(ParseError),
 }
 
 /// One production with its variables chosen: slots (nonterminals) left to fill.
@@ -134,13 +139,11 @@ impl Sketch {
             .map(|d| {
                 let mut term = d.term.clone();
                 let params = renumber_holes(&mut term);
-                let expr = Typer::program()
-                    .output(&term)
-                    .expect("a checked sketch derives well-sorted terms");
-                Template { expr, params }
+                let expr = Typer::program().output(&term).map_err(TemplateError::IllSorted)?;
+                Ok(Template { expr, params })
             })
-            .filter(|t| t.expr.size() <= self.max_size)
-            .collect();
+            .filter(|t| t.as_ref().map_or(true, |t| t.expr.size() <= self.max_size))
+            .collect::<Result<_, TemplateError>>()?;
         templates.sort_by_key(|t| t.expr.size());
         Ok(templates)
     }
