@@ -125,6 +125,9 @@ impl Store {
                 path: tensor_path.clone(),
                 message: e.to_string(),
             })?;
+        // The two files land together: a run ended between them would leave a checkpoint whose
+        // halves disagree.
+        let _whole = pirl_core::stop::hold();
         write_atomically(&tensor_path, &serialized)?;
         write_atomically(&manifest_path, &text)
     }
