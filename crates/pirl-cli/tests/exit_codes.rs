@@ -6,12 +6,8 @@ mod common;
 
 use common::{example, pirl};
 
-/// A scratch directory of this test binary.
 fn scratch(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("pirl-exit-codes-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch("exit-codes", name)
 }
 
 /// Runs `pirl args` and checks its exit code and that its standard error says `says`.

@@ -11,10 +11,7 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("pirl-interrupts-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch("interrupts", name)
 }
 
 /// Starts `pirl args`, sends SIGINT once `ready` holds of the standard error so far, and
@@ -102,25 +99,9 @@ fn walk(dir: &Path) -> Vec<PathBuf> {
 
 /// A CartPole oracle trained on a tiny budget into `dir/oracle`.
 fn oracle(dir: &Path) -> String {
-    let oracle = dir.join("oracle").display().to_string();
-    let trained = common::pirl(
-        &[
-            "train-oracle",
-            "--env",
-            "CartPole-v0",
-            "--steps",
-            "3000",
-            "--out",
-            &oracle,
-        ],
-        "",
-    );
-    assert!(
-        trained.status.success(),
-        "{}",
-        String::from_utf8_lossy(&trained.stderr)
-    );
-    oracle
+    let oracle = dir.join("oracle");
+    common::tiny_cartpole_oracle(&oracle);
+    oracle.display().to_string()
 }
 
 #[test]

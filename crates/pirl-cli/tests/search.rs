@@ -10,23 +10,7 @@ fn a_search_writes_a_program_that_eval_runs() {
     let dir = std::env::temp_dir().join(format!("pirl-search-cli-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let (oracle, out) = (dir.join("oracle"), dir.join("search"));
-    let trained = pirl(
-        &[
-            "train-oracle",
-            "--env",
-            "CartPole-v0",
-            "--steps",
-            "3000",
-            "--out",
-            oracle.to_str().unwrap(),
-        ],
-        "",
-    );
-    assert!(
-        trained.status.success(),
-        "{}",
-        String::from_utf8_lossy(&trained.stderr)
-    );
+    common::tiny_cartpole_oracle(&oracle);
     let sketch = dir.join("small.sketch");
     std::fs::write(
         &sketch,

@@ -34,3 +34,33 @@ pub fn example(name: &str) -> String {
         .display()
         .to_string()
 }
+
+/// An empty scratch directory for test `test`'s case `name`, unique to this test process.
+pub fn scratch(test: &str, name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("pirl-{test}-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Trains a CartPole-v0 oracle on a tiny budget into `out`, as a search's tests need one.
+pub fn tiny_cartpole_oracle(out: &std::path::Path) {
+    let out = out.to_str().unwrap();
+    let trained = pirl(
+        &[
+            "train-oracle",
+            "--env",
+            "CartPole-v0",
+            "--steps",
+            "3000",
+            "--out",
+            out,
+        ],
+        "",
+    );
+    assert!(
+        trained.status.success(),
+        "{}",
+        String::from_utf8_lossy(&trained.stderr)
+    );
+}
