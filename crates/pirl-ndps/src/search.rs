@@ -33,7 +33,7 @@ use crate::fit::{fit, FitError, FitOptions, Fitter};
 use crate::histories::{HistoryError, LabelledHistories};
 use crate::scale::parameter_scales;
 use crate::{BayesConfig, MaxSmtOptions};
-use pirl_core::{episode_seed, rollout, ActionSpace, Env, EnvError, ReturnStats};
+use pirl_core::{episode_seed, rollout, ActionSpace, Env, EnvError, Episode, ReturnStats};
 use pirl_envs::racing::env::CONTROL_HZ;
 use pirl_envs::EnvSpec;
 use pirl_lang::{
@@ -126,8 +126,9 @@ pub enum Objective {
     #[default]
     MeanReturn,
     /// A race's pace, for episodes that are races of this many laps: a finished race scores
-    /// minus its average lap in seconds, any crash less than any finish (and a longer drive
-    /// more than a shorter one). Of two races within a second a lap of each other, the one
+    /// minus its average lap in seconds; a race still running at the step limit scores less
+    /// than any finish, and a crash less than that (either way, a longer drive more than a
+    /// shorter one). Of two races within a second a lap of each other, the one
     /// with fewer `if`s is preferred, as the paper prefers it.
     LapTime {
         /// Laps in an episode.
@@ -135,8 +136,17 @@ pub enum Objective {
     },
 }
 
-/// Scores at or below this are crashes (under [`Objective::LapTime`]).
+/// Under [`Objective::LapTime`], a crash scores this plus a little for each metre's reward.
 const CRASHED: f64 = -1e5;
+/// Under [`Objective::LapTime`], a race cut off by the step limit before its last lap (a
+/// program that crawls) scores this plus a little for each metre's reward: it has no lap time.
+const UNFINISHED: f64 = -5e4;
+
+/// Whether a score under [`Objective::LapTime`] is a finished race's (minus its average lap):
+/// unfinished and crashed races score far below any lap a race could take.
+fn finished(score: f64) -> bool {
+    score > UNFINISHED / 2.0
+}
 
 /// A template with fitted parameters, for one action output.
 #[derive(Clone, Debug, PartialEq)]
@@ -380,7 +390,7 @@ pub(crate) fn better(objective: Objective, a: (&Candidate, f64), b: (&Candidate,
     match objective {
         Objective::MeanReturn => a.1 > b.1,
         Objective::LapTime { .. } => {
-            let both_finished = a.1 > CRASHED && b.1 > CRASHED;
+            let both_finished = finished(a.1) && finished(b.1);
             if both_finished && (a.1 - b.1).abs() < 1.0 && a.0.ifs() != b.0.ifs() {
                 a.0.ifs() < b.0.ifs()
             } else {
@@ -568,8 +578,8 @@ fn policy_of(
 }
 
 /// The candidate's score over the search's reward episodes: their mean return, or under
-/// [`Objective::LapTime`] the mean of each race's minus average lap (a crash: [`CRASHED`] plus
-/// a little for each metre's reward).
+/// [`Objective::LapTime`] the mean of each race's minus average lap (a crash: [`CRASHED`], a
+/// race cut off by the step limit: [`UNFINISHED`], each plus a little for each metre's reward).
 pub(crate) fn score(
     spec: &EnvSpec,
     candidate: &Candidate,
@@ -585,16 +595,24 @@ pub(crate) fn score(
     Ok(match config.objective {
         Objective::MeanReturn => ReturnStats::of(&episodes).expect("at least one episode").mean,
         Objective::LapTime { laps } => {
-            let each = episodes.iter().map(|e| {
-                if e.terminated {
-                    CRASHED + e.total_reward.max(0.0) * 1e-6
-                } else {
-                    -(e.length as f64) / CONTROL_HZ / laps.max(1) as f64
-                }
-            });
+            let each = episodes.iter().map(|e| race_score(e, spec.max_steps(), laps));
             each.sum::<f64>() / episodes.len() as f64
         }
     })
+}
+
+/// One race's score under [`Objective::LapTime`]: minus its average lap if it finished its
+/// `laps` before the `max_steps` limit, else [`UNFINISHED`] (cut off by the limit) or
+/// [`CRASHED`] (ended by the environment), each plus a little for each metre's reward.
+fn race_score(race: &Episode, max_steps: usize, laps: usize) -> f64 {
+    let drive = race.total_reward.max(0.0) * 1e-6;
+    if race.terminated {
+        CRASHED + drive
+    } else if race.length >= max_steps {
+        UNFINISHED + drive
+    } else {
+        -(race.length as f64) / CONTROL_HZ / laps.max(1) as f64
+    }
 }
 
 fn step_log(
@@ -616,5 +634,31 @@ fn step_log(
             .collect::<Vec<_>>()
             .join("; "),
         reward,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn race(length: usize, terminated: bool, total_reward: f64) -> Episode {
+        Episode {
+            total_reward,
+            length,
+            terminated,
+        }
+    }
+
+    #[test]
+    fn a_race_cut_off_by_the_step_limit_has_no_lap_time() {
+        let (limit, laps) = (30_000, 3);
+        let finished_slowly = race_score(&race(limit - 1, false, 1e5), limit, laps);
+        let cut_off = race_score(&race(limit, false, 5e5), limit, laps);
+        let cut_off_sooner = race_score(&race(limit, false, 4e5), limit, laps);
+        let crashed_far = race_score(&race(20_000, true, 9e5), limit, laps);
+        assert!((finished_slowly + (limit - 1) as f64 / CONTROL_HZ / 3.0).abs() < 1e-9);
+        assert!(finished(finished_slowly));
+        assert!(!finished(cut_off) && !finished(crashed_far));
+        assert!(finished_slowly > cut_off && cut_off > cut_off_sooner && cut_off_sooner > crashed_far);
     }
 }
