@@ -194,10 +194,12 @@ fn evaluator(args: &Args, budget: Duration) -> anyhow::Result<()> {
 /// Control steps per second of `Racing-v0` on CG Speedway number 1 with the 29 paper sensors,
 /// replaying the reference driver's actions over its first lap (the driver's own time apart).
 fn racing(budget: Duration) -> anyhow::Result<()> {
-    use pirl_envs::racing::{driver::ReferenceDriver, env, find_track, scr_car_spec, track::Track};
-    let track = std::sync::Arc::new(Track::load(
-        &find_track("g-track-1").context("the shipped CG Speedway")?,
-    )?);
+    use pirl_envs::racing::{driver::ReferenceDriver, env, find_track, scr_car_spec};
+    let track = std::sync::Arc::new(
+        find_track("g-track-1")
+            .context("the shipped CG Speedway")?
+            .load()?,
+    );
     let car = std::sync::Arc::new(scr_car_spec()?);
     let options = env::RacingOptions {
         laps: 1,

@@ -12,8 +12,8 @@ use std::path::PathBuf;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The recordings' folder (an `index.json`, `programs/` and `traces/`); the shipped ones by
-    /// default.
+    /// The recordings' folder (an `index.json`, `programs/` and `traces/`); by default the
+    /// checkout's `data/torcs-recordings`, where pirl was built from one that is still there.
     #[arg(long)]
     recordings: Option<PathBuf>,
     /// Only the recordings whose name contains this.
@@ -41,14 +41,30 @@ pub struct Comparison {
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    let dir = args.recordings.clone().unwrap_or_else(recordings_dir);
+    let dir = match &args.recordings {
+        Some(dir) => dir.clone(),
+        None if recordings_dir().is_dir() => recordings_dir(),
+        None => {
+            return Err(InputError(
+                "the recordings of real TORCS are not built into pirl: give their folder (a \
+                 checkout's data/torcs-recordings) with --recordings"
+                    .into(),
+            )
+            .into())
+        }
+    };
     let all = recordings(&dir).map_err(|e| InputError(e.to_string()))?;
     let chosen: Vec<&Recording> = all
         .iter()
         .filter(|r| args.only.as_ref().is_none_or(|o| r.name.contains(o.as_str())))
         .collect();
     if chosen.is_empty() {
-        return Err(InputError(format!("no recording in {} matches", dir.display())).into());
+        return Err(InputError(format!(
+            "no recording in {} has a name containing `{}`",
+            dir.display(),
+            args.only.as_deref().unwrap_or_default()
+        ))
+        .into());
     }
     let mut comparisons = Vec::new();
     for recording in chosen {

@@ -2,7 +2,8 @@
 
 mod common;
 
-use common::{example, pirl};
+use common::{example, pirl, scratch};
+use std::process::Command;
 
 #[test]
 fn a_reference_race_reports_its_laps_as_json() {
@@ -16,6 +17,34 @@ fn a_reference_race_reports_its_laps_as_json() {
     assert!((40.0..70.0).contains(&lap), "{report}");
     assert!(report["distance"].as_f64().unwrap() > 2_000.0);
     assert!(report["steer_std"].as_f64().unwrap() > 0.0);
+}
+
+/// The tracks and the car are built into pirl: a copy of the binary, run from an empty
+/// directory with no TORCS to look in, races each shipped track.
+#[test]
+fn a_copied_pirl_races_every_shipped_track_from_an_empty_directory() {
+    let dir = scratch("race", "installed");
+    let (bin, empty) = (dir.join("bin"), dir.join("empty"));
+    std::fs::create_dir_all(&bin).unwrap();
+    std::fs::create_dir_all(&empty).unwrap();
+    let copy = bin.join("pirl");
+    std::fs::copy(env!("CARGO_BIN_EXE_pirl"), &copy).unwrap();
+    for track in pirl_envs::racing::SHIPPED_TRACKS {
+        let out = Command::new(&copy)
+            .args(["race", "--track", track, "--max-seconds", "5", "--json"])
+            .current_dir(&empty)
+            .env("TORCS_DATA", &empty)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{track}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert!(report["distance"].as_f64().unwrap() > 10.0, "{track}: {report}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]

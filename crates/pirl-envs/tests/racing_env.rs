@@ -5,12 +5,11 @@ use pirl_core::{Action, Env};
 use pirl_envs::racing::car::Controls;
 use pirl_envs::racing::driver::ReferenceDriver;
 use pirl_envs::racing::env::{Racing, RacingError, RacingOptions};
-use pirl_envs::racing::track::Track;
 use pirl_envs::racing::{find_track, scr_car_spec};
 use std::sync::Arc;
 
 fn race(options: RacingOptions) -> Racing {
-    let track = Arc::new(Track::load(&find_track("g-track-1").unwrap()).unwrap());
+    let track = Arc::new(find_track("g-track-1").unwrap().load().unwrap());
     let car = Arc::new(scr_car_spec().unwrap());
     Racing::new(track, car, options).unwrap()
 }
@@ -102,7 +101,7 @@ fn a_seed_fixes_the_episode_and_faults_blank_their_sensor() {
 
 #[test]
 fn bad_options_and_actions_are_refused() {
-    let track = Arc::new(Track::load(&find_track("g-track-1").unwrap()).unwrap());
+    let track = Arc::new(find_track("g-track-1").unwrap().load().unwrap());
     let car = Arc::new(scr_car_spec().unwrap());
     let options = RacingOptions {
         sensors: vec!["trackPos".into(), "sonar".into()],

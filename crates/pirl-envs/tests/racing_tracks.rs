@@ -6,7 +6,7 @@ use pirl_envs::racing::track::Track;
 use pirl_envs::racing::{find_track, params};
 
 fn shipped(name: &str) -> Track {
-    Track::load(&find_track(name).expect("shipped")).unwrap()
+    find_track(name).expect("shipped").load().unwrap()
 }
 
 #[test]

@@ -190,20 +190,31 @@ impl CarSpec {
     /// reads a car: its category's file (the defaults of the class), the car's own, and a
     /// robot's setup.
     pub fn load_layers(paths: &[&Path]) -> Result<Self, ParamsError> {
-        let (first, rest) = paths.split_first().ok_or_else(|| ParamsError::Value {
+        let layers = paths
+            .iter()
+            .map(|path| params::read(path))
+            .collect::<Result<Vec<_>, _>>()?;
+        let shown = paths
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect::<Vec<_>>()
+            .join(" + ");
+        Self::from_layers(&layers, &shown)
+    }
+
+    /// The car that parsed parameter files describe, each read over the ones before as TORCS
+    /// reads them (`shown` names them in messages).
+    pub fn from_layers(layers: &[Section], shown: &str) -> Result<Self, ParamsError> {
+        let (first, rest) = layers.split_first().ok_or_else(|| ParamsError::Value {
             path: String::new(),
             message: "no car file given".into(),
         })?;
-        let mut top = params::read(first)?;
-        for path in rest {
-            top.overlay(&params::read(path)?);
+        let mut top = first.clone();
+        for layer in rest {
+            top.overlay(layer);
         }
         Self::from_params(&top).map_err(|message| ParamsError::Value {
-            path: paths
-                .iter()
-                .map(|p| p.display().to_string())
-                .collect::<Vec<_>>()
-                .join(" + "),
+            path: shown.to_string(),
             message,
         })
     }

@@ -9,9 +9,11 @@
 //! - [`env`]: `Racing-v0`, the environment.
 //! - [`driver`]: the reference driver.
 //! - [`recording`]: recordings of races in real TORCS, and what races are compared by.
+//! - [`shipped`]: the TORCS files built into the library.
 //!
-//! The six tracks of the paper and the SCR car ship in the workspace's `data/` folder;
-//! [`find_track`] also looks in an installed TORCS.
+//! The six tracks of the paper and the SCR car are built into the library ([`shipped`]), so
+//! that pirl races wherever it is installed; [`find_track`] also looks in an installed TORCS
+//! for any other track.
 
 pub mod car;
 pub mod driver;
@@ -20,6 +22,7 @@ pub mod line;
 pub mod params;
 pub mod recording;
 pub mod sensors;
+pub mod shipped;
 pub mod suspension;
 pub mod track;
 
@@ -57,8 +60,9 @@ pub enum SetupError {
 
 /// A race of the shipped SCR car on `track` (a name or a file; see [`find_track`]).
 pub fn race_on(track: &str, options: env::RacingOptions) -> Result<env::Racing, SetupError> {
-    let path = find_track(track).ok_or_else(|| SetupError::NoTrack(track.to_string()))?;
-    let track = track::Track::load(&path)?;
+    let track = find_track(track)
+        .ok_or_else(|| SetupError::NoTrack(track.to_string()))?
+        .load()?;
     Ok(env::Racing::new(
         Arc::new(track),
         Arc::new(scr_car_spec()?),
@@ -66,20 +70,39 @@ pub fn race_on(track: &str, options: env::RacingOptions) -> Result<env::Racing, 
     )?)
 }
 
-/// The folder of the data pirl ships (tracks, the SCR car).
-pub fn data_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data")
+/// Where a track's file is: built into pirl, or on disk.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum TrackFile {
+    /// One of the [`SHIPPED_TRACKS`], at its path among the [`shipped`] files.
+    Shipped(&'static str),
+    /// A TORCS track file.
+    File(PathBuf),
 }
 
-/// The file of track `name` (`g-track-1`, `aalborg`…): shipped with pirl, or in an installed
-/// TORCS (`$TORCS_DATA`, then `/usr/share/games/torcs`), under any category; or `name` itself
-/// if it is a path to a file.
-pub fn find_track(name: &str) -> Option<PathBuf> {
+impl TrackFile {
+    /// The track the file describes.
+    pub fn load(&self) -> Result<track::Track, track::TrackError> {
+        match self {
+            TrackFile::Shipped(path) => {
+                track::Track::from_params(&shipped::read(path)?, &format!("shipped:{path}"))
+            }
+            TrackFile::File(path) => track::Track::load(path),
+        }
+    }
+}
+
+/// Where the file of track `name` is: `name` itself if it is a path to a file; else one of the
+/// tracks pirl ships (`g-track-1`, `aalborg`…); else in an installed TORCS (`$TORCS_DATA`, then
+/// `/usr/share/games/torcs`), under any category.
+pub fn find_track(name: &str) -> Option<TrackFile> {
     let as_path = Path::new(name);
     if as_path.is_file() {
-        return Some(as_path.to_path_buf());
+        return Some(TrackFile::File(as_path.to_path_buf()));
     }
-    let mut roots = vec![data_dir()];
+    if let Some(path) = shipped::track_path(name) {
+        return Some(TrackFile::Shipped(path));
+    }
+    let mut roots = Vec::new();
     if let Some(dir) = std::env::var_os("TORCS_DATA") {
         roots.push(PathBuf::from(dir));
     }
@@ -92,26 +115,22 @@ pub fn find_track(name: &str) -> Option<PathBuf> {
                 .join(name)
                 .join(format!("{name}.xml"));
             if file.is_file() {
-                return Some(file);
+                return Some(TrackFile::File(file));
             }
         }
     }
     None
 }
 
-/// The shipped SCR car's file (TORCS's `car1-trb1`).
-pub fn scr_car() -> PathBuf {
-    data_dir().join("cars/car1-trb1/car1-trb1.xml")
-}
-
-/// The setup TORCS's SCR server robot races the SCR car with, which SCR clients drive.
-pub fn scr_setup() -> PathBuf {
-    data_dir().join("cars/car1-trb1/scr-server-setup.xml")
-}
-
 /// The SCR car as SCR clients drive it: its category's defaults, its own file, and the SCR
-/// server robot's setup, each over the one before.
+/// server robot's setup, each over the one before (the [`shipped`] files).
 pub fn scr_car_spec() -> Result<car::CarSpec, params::ParamsError> {
-    let category = data_dir().join("categories/trb1.xml");
-    car::CarSpec::load_layers(&[&category, &scr_car(), &scr_setup()])
+    let layers = shipped::SCR_CAR
+        .iter()
+        .map(|path| shipped::read(path))
+        .collect::<Result<Vec<_>, _>>()?;
+    car::CarSpec::from_layers(
+        &layers,
+        &shipped::SCR_CAR.map(|p| format!("shipped:{p}")).join(" + "),
+    )
 }

@@ -116,17 +116,34 @@ impl Section {
     }
 }
 
-/// Reads the parameter file at `path`, its external entities included.
+/// Reads the parameter file at `path`, its external entities included (read from beside it).
 pub fn read(path: &Path) -> Result<Section, ParamsError> {
     let shown = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|source| ParamsError::Io {
         path: shown.clone(),
         source,
     })?;
-    let text = expand_entities(&text, path.parent().unwrap_or(Path::new(".")));
+    let dir = path.parent().unwrap_or(Path::new("."));
+    read_text(&text, &shown, |file| std::fs::read_to_string(dir.join(file)).ok())
+}
+
+/// Reads parameter-file text, named `shown` in messages; `entity` gives the contents of each
+/// external entity's file (its `SYSTEM` path as written), or `None` to leave it out.
+pub fn read_text(
+    text: &str,
+    shown: &str,
+    entity: impl Fn(&str) -> Option<String>,
+) -> Result<Section, ParamsError> {
+    let text = expand_entities(text, entity);
     parse(&text).map_err(|e| match e {
-        Malformed::Xml(message) => ParamsError::Xml { path: shown, message },
-        Malformed::Value(message) => ParamsError::Value { path: shown, message },
+        Malformed::Xml(message) => ParamsError::Xml {
+            path: shown.to_string(),
+            message,
+        },
+        Malformed::Value(message) => ParamsError::Value {
+            path: shown.to_string(),
+            message,
+        },
     })
 }
 
@@ -253,7 +270,7 @@ fn si_factor(unit: &str) -> Option<f64> {
 
 /// The text with the DTD blanked out and each reference to one of its external entities replaced
 /// by that file's contents (without its own XML declaration), or by nothing if it is absent.
-fn expand_entities(text: &str, dir: &Path) -> String {
+fn expand_entities(text: &str, entity: impl Fn(&str) -> Option<String>) -> String {
     let Some(start) = text.find("<!DOCTYPE") else {
         return text.to_string();
     };
@@ -271,7 +288,7 @@ fn expand_entities(text: &str, dir: &Path) -> String {
             continue;
         };
         let file = declaration.split('"').nth(1).unwrap_or_default();
-        let contents = std::fs::read_to_string(dir.join(file))
+        let contents = entity(file)
             .map(|c| strip_declaration(&c).replace(['\n', '\r'], " "))
             .unwrap_or_default();
         body = body.replace(&format!("&{name};"), &contents);
@@ -323,7 +340,7 @@ mod tests {
     </section>
   </section>
 </params>"#;
-        let expanded = expand_entities(text, Path::new("/nonexistent"));
+        let expanded = expand_entities(text, |_| None);
         let Ok(top) = parse(&expanded) else {
             panic!("parses")
         };

@@ -10,7 +10,7 @@
 use super::car::Controls;
 use super::env::{Racing, RacingOptions};
 use super::sensors::Readings;
-use super::{data_dir, race_on, SetupError};
+use super::{race_on, SetupError};
 use pirl_core::Env;
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -94,9 +94,11 @@ pub struct Row {
     pub action: Option<Controls>,
 }
 
-/// The shipped recordings' folder.
+/// The recordings' folder in pirl's source tree (`data/torcs-recordings`). They are
+/// measurements for the fidelity suite, 14 MB of traces, so they stay in the checkout rather
+/// than in the library: an installed pirl is given the folder.
 pub fn recordings_dir() -> PathBuf {
-    data_dir().join("torcs-recordings")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/torcs-recordings")
 }
 
 /// The recordings in `dir`, in the index's order.
