@@ -12,7 +12,7 @@ use pirl_envs::EnvSpec;
 use pirl_lang::{Sketch, Style};
 use pirl_ndps::{
     search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, Objective, SearchConfig, SearchError,
-    Weighting,
+    StopReason, Weighting,
 };
 use pirl_neural::{env_spec, load_oracle, NeuralPolicy};
 use std::io::Write;
@@ -118,10 +118,11 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let config = classic_config(args.fitter, sketch, args.seed, &budget);
     let found = search_into(&spec, &NeuralPolicy::new(network), &config, &args.out)?;
     outln!(
-        "{}: reward {:.2} over {} episodes\n{}",
+        "{}: reward {:.2} over {} episodes (the search ended: {})\n{}",
         spec.id(),
         found.reward,
         config.reward_episodes,
+        found.stop,
         found.program.to_text(Style::Paper).trim_end()
     );
     Ok(())
@@ -186,8 +187,9 @@ pub type Run<'a> =
     dyn FnMut(&mut dyn FnMut(&Iteration) -> ControlFlow<()>) -> Result<Found, SearchError> + 'a;
 
 /// Runs `run` as [`search_into`] runs NDPS: each iteration logged to stderr and to
-/// `out/search.jsonl`, Ctrl-C stopping it after the iteration under way, the program and the
-/// plots written into `out` at the end.
+/// `out/search.jsonl`, the program and the plots written into `out` at the end. Ctrl-C stops
+/// it within the iteration under way; the best program so far is written all the same, and the
+/// answer is then [`Interrupted`].
 pub fn record_search(
     spec: &EnvSpec,
     config: &SearchConfig,
@@ -227,13 +229,16 @@ pub fn record_search(
         Ok(found) => found,
         Err(SearchError::Stopped { iteration }) => {
             eprintln!(
-                "stopped at iteration {iteration}; {} holds the log of the iterations before",
+                "stopped at iteration {iteration}, before the search had a program; {} holds \
+                 the log",
                 log_path.display()
             );
             return Err(Interrupted.into());
         }
         Err(e) => return Err(InputError(e.to_string()).into()),
     };
+    // The program and its plots land whole even when a Ctrl-C's grace runs out meanwhile.
+    let _landing = pirl_core::stop::hold();
     let text = found.program.to_text(Style::Paper);
     pirl_core::write_atomically(&out.join("program.pirl"), text.as_bytes())?;
     pirl_core::write_atomically(
@@ -262,6 +267,14 @@ pub fn record_search(
             }],
         }
         .write_png(&out.join(file))?;
+    }
+    if found.stop == StopReason::Interrupted {
+        eprintln!(
+            "stopped after iteration {}; the best program so far is in {}",
+            found.log.last().map_or(0, |step| step.iteration),
+            out.join("program.pirl").display()
+        );
+        return Err(Interrupted.into());
     }
     Ok(found)
 }

@@ -133,6 +133,10 @@ fn a_search_stops_on_sigint_with_either_fitter() {
         assert_eq!(code, Some(130), "{fitter}: {log}");
         no_partial_files(&dir);
         assert!(Path::new(&out).join("search.jsonl").exists());
+        // Interrupted after initialisation, the search still writes its best program so far.
+        let best = std::fs::read_to_string(Path::new(&out).join("program.pirl")).unwrap();
+        assert!(best.contains("env=CartPole-v0"), "{best}");
+        assert!(log.contains("the best program so far is in"), "{log}");
     }
     std::fs::remove_dir_all(dir).unwrap();
 }

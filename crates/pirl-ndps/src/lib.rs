@@ -29,4 +29,6 @@ pub use least_squares::{least_squares, linear_params};
 pub use naive::naive_search;
 pub use pirl_smt::MaxSmtOptions;
 pub use scale::parameter_scales;
-pub use search::{search, Candidate, Found, Iteration, Objective, Part, SearchConfig, SearchError};
+pub use search::{
+    search, Candidate, Found, Iteration, Objective, Part, SearchConfig, SearchError, StopReason,
+};

@@ -10,7 +10,7 @@ use crate::bayes::minimize;
 use crate::fit::Fitter;
 use crate::search::{
     better, first_choices, program_of, score, templates_for, Candidate, Found, Iteration, Part, SearchConfig,
-    SearchError,
+    SearchError, StopReason,
 };
 use crate::BayesConfig;
 use pirl_core::episode_seed;
@@ -18,7 +18,8 @@ use pirl_envs::EnvSpec;
 use std::ops::ControlFlow;
 
 /// Runs the Naive search on `spec`; `report` sees each combination's result as it comes, and
-/// stops the search by returning [`ControlFlow::Break`].
+/// stops the search by returning [`ControlFlow::Break`]. A stop (the report's, or the
+/// process's) returns the best program of the combinations finished, if there is one.
 pub fn naive_search(
     spec: &EnvSpec,
     config: &SearchConfig,
@@ -35,6 +36,7 @@ pub fn naive_search(
 
     let mut best: Option<(Candidate, f64)> = None;
     let mut log = Vec::new();
+    let mut stop = StopReason::Budget;
     for (i, combo) in combos.iter().take(combinations).enumerate() {
         let sizes: Vec<usize> = combo.iter().map(|&t| templates[t].params).collect();
         let total: usize = sizes.iter().sum();
@@ -79,7 +81,9 @@ pub fn naive_search(
             },
         );
         if pirl_core::stop::requested() {
-            return Err(SearchError::Stopped { iteration: i });
+            // This combination's optimisation was cut short: the best of those before stands.
+            stop = StopReason::Interrupted;
+            break;
         }
         if let Some(e) = failure {
             return Err(e);
@@ -94,9 +98,7 @@ pub fn naive_search(
             program: program_of(spec, &candidate, config).to_text(pirl_lang::Style::Paper),
             reward: value,
         };
-        if report(&entry).is_break() {
-            return Err(SearchError::Stopped { iteration: i });
-        }
+        let interrupted = report(&entry).is_break();
         log.push(entry);
         let wins = match &best {
             None => true,
@@ -105,11 +107,18 @@ pub fn naive_search(
         if wins {
             best = Some((candidate, value));
         }
+        if interrupted {
+            stop = StopReason::Interrupted;
+            break;
+        }
     }
-    let (candidate, reward) = best.expect("at least one combination");
+    let Some((candidate, reward)) = best else {
+        return Err(SearchError::Stopped { iteration: 0 });
+    };
     Ok(Found {
         program: program_of(spec, &candidate, config),
         reward,
         log,
+        stop,
     })
 }

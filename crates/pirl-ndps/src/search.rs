@@ -66,10 +66,11 @@ pub enum SearchError {
     #[error("the sketch derives no template within its bounds")]
     NoTemplates,
     /// The caller's report, or a stop request of the process (`pirl_core::stop`, Ctrl-C),
-    /// ended the search.
-    #[error("the search was stopped at iteration {iteration}")]
+    /// ended the search before it had a program to return (a later stop returns the best so
+    /// far, [`StopReason::Interrupted`]).
+    #[error("the search was stopped at iteration {iteration}, before it had a program")]
     Stopped {
-        /// The iteration under way, or just finished when the report stopped it.
+        /// The iteration under way.
         iteration: usize,
     },
 }
@@ -209,6 +210,32 @@ pub struct Iteration {
     pub reward: f64,
 }
 
+/// Why a search ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StopReason {
+    /// It ran its `max_iterations` (for the Naive search, all its template combinations).
+    Budget,
+    /// `patience + 1` iterations in a row did not better the best program.
+    Patience,
+    /// The best program reached the environment's maximum return, which nothing betters.
+    Ceiling,
+    /// The caller's report or a stop request of the process (Ctrl-C) ended it early; the
+    /// program is the best one found before.
+    Interrupted,
+}
+
+impl std::fmt::Display for StopReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            StopReason::Budget => "its iterations were spent",
+            StopReason::Patience => "it ran out of patience",
+            StopReason::Ceiling => "a program reached the maximum return",
+            StopReason::Interrupted => "it was interrupted",
+        })
+    }
+}
+
 /// The search's answer.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Found {
@@ -218,13 +245,17 @@ pub struct Found {
     pub reward: f64,
     /// Every step.
     pub log: Vec<Iteration>,
+    /// Why the search ended.
+    pub stop: StopReason,
 }
 
 /// Seeds of reward episodes are drawn apart from those of history collection.
 const REWARD_SALT: u64 = 0x5eed_0000_4e3d_0001;
 
 /// Runs NDPS on `spec` imitating `oracle`; `report` sees every step as it happens, and stops
-/// the search by returning [`ControlFlow::Break`].
+/// the search by returning [`ControlFlow::Break`]. Once initialisation has chosen a program, a
+/// stop (the report's, or the process's: `pirl_core::stop`) returns the best program so far
+/// with [`StopReason::Interrupted`]; before that, it is [`SearchError::Stopped`].
 pub fn search(
     spec: &EnvSpec,
     oracle: &NeuralPolicy,
@@ -255,32 +286,34 @@ pub fn search(
         &best,
         best_reward,
     )];
-    if report(&log[0]).is_break() {
-        return Err(SearchError::Stopped { iteration: 0 });
-    }
-
-    let mut stale = 0;
+    // From here on a stop returns the best program so far.
+    let mut stop = report(&log[0]).is_break().then_some(StopReason::Interrupted);
     // A program at the environment's maximum return cannot be bettered.
     let unbeatable = |reward: f64| spec.max_return().is_some_and(|top| reward >= top);
-    for iteration in 1..=config.max_iterations {
+    let (mut iteration, mut stale) = (0, 0);
+    while stop.is_none() {
+        iteration += 1;
         if unbeatable(best_reward) {
+            stop = Some(StopReason::Ceiling);
             break;
         }
-        let mut policy = policy_of(spec, &best, config)?;
-        set.update(
-            spec,
-            &mut policy,
-            oracle,
-            config.update_episodes,
-            episode_seed(config.seed, iteration as u64),
-        )?;
-        let (pool, fitted) = neighbourhood_pool(&best, &templates, &shapes, &sensors, &set, config)
-            .map_err(stopped_in(iteration))?;
-        let (chosen, chosen_reward) = best_by_score(spec, fitted, config.simulated_per_iteration, config)
-            .map_err(stopped_in(iteration))?;
-        let entry = step_log(iteration, &set, pool, &chosen, chosen_reward);
+        if iteration > config.max_iterations {
+            stop = Some(StopReason::Budget);
+            break;
+        }
+        let step = next_choice(
+            spec, oracle, &best, iteration, &templates, &shapes, &sensors, &mut set, config,
+        );
+        let (chosen, chosen_reward, entry) = match step {
+            Ok(step) => step,
+            Err(_) if pirl_core::stop::requested() => {
+                stop = Some(StopReason::Interrupted);
+                break;
+            }
+            Err(e) => return Err(e),
+        };
         if report(&entry).is_break() {
-            return Err(SearchError::Stopped { iteration });
+            stop = Some(StopReason::Interrupted);
         }
         log.push(entry);
         if better(config.objective, (&chosen, chosen_reward), (&best, best_reward)) {
@@ -288,15 +321,46 @@ pub fn search(
         } else {
             stale += 1;
             if stale > config.patience {
-                break;
+                stop = stop.or(Some(StopReason::Patience));
             }
         }
     }
+    let stop = stop.expect("the loop ends with a reason");
     Ok(Found {
         program: program_of(spec, &best, config),
         reward: best_reward,
         log,
+        stop,
     })
+}
+
+/// One iteration of the loop from `best`: the histories updated from its races, its
+/// neighbourhood fitted, and the best-scoring of the closest candidates, with its score and
+/// the iteration's log entry.
+#[allow(clippy::too_many_arguments)]
+fn next_choice(
+    spec: &EnvSpec,
+    oracle: &NeuralPolicy,
+    best: &Candidate,
+    iteration: usize,
+    templates: &[Template],
+    shapes: &[Shape],
+    sensors: &[String],
+    set: &mut LabelledHistories,
+    config: &SearchConfig,
+) -> Result<(Candidate, f64, Iteration), SearchError> {
+    let mut policy = policy_of(spec, best, config)?;
+    set.update(
+        spec,
+        &mut policy,
+        oracle,
+        config.update_episodes,
+        episode_seed(config.seed, iteration as u64),
+    )?;
+    let (pool, fitted) = neighbourhood_pool(best, templates, shapes, sensors, set, config)?;
+    let (chosen, reward) = best_by_score(spec, fitted, config.simulated_per_iteration, config)?;
+    let entry = step_log(iteration, set, pool, &chosen, reward);
+    Ok((chosen, reward, entry))
 }
 
 /// The environment's sensor names, how many action outputs a program has (one for discrete

@@ -6,7 +6,8 @@ mod common;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::Sketch;
 use pirl_ndps::{
-    search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, Objective, SearchConfig, Weighting,
+    search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, Objective, SearchConfig, StopReason,
+    Weighting,
 };
 use pirl_neural::NeuralPolicy;
 use std::ops::ControlFlow;
@@ -69,6 +70,12 @@ fn the_search_ends_no_worse_than_it_starts_and_repeats_itself() {
         let initial = found.log[0].reward;
         assert!(found.reward >= initial, "{} < {initial}", found.reward);
         assert!(found.log.len() <= config.max_iterations + 1);
+        match found.stop {
+            StopReason::Ceiling => assert_eq!(found.reward, 200.0),
+            StopReason::Budget => assert_eq!(found.log.len(), config.max_iterations + 1),
+            StopReason::Patience => assert!(found.log.len() > config.patience + 1),
+            StopReason::Interrupted => panic!("nothing interrupted the search"),
+        }
         // Only a start at CartPole's maximum return, which nothing betters, ends at once.
         assert!(found.log.len() >= 2 || initial == 200.0, "{:?}", found.log);
         assert!(found.program.outputs[0].body.if_depth() <= 1);
@@ -94,9 +101,34 @@ fn a_report_that_breaks_stops_the_search() {
         candidates: 50,
         seed: 0,
     }));
-    let stopped = search(&spec, &oracle, &config, &mut |_| ControlFlow::Break(()));
-    assert!(matches!(
-        stopped,
-        Err(pirl_ndps::SearchError::Stopped { iteration: 0 })
-    ));
+    // Stopped at once: the initial program is the answer.
+    let stopped = search(&spec, &oracle, &config, &mut |_| ControlFlow::Break(())).unwrap();
+    assert_eq!(stopped.stop, StopReason::Interrupted);
+    assert_eq!(stopped.log.len(), 1, "only initialisation ran");
+    assert_eq!(stopped.reward, stopped.log[0].reward);
+    // Stopped after the first iteration: the better of the two programs seen.
+    let config = SearchConfig {
+        max_iterations: 10,
+        patience: 10,
+        ..config
+    };
+    let mut stop_after_first = |step: &Iteration| {
+        if step.iteration == 1 {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    };
+    let stopped = search(&spec, &oracle, &config, &mut stop_after_first).unwrap();
+    if stopped.log[0].reward < 200.0 {
+        assert_eq!(stopped.stop, StopReason::Interrupted);
+        assert_eq!(stopped.log.len(), 2);
+        assert_eq!(stopped.reward, stopped.log[0].reward.max(stopped.log[1].reward));
+    } else {
+        assert_eq!(
+            stopped.stop,
+            StopReason::Ceiling,
+            "CartPole's maximum needs no iteration"
+        );
+    }
 }
