@@ -1,7 +1,7 @@
 //! `pirl bench`: throughput of the hot paths, measured on this machine, one core.
 
 use anyhow::Context;
-use pirl_core::{rollout, Action, ActionSpace, Env, History, SplitMix64};
+use pirl_core::{rollout, Action, ActionSpace, Env, EnvFactory, History, SplitMix64};
 use pirl_envs::{make, EnvOptions, EnvSpec, ENV_IDS};
 use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, ProgramPolicy, Scope, Workspace};
 use pirl_neural::{train_oracle, OracleConfig, Outcome, Progress, RunOptions};

@@ -4,7 +4,7 @@ use crate::show::read_source;
 use crate::verify::HistoryFile;
 use crate::InputError;
 use anyhow::Context;
-use pirl_core::{rollout, History, ReturnStats};
+use pirl_core::{rollout, EnvFactory, History, ReturnStats};
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{parse_program, BindError, EvalError, Program, ProgramPolicy, Scope};
 use serde::Serialize;

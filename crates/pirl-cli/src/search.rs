@@ -8,6 +8,7 @@ use crate::plot::{LineChart, Series};
 use crate::show::read_source;
 use crate::{interrupt, InputError, Interrupted};
 use anyhow::Context;
+use pirl_core::Oracle;
 use pirl_envs::EnvSpec;
 use pirl_lang::{Sketch, Style};
 use pirl_ndps::{
@@ -116,7 +117,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         bound: args.bound,
     };
     let config = classic_config(args.fitter, sketch, args.seed, &budget);
-    let found = search_into(&spec, &NeuralPolicy::new(network), &config, &args.out)?;
+    let found = search_into(&spec, &mut NeuralPolicy::new(network), &config, &args.out)?;
     outln!(
         "{}: reward {:.2} over {} episodes (the search ended: {})\n{}",
         spec.id(),
@@ -169,11 +170,10 @@ pub fn classic_config(fitter: FitterArg, sketch: Sketch, seed: u64, budget: &Bud
 }
 
 /// Runs the search, logging each iteration to stderr and to `out/search.jsonl` as it happens,
-/// then writes the program and the plots into `out`. Ctrl-C stops it after the iteration under
-/// way, leaving the log of what was done.
+/// then writes the program and the plots into `out` (see [`record_search`] for Ctrl-C).
 pub fn search_into(
     spec: &EnvSpec,
-    oracle: &NeuralPolicy,
+    oracle: &mut dyn Oracle,
     config: &SearchConfig,
     out: &Path,
 ) -> anyhow::Result<Found> {

@@ -8,6 +8,7 @@
 use crate::show::read_source;
 use crate::{InputError, Interrupted};
 use anyhow::Context;
+use pirl_core::EnvFactory;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::ast::Node;
 use pirl_lang::{parse_program, Program, SensorRef, Seq};

@@ -6,14 +6,18 @@
 //! recent observations a policy reads, and the [`Env`] and [`Policy`] traits follow Gymnasium's
 //! conventions (`reset` with a seed; `step` returns reward, `terminated` and `truncated`).
 //! [`rollout`] runs a policy for many seeded episodes, in parallel, with results that do not
-//! depend on the thread count.
+//! depend on the thread count. An [`EnvFactory`] makes fresh environments of one kind (a
+//! registry entry, or [`env_factory`] over a closure), and an [`Oracle`] is what a program
+//! search imitates (a network, or any closure from a history to an action).
 
 #![warn(missing_docs)]
 
 mod action;
 mod env;
+mod factory;
 mod files;
 mod history;
+mod oracle;
 mod policy;
 mod rollout;
 mod seed;
@@ -22,8 +26,10 @@ pub mod stop;
 
 pub use action::Action;
 pub use env::{Env, EnvError, Step, TimeLimit};
+pub use factory::{env_factory, EnvFactory, FnFactory};
 pub use files::{lock_dir, write_atomically, DirLock, LOCK_FILE};
 pub use history::{History, DEFAULT_WINDOW};
+pub use oracle::Oracle;
 pub use policy::Policy;
 pub use rollout::{rollout, run_episode, Episode, ReturnStats};
 pub use seed::{episode_seed, SplitMix64};

@@ -1,7 +1,7 @@
 use crate::classic::{Acrobot, CartPole, MountainCar, Pendulum};
 use crate::racing::env::{Racing, RacingOptions};
 use crate::racing::race_on;
-use pirl_core::{Env, TimeLimit};
+use pirl_core::{Env, EnvFactory, TimeLimit};
 use std::sync::Arc;
 use thiserror::Error;
 
@@ -106,21 +106,29 @@ impl EnvSpec {
     pub fn id(&self) -> &'static str {
         self.id
     }
+}
+
+/// A registry entry is a source of its environments: each made in a `TimeLimit` at its step
+/// limit, named by its id.
+impl EnvFactory for EnvSpec {
+    fn id(&self) -> &str {
+        self.id
+    }
 
     /// The step limit episodes are truncated at.
-    pub fn max_steps(&self) -> usize {
+    fn max_steps(&self) -> usize {
         self.max_steps
     }
 
     /// The highest return any policy can reach, where one is reached in practice: CartPole's
     /// +1 for each step survived, up to the step limit. `None` where the bound (0 for
     /// Acrobot's and MountainCar's -1 per step) is out of reach.
-    pub fn max_return(&self) -> Option<f64> {
+    fn max_return(&self) -> Option<f64> {
         self.id.starts_with("CartPole").then_some(self.max_steps as f64)
     }
 
     /// A fresh environment, before its first reset.
-    pub fn make(&self) -> Box<dyn Env> {
+    fn make(&self) -> Box<dyn Env> {
         let limited = |env: Box<dyn Env>| -> Box<dyn Env> {
             Box::new(TimeLimit::new(env, self.max_steps).named(self.id))
         };

@@ -6,10 +6,9 @@
 //! The set is bounded: past `capacity`, the oldest histories are dropped, since the newest are
 //! those the latest program visits.
 
-use pirl_core::{run_episode, Action, ActionSpace, Env, EnvError, History, Policy};
-use pirl_envs::EnvSpec;
+use pirl_core::{run_episode, Action, ActionSpace, EnvError, EnvFactory, History, Oracle, Policy};
 use pirl_lang::HistoryBatch;
-use pirl_neural::NeuralPolicy;
+use std::cell::RefCell;
 use thiserror::Error;
 
 /// Why histories could not be collected.
@@ -61,7 +60,7 @@ pub struct LabelledHistories {
 
 impl LabelledHistories {
     /// An empty set for an environment, histories of `window` steps, at most `capacity` kept.
-    pub fn new(spec: &EnvSpec, window: usize, capacity: usize) -> Self {
+    pub fn new(spec: &dyn EnvFactory, window: usize, capacity: usize) -> Self {
         let env = spec.make();
         let sensors = env.observation_space().dim();
         let labels = match env.action_space() {
@@ -129,25 +128,27 @@ impl LabelledHistories {
     /// adds every history it saw, labelled with its own action.
     pub fn create(
         &mut self,
-        spec: &EnvSpec,
-        oracle: &NeuralPolicy,
+        spec: &dyn EnvFactory,
+        oracle: &mut dyn Oracle,
         episodes: usize,
         seed: u64,
     ) -> Result<(), HistoryError> {
-        let mut driver = WindowOf {
-            inner: oracle.clone(),
-            window: self.batch.window(),
+        let window = self.batch.window();
+        let oracle = RefCell::new(oracle);
+        let mut driver = Driving {
+            oracle: &oracle,
+            window,
         };
-        self.collect(spec, &mut driver, oracle, episodes, seed)
+        self.collect(spec, &mut driver, &oracle, episodes, seed)
     }
 
     /// Plays `episodes` episodes of `program` (which must read histories of the set's window)
     /// and adds every history it visited, labelled with what the oracle would have done there.
     pub fn update(
         &mut self,
-        spec: &EnvSpec,
+        spec: &dyn EnvFactory,
         program: &mut dyn Policy,
-        oracle: &NeuralPolicy,
+        oracle: &mut dyn Oracle,
         episodes: usize,
         seed: u64,
     ) -> Result<(), HistoryError> {
@@ -157,26 +158,28 @@ impl LabelledHistories {
                 set: self.batch.window(),
             });
         }
-        self.collect(spec, program, oracle, episodes, seed)
+        self.collect(spec, program, &RefCell::new(oracle), episodes, seed)
     }
 
+    /// Drives `episodes` episodes with `driver`, labelling each history with `oracle`'s action
+    /// (the driver's own, when the oracle drives) and action values.
     fn collect(
         &mut self,
-        spec: &EnvSpec,
+        spec: &dyn EnvFactory,
         driver: &mut dyn Policy,
-        oracle: &NeuralPolicy,
+        oracle: &RefCell<&mut dyn Oracle>,
         episodes: usize,
         seed: u64,
     ) -> Result<(), HistoryError> {
-        let mut labeller = oracle.clone();
         let mut env = spec.make();
         for episode in 0..episodes {
             let episode_seed = pirl_core::episode_seed(seed, episode as u64);
             run_episode(&mut env, driver, episode_seed, |history, _, _| {
                 self.kept.push(history.clone());
-                let label = labeller.act(history);
-                let q = labeller.q_values(history).map(<[f32]>::to_vec);
-                push_label(&mut self.labels, label, q);
+                let mut oracle = oracle.borrow_mut();
+                let label = oracle.act(history);
+                let values = oracle.action_values(history);
+                push_label(&mut self.labels, label, values);
             })?;
         }
         self.trim();
@@ -229,23 +232,20 @@ fn push_label(labels: &mut Labels, action: Action, q_values: Option<Vec<f32>>) {
     }
 }
 
-/// The oracle run with the set's window (it reads only the latest observation), so that the
-/// histories it visits are those programs of that window read.
-struct WindowOf {
-    inner: NeuralPolicy,
+/// The oracle driving, with the set's window (it reads only the latest observation), so that
+/// the histories it visits are those programs of that window read. Shared with the labeller,
+/// which asks it between steps.
+struct Driving<'a, 'o> {
+    oracle: &'a RefCell<&'o mut dyn Oracle>,
     window: usize,
 }
 
-impl Policy for WindowOf {
+impl Policy for Driving<'_, '_> {
     fn window(&self) -> usize {
         self.window
     }
 
     fn act(&mut self, history: &History) -> Action {
-        self.inner.act(history)
-    }
-
-    fn reset(&mut self) {
-        self.inner.reset();
+        self.oracle.borrow_mut().act(history)
     }
 }

@@ -8,6 +8,11 @@
 //! optimisation in a box ([`minimize`]) for the rest; and [`fit`], which fits a template's θ
 //! with either Bayesian optimisation or MaxSMT ([`Fitter`]); and [`search`], the loop of
 //! Algorithm 1 over a sketch's templates.
+//!
+//! The search takes any source of environments ([`pirl_core::EnvFactory`]: a registry entry,
+//! or `pirl_core::env_factory` over a closure) and any oracle ([`pirl_core::Oracle`]: a trained
+//! network, or a closure from a history to an action). `examples/own_env.rs` brings both of its
+//! own: a room with a heater, and a thermostat written by hand, which NDPS turns into a program.
 
 #![warn(missing_docs)]
 

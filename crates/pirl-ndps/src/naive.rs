@@ -13,15 +13,14 @@ use crate::search::{
     SearchError, StopReason,
 };
 use crate::BayesConfig;
-use pirl_core::episode_seed;
-use pirl_envs::EnvSpec;
+use pirl_core::{episode_seed, EnvFactory};
 use std::ops::ControlFlow;
 
 /// Runs the Naive search on `spec`; `report` sees each combination's result as it comes, and
 /// stops the search by returning [`ControlFlow::Break`]. A stop (the report's, or the
 /// process's) returns the best program of the combinations finished, if there is one.
 pub fn naive_search(
-    spec: &EnvSpec,
+    spec: &dyn EnvFactory,
     config: &SearchConfig,
     report: &mut dyn FnMut(&Iteration) -> ControlFlow<()>,
 ) -> Result<Found, SearchError> {

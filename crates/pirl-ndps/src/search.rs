@@ -33,13 +33,12 @@ use crate::fit::{fit, FitError, FitOptions, Fitter};
 use crate::histories::{HistoryError, LabelledHistories};
 use crate::scale::parameter_scales;
 use crate::{BayesConfig, MaxSmtOptions};
-use pirl_core::{episode_seed, rollout, ActionSpace, Env, EnvError, Episode, ReturnStats};
-use pirl_envs::racing::env::CONTROL_HZ;
-use pirl_envs::EnvSpec;
+use pirl_core::{
+    episode_seed, rollout, ActionSpace, Env, EnvError, EnvFactory, Episode, Oracle, ReturnStats,
+};
 use pirl_lang::{
     BindError, Expr, Header, Output, Program, ProgramPolicy, Shape, Sketch, Template, TemplateError,
 };
-use pirl_neural::NeuralPolicy;
 use rayon::prelude::*;
 use std::ops::ControlFlow;
 use thiserror::Error;
@@ -121,7 +120,7 @@ pub struct SearchConfig {
 }
 
 /// What the search maximises.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum Objective {
     /// The mean return over the reward episodes.
     #[default]
@@ -134,6 +133,9 @@ pub enum Objective {
     LapTime {
         /// Laps in an episode.
         laps: usize,
+        /// Environment steps per simulated second (racing's control rate), which turn an
+        /// episode's length into seconds.
+        steps_per_second: f64,
     },
 }
 
@@ -257,8 +259,8 @@ const REWARD_SALT: u64 = 0x5eed_0000_4e3d_0001;
 /// stop (the report's, or the process's: `pirl_core::stop`) returns the best program so far
 /// with [`StopReason::Interrupted`]; before that, it is [`SearchError::Stopped`].
 pub fn search(
-    spec: &EnvSpec,
-    oracle: &NeuralPolicy,
+    spec: &dyn EnvFactory,
+    oracle: &mut dyn Oracle,
     config: &SearchConfig,
     report: &mut dyn FnMut(&Iteration) -> ControlFlow<()>,
 ) -> Result<Found, SearchError> {
@@ -339,8 +341,8 @@ pub fn search(
 /// the iteration's log entry.
 #[allow(clippy::too_many_arguments)]
 fn next_choice(
-    spec: &EnvSpec,
-    oracle: &NeuralPolicy,
+    spec: &dyn EnvFactory,
+    oracle: &mut dyn Oracle,
     best: &Candidate,
     iteration: usize,
     templates: &[Template],
@@ -366,7 +368,7 @@ fn next_choice(
 /// The environment's sensor names, how many action outputs a program has (one for discrete
 /// actions), and the sketch's templates for it, smallest first.
 pub(crate) fn templates_for(
-    spec: &EnvSpec,
+    spec: &dyn EnvFactory,
     config: &SearchConfig,
 ) -> Result<(Vec<String>, usize, Vec<Template>), SearchError> {
     let env = spec.make();
@@ -467,7 +469,7 @@ pub(crate) fn better(objective: Objective, a: (&Candidate, f64), b: (&Candidate,
 /// Of `fitted` (closest first), the first `count` simulated and the best taken; ties go to the
 /// closer.
 fn best_by_score(
-    spec: &EnvSpec,
+    spec: &dyn EnvFactory,
     fitted: Vec<Candidate>,
     count: usize,
     config: &SearchConfig,
@@ -605,7 +607,7 @@ fn for_pool(fitter: &Fitter, seed: u64, bound: f64) -> Fitter {
 
 /// The candidate as a program for `spec`, without `if`s whose branches agree; with several
 /// outputs, each is named after its action.
-pub(crate) fn program_of(spec: &EnvSpec, candidate: &Candidate, config: &SearchConfig) -> Program {
+pub(crate) fn program_of(spec: &dyn EnvFactory, candidate: &Candidate, config: &SearchConfig) -> Program {
     let env = spec.make();
     let names = match env.action_space() {
         ActionSpace::Continuous(space) if candidate.parts.len() > 1 => space.names().to_vec(),
@@ -629,7 +631,7 @@ pub(crate) fn program_of(spec: &EnvSpec, candidate: &Candidate, config: &SearchC
 }
 
 fn policy_of(
-    spec: &EnvSpec,
+    spec: &dyn EnvFactory,
     candidate: &Candidate,
     config: &SearchConfig,
 ) -> Result<ProgramPolicy, BindError> {
@@ -645,7 +647,7 @@ fn policy_of(
 /// [`Objective::LapTime`] the mean of each race's minus average lap (a crash: [`CRASHED`], a
 /// race cut off by the step limit: [`UNFINISHED`], each plus a little for each metre's reward).
 pub(crate) fn score(
-    spec: &EnvSpec,
+    spec: &dyn EnvFactory,
     candidate: &Candidate,
     config: &SearchConfig,
 ) -> Result<f64, SearchError> {
@@ -658,8 +660,13 @@ pub(crate) fn score(
     )?;
     Ok(match config.objective {
         Objective::MeanReturn => ReturnStats::of(&episodes).expect("at least one episode").mean,
-        Objective::LapTime { laps } => {
-            let each = episodes.iter().map(|e| race_score(e, spec.max_steps(), laps));
+        Objective::LapTime {
+            laps,
+            steps_per_second,
+        } => {
+            let each = episodes
+                .iter()
+                .map(|e| race_score(e, spec.max_steps(), laps, steps_per_second));
             each.sum::<f64>() / episodes.len() as f64
         }
     })
@@ -668,14 +675,14 @@ pub(crate) fn score(
 /// One race's score under [`Objective::LapTime`]: minus its average lap if it finished its
 /// `laps` before the `max_steps` limit, else [`UNFINISHED`] (cut off by the limit) or
 /// [`CRASHED`] (ended by the environment), each plus a little for each metre's reward.
-fn race_score(race: &Episode, max_steps: usize, laps: usize) -> f64 {
+fn race_score(race: &Episode, max_steps: usize, laps: usize, steps_per_second: f64) -> f64 {
     let drive = race.total_reward.max(0.0) * 1e-6;
     if race.terminated {
         CRASHED + drive
     } else if race.length >= max_steps {
         UNFINISHED + drive
     } else {
-        -(race.length as f64) / CONTROL_HZ / laps.max(1) as f64
+        -(race.length as f64) / steps_per_second / laps.max(1) as f64
     }
 }
 
@@ -715,12 +722,12 @@ mod tests {
 
     #[test]
     fn a_race_cut_off_by_the_step_limit_has_no_lap_time() {
-        let (limit, laps) = (30_000, 3);
-        let finished_slowly = race_score(&race(limit - 1, false, 1e5), limit, laps);
-        let cut_off = race_score(&race(limit, false, 5e5), limit, laps);
-        let cut_off_sooner = race_score(&race(limit, false, 4e5), limit, laps);
-        let crashed_far = race_score(&race(20_000, true, 9e5), limit, laps);
-        assert!((finished_slowly + (limit - 1) as f64 / CONTROL_HZ / 3.0).abs() < 1e-9);
+        let (limit, laps, hz) = (30_000, 3, 50.0);
+        let finished_slowly = race_score(&race(limit - 1, false, 1e5), limit, laps, hz);
+        let cut_off = race_score(&race(limit, false, 5e5), limit, laps, hz);
+        let cut_off_sooner = race_score(&race(limit, false, 4e5), limit, laps, hz);
+        let crashed_far = race_score(&race(20_000, true, 9e5), limit, laps, hz);
+        assert!((finished_slowly + (limit - 1) as f64 / hz / 3.0).abs() < 1e-9);
         assert!(finished(finished_slowly));
         assert!(!finished(cut_off) && !finished(crashed_far));
         assert!(finished_slowly > cut_off && cut_off > cut_off_sooner && cut_off_sooner > crashed_far);

@@ -2,7 +2,7 @@
 
 mod common;
 
-use pirl_core::{History, SplitMix64};
+use pirl_core::{EnvFactory, History, SplitMix64};
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, ProgramPolicy, Workspace};
 use pirl_ndps::{
@@ -70,11 +70,11 @@ fn least_squares_recovers_planted_gains_exactly() {
 
 #[test]
 fn histories_come_from_the_oracle_and_then_from_the_program() {
-    let oracle = common::cartpole_oracle(3_000, "foundations");
+    let mut oracle = common::cartpole_oracle(3_000, "foundations");
     let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
 
     let mut set = LabelledHistories::new(&spec, 5, 10_000);
-    set.create(&spec, &oracle, 3, 1).unwrap();
+    set.create(&spec, &mut oracle, 3, 1).unwrap();
     let from_oracle = set.len();
     assert!(from_oracle >= 3 && set.batch.len() == from_oracle);
     // The oracle agrees with itself everywhere.
@@ -93,12 +93,12 @@ fn histories_come_from_the_oracle_and_then_from_the_program() {
     let program = parse_program("if fold(+, h0) - hd(h3) > 0 then 0 else 1").unwrap();
     let env = spec.make();
     let mut policy = ProgramPolicy::new(&program, env.observation_space(), env.action_space()).unwrap();
-    set.update(&spec, &mut policy, &oracle, 2, 9).unwrap();
+    set.update(&spec, &mut policy, &mut oracle, 2, 9).unwrap();
     assert!(set.len() > from_oracle);
 
     // The set stays within its capacity, keeping the newest.
     let mut small = LabelledHistories::new(&spec, 5, 50);
-    small.create(&spec, &oracle, 3, 1).unwrap();
+    small.create(&spec, &mut oracle, 3, 1).unwrap();
     assert_eq!(small.len(), 50.min(from_oracle));
     assert_eq!(small.batch.len(), small.len());
 }

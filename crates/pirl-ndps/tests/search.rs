@@ -38,7 +38,7 @@ fn config(fitter: Fitter) -> SearchConfig {
 fn run(oracle: &NeuralPolicy, config: &SearchConfig) -> (Found, Vec<Iteration>) {
     let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
     let mut seen = Vec::new();
-    let found = search(&spec, oracle, config, &mut |step| {
+    let found = search(&spec, &mut oracle.clone(), config, &mut |step| {
         seen.push(step.clone());
         ControlFlow::Continue(())
     })
@@ -102,7 +102,10 @@ fn a_report_that_breaks_stops_the_search() {
         seed: 0,
     }));
     // Stopped at once: the initial program is the answer.
-    let stopped = search(&spec, &oracle, &config, &mut |_| ControlFlow::Break(())).unwrap();
+    let stopped = search(&spec, &mut oracle.clone(), &config, &mut |_| {
+        ControlFlow::Break(())
+    })
+    .unwrap();
     assert_eq!(stopped.stop, StopReason::Interrupted);
     assert_eq!(stopped.log.len(), 1, "only initialisation ran");
     assert_eq!(stopped.reward, stopped.log[0].reward);
@@ -119,7 +122,7 @@ fn a_report_that_breaks_stops_the_search() {
             ControlFlow::Continue(())
         }
     };
-    let stopped = search(&spec, &oracle, &config, &mut stop_after_first).unwrap();
+    let stopped = search(&spec, &mut oracle.clone(), &config, &mut stop_after_first).unwrap();
     if stopped.log[0].reward < 200.0 {
         assert_eq!(stopped.stop, StopReason::Interrupted);
         assert_eq!(stopped.log.len(), 2);

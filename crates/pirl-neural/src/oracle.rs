@@ -13,7 +13,7 @@ use crate::td3::Td3Agent;
 use crate::train::{
     run, Agent, Control, CurvePoint, Evaluator, Finish, LoopMeta, Model, Progress, Snapshot, TrainError,
 };
-use pirl_core::{rollout, ActionSpace, Env, ReturnStats, SplitMix64};
+use pirl_core::{rollout, ActionSpace, Env, EnvFactory, ReturnStats, SplitMix64};
 use pirl_envs::{EnvOptions, EnvSpec};
 use serde::{Deserialize, Serialize};
 use std::path::Path;

@@ -4,7 +4,7 @@
 use crate::dqn::{greedy, QNetwork};
 use crate::mlp::Activations;
 use crate::td3::Actor;
-use pirl_core::{Action, History, Policy};
+use pirl_core::{Action, History, Oracle, Policy};
 
 /// A trained network and the scratch memory it acts with.
 #[derive(Clone, Debug)]
@@ -84,5 +84,16 @@ impl Policy for NeuralPolicy {
                 Action::Continuous(actor.scale(self.acts.output()))
             }
         }
+    }
+}
+
+/// A network is the oracle NDPS imitates: its action, and a Q-network's action values.
+impl Oracle for NeuralPolicy {
+    fn act(&mut self, history: &History) -> Action {
+        Policy::act(self, history)
+    }
+
+    fn action_values(&mut self, history: &History) -> Option<Vec<f32>> {
+        self.q_values(history).map(<[f32]>::to_vec)
     }
 }

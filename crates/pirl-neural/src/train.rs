@@ -12,7 +12,7 @@ use crate::normalize::Normalizer;
 use crate::nstep::NStep;
 use crate::policy::{Network, NeuralPolicy};
 use crate::replay::{Replay, ReplayMeta};
-use pirl_core::{episode_seed, rollout, Action, Env, EnvError, ReturnStats, SplitMix64};
+use pirl_core::{episode_seed, rollout, Action, Env, EnvError, EnvFactory, ReturnStats, SplitMix64};
 use pirl_envs::EnvSpec;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;

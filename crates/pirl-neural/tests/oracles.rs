@@ -1,6 +1,6 @@
 //! Oracles end to end on tiny budgets: learning, determinism, checkpoints and resuming.
 
-use pirl_core::{rollout, History, Policy, ReturnStats, SplitMix64};
+use pirl_core::{rollout, EnvFactory, History, Policy, ReturnStats, SplitMix64};
 use pirl_neural::{
     load_oracle, resume_oracle, save_oracle, train_oracle, Network, NeuralPolicy, OracleConfig, Outcome,
     Progress, RunOptions, TrainedOracle,

@@ -14,7 +14,7 @@
 use super::{oracle_in, reused_search, save_search, SearchRecord, Stage};
 use crate::search::{classic_config, search_into, Budget, FitterArg};
 use crate::InputError;
-use pirl_core::{rollout, Policy, ReturnStats};
+use pirl_core::{rollout, EnvFactory, Policy, ReturnStats};
 use pirl_envs::EnvSpec;
 use pirl_lang::{Program, ProgramPolicy, Sketch, Style};
 use pirl_ndps::{Fitter, SearchConfig};
@@ -263,7 +263,7 @@ fn program(
     }
     let started = Instant::now();
     let config = args.search_config(fitter);
-    let found = search_into(spec, oracle, &config, &dir)?;
+    let found = search_into(spec, &mut oracle.clone(), &config, &dir)?;
     let seconds = started.elapsed().as_secs_f64();
     let summary = SearchSummary {
         env: env.to_string(),

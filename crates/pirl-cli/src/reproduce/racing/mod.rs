@@ -204,7 +204,10 @@ impl Args {
             }),
             weighting: Weighting::Uniform,
             bound: 2.0,
-            objective: Objective::LapTime { laps: LAPS },
+            objective: Objective::LapTime {
+                laps: LAPS,
+                steps_per_second: pirl_envs::racing::env::CONTROL_HZ,
+            },
             ridge: 1e-2,
             seed: self.seed,
         }
@@ -407,7 +410,7 @@ impl Searches<'_> {
             Variant::Naive => record_search(spec, &config, &dir, &mut |report| {
                 naive_search(spec, &config, report)
             })?,
-            _ => search_into(spec, self.oracle, &config, &dir)?,
+            _ => search_into(spec, &mut self.oracle.clone(), &config, &dir)?,
         };
         let seconds = started.elapsed().as_secs_f64();
         let summary = SearchSummary {
