@@ -3,8 +3,9 @@
 //! targets name (lap times, crash points, speeds and gears); the recorded actions are also
 //! replayed open loop, to show how long the two simulators stay together on the same inputs.
 
-use crate::race::{drive, driver};
+use crate::race::driver;
 use crate::InputError;
+use pirl_envs::racing::race;
 use pirl_envs::racing::recording::{recordings, recordings_dir, End, Recording, Row, Summary, Verdict};
 use pirl_envs::racing::sensors::Readings;
 use serde::Serialize;
@@ -134,7 +135,7 @@ pub fn compare(recording: &Recording) -> anyhow::Result<Comparison> {
         .map_or_else(|| "reference".to_string(), |p| p.display().to_string());
     let mut racer = driver(&who, &race)?;
     let mut seen = Vec::new();
-    let report = drive(&mut race, &mut *racer, 0, recording.max_seconds, &mut |race| {
+    let report = race::run(&mut race, &mut *racer, 0, recording.max_seconds, &mut |race| {
         seen.push(race.readings().clone())
     });
     let end = if report.crashed {

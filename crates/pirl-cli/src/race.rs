@@ -4,14 +4,12 @@
 use crate::show::read_source;
 use crate::InputError;
 use anyhow::Context as _;
-use pirl_core::{Action, Env, History, Policy};
-use pirl_envs::racing::car::Controls;
+use pirl_core::Env;
 use pirl_envs::racing::driver::ReferenceDriver;
-use pirl_envs::racing::env::{Racing, RacingOptions, CONTROL_HZ};
-use pirl_envs::racing::sensors::Readings;
+use pirl_envs::racing::env::{Racing, RacingOptions};
+use pirl_envs::racing::race::{self, Driver, PolicyDriver, RaceReport};
 use pirl_lang::{parse_program, BindError, Program, ProgramPolicy};
 use pirl_neural::{load_oracle, NeuralPolicy};
-use serde::Serialize;
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
@@ -51,31 +49,6 @@ pub struct Args {
 const TRACE_HEADER: &str =
     "step,time,dist_raced,dist_from_start,track_pos,angle,track_9,speed_x,rpm,gear,steer,accel,brake\n";
 
-/// Who chooses each action: the step's readings (SCR units) are there for the reference driver,
-/// the history of observations for a program or an oracle.
-pub type Driver = Box<dyn FnMut(&Readings, &History) -> Controls>;
-
-/// What a race gives, as `--json` prints it.
-#[derive(Serialize)]
-pub struct RaceReport {
-    /// The track's name.
-    pub track: String,
-    /// Each completed lap's time (s).
-    pub laps: Vec<f64>,
-    /// Their mean, if every lap was completed.
-    pub avg_lap: Option<f64>,
-    /// Mean reward per step.
-    pub reward_per_step: f64,
-    /// Metres raced.
-    pub distance: f64,
-    /// Whether the race ended early, and where (metres from the start line).
-    pub crashed: bool,
-    /// See `crashed`.
-    pub crashed_at: Option<f64>,
-    /// Population standard deviation of the steering command over the race.
-    pub steer_std: f64,
-}
-
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let options = RacingOptions {
         laps: args.laps,
@@ -86,7 +59,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let mut driver = driver(&args.driver, &race)?;
     let mut trace = String::from(TRACE_HEADER);
     let mut step = 0;
-    let report = drive(
+    let report = race::run(
         &mut race,
         &mut *driver,
         args.seed,
@@ -142,7 +115,7 @@ pub fn race_with(track: &str, options: RacingOptions) -> anyhow::Result<Racing> 
 
 /// `reference`, a trained oracle's directory, or the program in file `who`, bound to the race's
 /// sensors and actions.
-pub fn driver(who: &str, race: &Racing) -> anyhow::Result<Driver> {
+pub fn driver(who: &str, race: &Racing) -> anyhow::Result<Box<dyn Driver>> {
     if std::path::Path::new(who).is_dir() {
         let (manifest, network) =
             load_oracle(std::path::Path::new(who)).map_err(|e| InputError(e.to_string()))?;
@@ -153,37 +126,20 @@ pub fn driver(who: &str, race: &Racing) -> anyhow::Result<Driver> {
             ))
             .into());
         }
-        return Ok(oracle_driver(NeuralPolicy::new(network)));
+        return Ok(Box::new(PolicyDriver(NeuralPolicy::new(network))));
     }
     if who == "reference" {
-        let mut reference = ReferenceDriver::new(race.track(), race.car_spec());
-        return Ok(Box::new(move |readings: &Readings, _: &History| {
-            reference.controls(readings)
-        }));
+        return Ok(Box::new(ReferenceDriver::new(race.track(), race.car_spec())));
     }
     let (name, text) = read_source(&PathBuf::from(who))?;
     let program = parse_program(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
     program_driver(&program, race).map_err(|e| InputError(format!("{name}: {e}")).into())
 }
 
-/// A trained oracle as a driver.
-pub fn oracle_driver(mut oracle: NeuralPolicy) -> Driver {
-    Box::new(move |_: &Readings, history: &History| as_controls(oracle.act(history)))
-}
-
 /// A program as a driver of `race`.
-pub fn program_driver(program: &Program, race: &Racing) -> Result<Driver, BindError> {
-    let mut policy = ProgramPolicy::new(program, race.observation_space(), race.action_space())?;
-    Ok(Box::new(move |_: &Readings, history: &History| {
-        as_controls(policy.act(history))
-    }))
-}
-
-fn as_controls(action: Action) -> Controls {
-    match action {
-        Action::Continuous(values) => Controls::from_action(&values).unwrap_or_default(),
-        Action::Discrete(_) => Controls::default(),
-    }
+pub fn program_driver(program: &Program, race: &Racing) -> Result<Box<dyn Driver>, BindError> {
+    let policy = ProgramPolicy::new(program, race.observation_space(), race.action_space())?;
+    Ok(Box::new(PolicyDriver(policy)))
 }
 
 pub fn print_report(report: &RaceReport, json: bool) -> anyhow::Result<()> {
@@ -207,88 +163,4 @@ pub fn print_report(report: &RaceReport, json: bool) -> anyhow::Result<()> {
         }
     }
     Ok(())
-}
-
-/// Runs a race to its end with `driver` choosing each action; `watch` sees the race after every
-/// step.
-pub fn drive(
-    race: &mut Racing,
-    driver: &mut dyn FnMut(&Readings, &History) -> Controls,
-    seed: u64,
-    max_seconds: f64,
-    watch: &mut dyn FnMut(&Racing),
-) -> RaceReport {
-    let mut observation = vec![0.0; race.observation_space().dim()];
-    race.reset(Some(seed), &mut observation);
-    let mut history = History::new(observation.len(), pirl_core::DEFAULT_WINDOW);
-    history.reset(&observation);
-    let mut tally = Tally::default();
-    // The time cap counts the steps after the green light, as TORCS's does.
-    let max_steps = (max_seconds * CONTROL_HZ) as usize + race.countdown_steps();
-    for _ in 0..max_steps {
-        let controls = driver(race.readings(), &history);
-        let Ok(step) = race.drive(&controls, &mut observation) else {
-            break;
-        };
-        if race.record().steps > 0 {
-            tally.step(controls.steer, step.reward);
-        }
-        history.push(&observation);
-        watch(race);
-        if step.done() {
-            break;
-        }
-    }
-    let record = race.record();
-    tally.report(
-        &race.track().name,
-        &record.laps,
-        race.options().laps,
-        record.distance,
-        record.crashed_at,
-    )
-}
-
-/// A race's statistics as its steps go by, wherever they are driven.
-#[derive(Default)]
-pub struct Tally {
-    reward: f64,
-    steers: Vec<f64>,
-}
-
-impl Tally {
-    /// One step, driven with `steer`, that earned `reward`.
-    pub fn step(&mut self, steer: f64, reward: f64) {
-        self.steers.push(steer);
-        self.reward += reward;
-    }
-
-    /// The steps counted so far.
-    pub fn steps(&self) -> usize {
-        self.steers.len()
-    }
-
-    /// The report of a race on `track` that completed `laps` of the `wanted`.
-    pub fn report(
-        &self,
-        track: &str,
-        laps: &[f64],
-        wanted: usize,
-        distance: f64,
-        crashed_at: Option<f64>,
-    ) -> RaceReport {
-        let n = self.steers.len().max(1) as f64;
-        let mean = self.steers.iter().sum::<f64>() / n;
-        let variance = self.steers.iter().map(|s| (s - mean).powi(2)).sum::<f64>() / n;
-        RaceReport {
-            track: track.to_string(),
-            laps: laps.to_vec(),
-            avg_lap: (laps.len() >= wanted).then(|| laps.iter().sum::<f64>() / laps.len() as f64),
-            reward_per_step: self.reward / n,
-            distance,
-            crashed: crashed_at.is_some(),
-            crashed_at,
-            steer_std: variance.sqrt(),
-        }
-    }
 }

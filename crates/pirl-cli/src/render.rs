@@ -1,8 +1,9 @@
 //! `pirl render`: an SVG of a track, and of a race driven on it coloured by speed.
 
-use crate::race::{drive, driver, race_on};
+use crate::race::{driver, race_on};
 use crate::InputError;
 use anyhow::Context;
+use pirl_envs::racing::race;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -38,7 +39,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let mut path: Vec<([f64; 2], f64)> = Vec::new();
     if args.driver != "none" {
         let mut who = driver(&args.driver, &race)?;
-        drive(&mut race, &mut *who, 0, 900.0, &mut |race| {
+        race::run(&mut race, &mut *who, 0, 900.0, &mut |race| {
             path.push((race.car().position, race.car().speed() * 3.6));
         });
     }

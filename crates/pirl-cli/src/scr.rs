@@ -2,10 +2,11 @@
 //! server with the reference driver, a program or an oracle.
 
 use crate::interrupt::requested;
-use crate::race::{driver, print_report, race_on, Tally};
+use crate::race::{driver, print_report, race_on};
 use crate::{InputError, Interrupted};
 use pirl_core::{Env, History};
 use pirl_envs::racing::env::Reward;
+use pirl_envs::racing::race::Tally;
 use pirl_envs::racing::sensors::{Readings, Units};
 use pirl_scr::client::Client;
 use pirl_scr::codec::{ScrAction, ServerMessage};
@@ -150,7 +151,7 @@ pub fn run_drive(args: &DriveArgs) -> anyhow::Result<()> {
                     break;
                 }
                 let history = race_so_far.history.as_ref().expect("seen");
-                let controls = who(&readings, history);
+                let controls = who.controls(&readings, history);
                 let gear = controls
                     .gear
                     .unwrap_or_else(|| race.car_spec().automatic_gear(readings.speed[0]));

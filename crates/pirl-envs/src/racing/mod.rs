@@ -8,6 +8,7 @@
 //! - [`sensors`]: the SCR sensor set and observation scaling.
 //! - [`env`]: `Racing-v0`, the environment.
 //! - [`driver`]: the reference driver.
+//! - [`race`]: a race from the grid with any driver, and its report.
 //! - [`recording`]: recordings of races in real TORCS, and what races are compared by.
 //! - [`shipped`]: the TORCS files built into the library.
 //!
@@ -20,6 +21,7 @@ pub mod driver;
 pub mod env;
 pub mod line;
 pub mod params;
+pub mod race;
 pub mod recording;
 pub mod sensors;
 pub mod shipped;

@@ -3,10 +3,11 @@
 
 use super::report::{figure3, figure4, Blocked, Entry, Imitation, Report, Transfer};
 use super::{Args, Trained, Variant, BLOCKED, EVALUATION_SEED, FAULT_SEEDS, LAPS, MAX_SECONDS};
-use crate::race::{drive, oracle_driver, program_driver, race_on, race_with, Driver, RaceReport};
+use crate::race::{program_driver, race_on, race_with};
 use crate::InputError;
 use pirl_core::History;
 use pirl_envs::racing::env::{Racing, RacingOptions};
+use pirl_envs::racing::race::{self, Driver, PolicyDriver, RaceReport};
 use pirl_envs::racing::sensors::Readings;
 use pirl_lang::{parse_program, Program, Style};
 use pirl_neural::NeuralPolicy;
@@ -20,7 +21,7 @@ enum Who<'a> {
 
 /// A race of `LAPS` laps on `track` with `sensors` blocked with probability `p`, faults drawn
 /// from `seed`; `watch` sees every step.
-fn race(
+fn race_of(
     track: &str,
     who: Who,
     sensors: &[&str],
@@ -35,13 +36,13 @@ fn race(
     };
     let mut race = race_with(track, options)?;
     let mut driver = driver_of(who, &race)?;
-    Ok(drive(&mut race, &mut *driver, seed, MAX_SECONDS, watch))
+    Ok(race::run(&mut race, &mut *driver, seed, MAX_SECONDS, watch))
 }
 
 /// The driver `who` is, for `race`.
-fn driver_of(who: Who, race: &Racing) -> anyhow::Result<Driver> {
+fn driver_of(who: Who, race: &Racing) -> anyhow::Result<Box<dyn Driver>> {
     Ok(match who {
-        Who::Oracle(oracle) => oracle_driver(oracle.clone()),
+        Who::Oracle(oracle) => Box::new(PolicyDriver(oracle.clone())),
         Who::Program(program) => program_driver(program, race).map_err(|e| InputError(e.to_string()))?,
     })
 }
@@ -59,20 +60,20 @@ fn imitation(
         .iter()
         .map(|(_, p)| driver_of(Who::Program(p), &race))
         .collect::<anyhow::Result<Vec<_>>>()?;
-    let mut teacher = oracle_driver(oracle.clone());
+    let mut teacher = PolicyDriver(oracle.clone());
     // Per step: the oracle's steering and throttle, then each program's.
     let mut steps: Vec<Vec<[f64; 2]>> = Vec::new();
     let mut both = |readings: &Readings, history: &History| {
-        let controls = teacher(readings, history);
+        let controls = teacher.controls(readings, history);
         let mut row = vec![[controls.steer, controls.accel]];
         row.extend(copies.iter_mut().map(|copy| {
-            let c = copy(readings, history);
+            let c = copy.controls(readings, history);
             [c.steer, c.accel]
         }));
         steps.push(row);
         controls
     };
-    drive(&mut race, &mut both, EVALUATION_SEED, MAX_SECONDS, &mut |_| {});
+    race::run(&mut race, &mut both, EVALUATION_SEED, MAX_SECONDS, &mut |_| {});
     let r2 = |k: usize, output: usize| {
         let pairs: Vec<(f64, f64)> = steps.iter().map(|row| (row[0][output], row[k][output])).collect();
         r_squared(&pairs)
@@ -121,7 +122,7 @@ pub(super) fn evaluate_track(args: &Args, t: &Trained, report: &mut Report) -> a
             .collect();
     for (k, (label, who, program)) in drivers.into_iter().enumerate() {
         let mut trace = Vec::new();
-        let result = race(track.name, who, &[], 0.0, EVALUATION_SEED, &mut |r| {
+        let result = race_of(track.name, who, &[], 0.0, EVALUATION_SEED, &mut |r| {
             if r.record().laps.is_empty() {
                 trace.push((r.readings().dist_raced.max(0.0), r.controls().steer));
             }
@@ -182,7 +183,7 @@ pub(super) fn evaluate_track(args: &Args, t: &Trained, report: &mut Report) -> a
             ("NDPS", Who::Program(ndps)),
             (PAPER_PROGRAM, Who::Program(&printed)),
         ] {
-            let result = race(transfer, who, &[], 0.0, EVALUATION_SEED, &mut |_| {})?;
+            let result = race_of(transfer, who, &[], 0.0, EVALUATION_SEED, &mut |_| {})?;
             report.transfer.push(Transfer {
                 trained_on: track.name.to_string(),
                 track: transfer.to_string(),
@@ -212,7 +213,7 @@ impl Blocked {
         let mut distances = Vec::new();
         let mut finished = 0;
         for k in 0..FAULT_SEEDS {
-            let result = race(track, who, sensors, p, EVALUATION_SEED + k, &mut |_| {})?;
+            let result = race_of(track, who, sensors, p, EVALUATION_SEED + k, &mut |_| {})?;
             distances.push(result.distance);
             finished += usize::from(result.avg_lap.is_some());
         }

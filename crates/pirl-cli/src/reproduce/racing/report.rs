@@ -4,8 +4,8 @@
 use super::evaluate::PAPER_PROGRAM;
 use super::{BLOCKED, FAULT_SEEDS, TRACKS};
 use crate::plot::{LineChart, Series};
-use crate::race::RaceReport;
 use crate::reproduce::Stage;
+use pirl_envs::racing::race::RaceReport;
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::Path;

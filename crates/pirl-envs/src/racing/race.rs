@@ -1,0 +1,171 @@
+//! A race from the grid to its end, and what it gives: lap times, reward per step, distance,
+//! where it crashed, how much it steered. `pirl race`, `pirl drive`, the SCR server, the
+//! fidelity suite and the racing tables all report races as [`RaceReport`]s.
+//!
+//! ```
+//! use pirl_envs::racing::driver::ReferenceDriver;
+//! use pirl_envs::racing::env::RacingOptions;
+//! use pirl_envs::racing::{race, race_on};
+//!
+//! let options = RacingOptions { laps: 1, ..RacingOptions::default() };
+//! let mut racing = race_on("g-track-1", options).unwrap();
+//! let mut reference = ReferenceDriver::new(racing.track(), racing.car_spec());
+//! let report = race::run(&mut racing, &mut reference, 0, 5.0, &mut |_| {});
+//! assert!(report.distance > 10.0 && !report.crashed && report.avg_lap.is_none());
+//! ```
+
+use super::car::Controls;
+use super::driver::ReferenceDriver;
+use super::env::{Racing, CONTROL_HZ};
+use super::sensors::Readings;
+use pirl_core::{Action, Env, History, Policy, DEFAULT_WINDOW};
+use serde::{Deserialize, Serialize};
+
+/// Whoever chooses the controls of each step: the reference driver reads the SCR readings, a
+/// program or a network the history of observations ([`PolicyDriver`]); any closure of both
+/// is a driver too.
+pub trait Driver {
+    /// The controls after `readings` (SCR units), with `history` the observations so far.
+    fn controls(&mut self, readings: &Readings, history: &History) -> Controls;
+
+    /// How many observations `history` keeps.
+    fn window(&self) -> usize {
+        DEFAULT_WINDOW
+    }
+}
+
+impl<F: FnMut(&Readings, &History) -> Controls> Driver for F {
+    fn controls(&mut self, readings: &Readings, history: &History) -> Controls {
+        self(readings, history)
+    }
+}
+
+impl Driver for ReferenceDriver {
+    fn controls(&mut self, readings: &Readings, _: &History) -> Controls {
+        ReferenceDriver::controls(self, readings)
+    }
+}
+
+/// A policy driving (a program, a trained network): its action `[steer, accel]` or
+/// `[steer, accel, brake]` as the controls, with the automatic gearbox.
+pub struct PolicyDriver<P>(pub P);
+
+impl<P: Policy> Driver for PolicyDriver<P> {
+    fn controls(&mut self, _: &Readings, history: &History) -> Controls {
+        match self.0.act(history) {
+            Action::Continuous(values) => Controls::from_action(&values).unwrap_or_default(),
+            Action::Discrete(_) => Controls::default(),
+        }
+    }
+
+    fn window(&self) -> usize {
+        self.0.window().max(DEFAULT_WINDOW)
+    }
+}
+
+/// What a race gives.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RaceReport {
+    /// The track's name.
+    pub track: String,
+    /// Each completed lap's time (s).
+    pub laps: Vec<f64>,
+    /// Their mean, if every lap was completed.
+    pub avg_lap: Option<f64>,
+    /// Mean reward per step after the green light.
+    pub reward_per_step: f64,
+    /// Metres raced.
+    pub distance: f64,
+    /// Whether the race ended early, and where (metres from the start line).
+    pub crashed: bool,
+    /// See `crashed`.
+    pub crashed_at: Option<f64>,
+    /// Population standard deviation of the steering command over the race.
+    pub steer_std: f64,
+}
+
+/// Races `racing` from the grid (faults drawn from `seed`) until it ends or `max_seconds`
+/// after the green light, `driver` choosing each step's controls; `watch` sees the race after
+/// every step.
+pub fn run(
+    racing: &mut Racing,
+    driver: &mut dyn Driver,
+    seed: u64,
+    max_seconds: f64,
+    watch: &mut dyn FnMut(&Racing),
+) -> RaceReport {
+    let mut observation = vec![0.0; racing.observation_space().dim()];
+    racing.reset(Some(seed), &mut observation);
+    let mut history = History::new(observation.len(), driver.window());
+    history.reset(&observation);
+    let mut tally = Tally::default();
+    // The time cap counts the steps after the green light, as TORCS's does.
+    let max_steps = (max_seconds * CONTROL_HZ) as usize + racing.countdown_steps();
+    for _ in 0..max_steps {
+        let controls = driver.controls(racing.readings(), &history);
+        let Ok(step) = racing.drive(&controls, &mut observation) else {
+            break;
+        };
+        if racing.record().steps > 0 {
+            tally.step(controls.steer, step.reward);
+        }
+        history.push(&observation);
+        watch(racing);
+        if step.done() {
+            break;
+        }
+    }
+    let record = racing.record();
+    tally.report(
+        &racing.track().name,
+        &record.laps,
+        racing.options().laps,
+        record.distance,
+        record.crashed_at,
+    )
+}
+
+/// A race's statistics as its steps go by, wherever they are driven (here, or through SCR).
+#[derive(Clone, Debug, Default)]
+pub struct Tally {
+    reward: f64,
+    steers: Vec<f64>,
+}
+
+impl Tally {
+    /// One step, driven with `steer`, that earned `reward`.
+    pub fn step(&mut self, steer: f64, reward: f64) {
+        self.steers.push(steer);
+        self.reward += reward;
+    }
+
+    /// The steps counted so far.
+    pub fn steps(&self) -> usize {
+        self.steers.len()
+    }
+
+    /// The report of a race on `track` that completed `laps` of the `wanted`, raced `distance`
+    /// metres and crashed at `crashed_at`, if it did.
+    pub fn report(
+        &self,
+        track: &str,
+        laps: &[f64],
+        wanted: usize,
+        distance: f64,
+        crashed_at: Option<f64>,
+    ) -> RaceReport {
+        let n = self.steers.len().max(1) as f64;
+        let mean = self.steers.iter().sum::<f64>() / n;
+        let variance = self.steers.iter().map(|s| (s - mean).powi(2)).sum::<f64>() / n;
+        RaceReport {
+            track: track.to_string(),
+            laps: laps.to_vec(),
+            avg_lap: (laps.len() >= wanted).then(|| laps.iter().sum::<f64>() / laps.len() as f64),
+            reward_per_step: self.reward / n,
+            distance,
+            crashed: crashed_at.is_some(),
+            crashed_at,
+            steer_std: variance.sqrt(),
+        }
+    }
+}
