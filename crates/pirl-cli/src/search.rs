@@ -11,10 +11,8 @@ use anyhow::Context;
 use pirl_core::Oracle;
 use pirl_envs::EnvSpec;
 use pirl_lang::{Sketch, Style};
-use pirl_ndps::{
-    search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, Objective, SearchConfig, SearchError,
-    StopReason, Weighting,
-};
+use pirl_ndps::paper::{self, ClassicFitter};
+use pirl_ndps::{search, Found, Iteration, SearchConfig, SearchError, StopReason};
 use pirl_neural::{env_spec, load_oracle, NeuralPolicy};
 use std::io::Write;
 use std::ops::ControlFlow;
@@ -60,6 +58,15 @@ pub enum FitterArg {
     Bayes,
 }
 
+impl From<FitterArg> for ClassicFitter {
+    fn from(fitter: FitterArg) -> Self {
+        match fitter {
+            FitterArg::Smt => ClassicFitter::MaxSmt,
+            FitterArg::Bayes => ClassicFitter::Bayes,
+        }
+    }
+}
+
 impl FitterArg {
     /// The name in file names and tables.
     pub fn name(self) -> &'static str {
@@ -80,12 +87,14 @@ pub struct Budget {
     pub bound: f64,
 }
 
+/// Table 6's budget.
 impl Default for Budget {
     fn default() -> Self {
+        let paper = paper::classic(ClassicFitter::MaxSmt, Sketch::classic(), 0);
         Self {
-            iterations: 10,
-            reward_episodes: 500,
-            bound: 2.0,
+            iterations: paper.max_iterations,
+            reward_episodes: paper.reward_episodes,
+            bound: paper.bound,
         }
     }
 }
@@ -129,43 +138,13 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The search over a discrete-action sketch with the default budget of `fitter`.
+/// Table 6's search of `fitter` over `sketch`, within `budget`.
 pub fn classic_config(fitter: FitterArg, sketch: Sketch, seed: u64, budget: &Budget) -> SearchConfig {
-    let fitter = match fitter {
-        FitterArg::Smt => Fitter::MaxSmt {
-            options: MaxSmtOptions {
-                rlimit: 300_000,
-                ..MaxSmtOptions::default()
-            },
-            max_histories: 100,
-            tolerance: 0.05,
-        },
-        FitterArg::Bayes => Fitter::Bayes(BayesConfig {
-            initial: 12,
-            iterations: 60,
-            candidates: 1_000,
-            seed: 0,
-        }),
-    };
     SearchConfig {
-        sketch,
-        window: pirl_core::DEFAULT_WINDOW,
-        capacity: 20_000,
-        create_episodes: 10,
-        update_episodes: 5,
-        reward_episodes: budget.reward_episodes,
-        initial_templates: 200,
-        initial_simulated: 200,
-        pool_size: 60,
-        simulated_per_iteration: 10,
         max_iterations: budget.iterations,
-        patience: 3,
-        fitter,
-        weighting: Weighting::QGap,
+        reward_episodes: budget.reward_episodes,
         bound: budget.bound,
-        objective: Objective::MeanReturn,
-        ridge: 0.0,
-        seed,
+        ..paper::classic(fitter.into(), sketch, seed)
     }
 }
 

@@ -23,6 +23,7 @@ mod histories;
 mod least_squares;
 mod linalg;
 mod naive;
+pub mod paper;
 mod scale;
 mod search;
 

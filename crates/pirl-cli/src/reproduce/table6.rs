@@ -12,12 +12,12 @@
 //!   time each stage took.
 
 use super::{oracle_in, reused_search, save_search, SearchRecord, Stage};
-use crate::search::{classic_config, search_into, Budget, FitterArg};
+use crate::search::{search_into, FitterArg};
 use crate::InputError;
 use pirl_core::{rollout, EnvFactory, Policy, ReturnStats};
 use pirl_envs::EnvSpec;
 use pirl_lang::{Program, ProgramPolicy, Sketch, Style};
-use pirl_ndps::{Fitter, SearchConfig};
+use pirl_ndps::{paper, SearchConfig};
 use pirl_neural::{env_spec, NeuralPolicy, OracleConfig};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -54,23 +54,11 @@ impl Args {
     }
 
     fn search_config(&self, fitter: FitterArg) -> SearchConfig {
-        if !self.quick {
-            return classic_config(fitter, Sketch::classic(), self.seed, &Budget::default());
+        if self.quick {
+            paper::classic_smoke(fitter.into(), self.seed)
+        } else {
+            paper::classic(fitter.into(), Sketch::classic(), self.seed)
         }
-        let budget = Budget {
-            iterations: 2,
-            reward_episodes: 5,
-            ..Budget::default()
-        };
-        let sketch = Sketch::classic().with_max_size(16).with_max_ifs(1);
-        let mut config = classic_config(fitter, sketch, self.seed, &budget);
-        config.initial_templates = 20;
-        config.initial_simulated = 3;
-        config.pool_size = 10;
-        if let Fitter::MaxSmt { max_histories, .. } = &mut config.fitter {
-            *max_histories = 40;
-        }
-        config
     }
 }
 

@@ -27,7 +27,7 @@ use crate::InputError;
 use evaluate::evaluate_track;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{Program, Sketch, PID_SKETCH, UNRESTRICTED_SKETCH};
-use pirl_ndps::{naive_search, BayesConfig, Fitter, Objective, SearchConfig, Weighting};
+use pirl_ndps::{naive_search, paper, Objective, SearchConfig};
 use pirl_neural::{NeuralPolicy, OracleConfig};
 use report::{markdown, Report};
 use serde::{Deserialize, Serialize};
@@ -182,34 +182,18 @@ impl Args {
             Variant::NoSketch => Sketch::unrestricted(),
             _ => guide.sketch.clone(),
         };
-        let quick = self.quick;
+        let objective = Objective::LapTime {
+            laps: LAPS,
+            steps_per_second: pirl_envs::racing::env::CONTROL_HZ,
+        };
+        let config = if self.quick {
+            paper::racing_smoke(sketch, objective, self.seed)
+        } else {
+            paper::racing(sketch, objective, self.seed)
+        };
         SearchConfig {
-            sketch,
-            window: pirl_core::DEFAULT_WINDOW,
-            capacity: 30_000,
-            create_episodes: 1,
             update_episodes: usize::from(variant != Variant::NoAug),
-            reward_episodes: 1,
-            initial_templates: if quick { 4 } else { 40 },
-            initial_simulated: if quick { 2 } else { 64 },
-            pool_size: if quick { 4 } else { 40 },
-            simulated_per_iteration: if quick { 2 } else { 40 },
-            max_iterations: if quick { 1 } else { 15 },
-            patience: if quick { 0 } else { 5 },
-            fitter: Fitter::Bayes(BayesConfig {
-                initial: if quick { 4 } else { 10 },
-                iterations: if quick { 4 } else { 30 },
-                candidates: 500,
-                seed: 0,
-            }),
-            weighting: Weighting::Uniform,
-            bound: 2.0,
-            objective: Objective::LapTime {
-                laps: LAPS,
-                steps_per_second: pirl_envs::racing::env::CONTROL_HZ,
-            },
-            ridge: 1e-2,
-            seed: self.seed,
+            ..config
         }
     }
 }

@@ -1,0 +1,129 @@
+//! The paper's searches as named configurations: the budgets `pirl search`, `pirl reproduce
+//! table6` and `pirl reproduce racing` run, for code that wants the same searches. Each is a
+//! plain [`SearchConfig`], to adjust field by field (the racing ablations do: NoAug sets
+//! `update_episodes` to 0, NoIF takes the sketch without `if`s).
+
+use crate::{BayesConfig, Fitter, MaxSmtOptions, Objective, SearchConfig, Weighting};
+use pirl_lang::Sketch;
+
+/// The fitter of the paper's two classic-control searches (Table 6's rows).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ClassicFitter {
+    /// MaxSMT with Z3: NDPS-SMT.
+    MaxSmt,
+    /// Bayesian optimisation: NDPS-BOPT.
+    Bayes,
+}
+
+/// Table 6's search over `sketch` (the classic sketch, `Sketch::classic()`, in the table):
+/// histories from 10 oracle episodes and 5 of each program, 200 templates at the start, pools
+/// of 60 with the 10 closest simulated, at most 10 iterations with a patience of 3, each
+/// reward over 500 episodes, mismatches weighed by the oracle's Q-gap.
+pub fn classic(fitter: ClassicFitter, sketch: Sketch, seed: u64) -> SearchConfig {
+    let fitter = match fitter {
+        ClassicFitter::MaxSmt => Fitter::MaxSmt {
+            options: MaxSmtOptions {
+                rlimit: 300_000,
+                ..MaxSmtOptions::default()
+            },
+            max_histories: 100,
+            tolerance: 0.05,
+        },
+        ClassicFitter::Bayes => Fitter::Bayes(BayesConfig {
+            initial: 12,
+            iterations: 60,
+            candidates: 1_000,
+            seed: 0,
+        }),
+    };
+    SearchConfig {
+        sketch,
+        window: pirl_core::DEFAULT_WINDOW,
+        capacity: 20_000,
+        create_episodes: 10,
+        update_episodes: 5,
+        reward_episodes: 500,
+        initial_templates: 200,
+        initial_simulated: 200,
+        pool_size: 60,
+        simulated_per_iteration: 10,
+        max_iterations: 10,
+        patience: 3,
+        fitter,
+        weighting: Weighting::QGap,
+        bound: 2.0,
+        objective: Objective::MeanReturn,
+        ridge: 0.0,
+        seed,
+    }
+}
+
+/// [`classic`] on a budget that only checks a pipeline end to end (its numbers mean nothing):
+/// a smaller sketch, 2 iterations, rewards over 5 episodes.
+pub fn classic_smoke(fitter: ClassicFitter, seed: u64) -> SearchConfig {
+    let sketch = Sketch::classic().with_max_size(16).with_max_ifs(1);
+    let mut config = SearchConfig {
+        max_iterations: 2,
+        reward_episodes: 5,
+        initial_templates: 20,
+        initial_simulated: 3,
+        pool_size: 10,
+        ..classic(fitter, sketch, seed)
+    };
+    if let Fitter::MaxSmt { max_histories, .. } = &mut config.fitter {
+        *max_histories = 40;
+    }
+    config
+}
+
+/// The racing experiment's search over `sketch` (the PID sketch, `Sketch::pid()`, in the
+/// tables), scoring each program by `objective` (a race's average lap): histories from one
+/// race of the oracle and one of each program, 40 templates at the start with 64 combinations
+/// simulated, pools of 40 all simulated, at most 15 iterations with a patience of 5, θ by
+/// Bayesian optimisation (least squares for the PID gains, with a small ridge).
+pub fn racing(sketch: Sketch, objective: Objective, seed: u64) -> SearchConfig {
+    SearchConfig {
+        sketch,
+        window: pirl_core::DEFAULT_WINDOW,
+        capacity: 30_000,
+        create_episodes: 1,
+        update_episodes: 1,
+        reward_episodes: 1,
+        initial_templates: 40,
+        initial_simulated: 64,
+        pool_size: 40,
+        simulated_per_iteration: 40,
+        max_iterations: 15,
+        patience: 5,
+        fitter: Fitter::Bayes(BayesConfig {
+            initial: 10,
+            iterations: 30,
+            candidates: 500,
+            seed: 0,
+        }),
+        weighting: Weighting::Uniform,
+        bound: 2.0,
+        objective,
+        ridge: 1e-2,
+        seed,
+    }
+}
+
+/// [`racing`] on a budget that only checks a pipeline end to end (its numbers mean nothing).
+pub fn racing_smoke(sketch: Sketch, objective: Objective, seed: u64) -> SearchConfig {
+    SearchConfig {
+        initial_templates: 4,
+        initial_simulated: 2,
+        pool_size: 4,
+        simulated_per_iteration: 2,
+        max_iterations: 1,
+        patience: 0,
+        fitter: Fitter::Bayes(BayesConfig {
+            initial: 4,
+            iterations: 4,
+            candidates: 500,
+            seed: 0,
+        }),
+        ..racing(sketch, objective, seed)
+    }
+}
