@@ -4,7 +4,7 @@ use anyhow::Context;
 use pirl_core::{rollout, Action, ActionSpace, Env, EnvFactory, History, SplitMix64};
 use pirl_envs::{make, EnvOptions, EnvSpec, ENV_IDS};
 use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, ProgramPolicy, Scope, Workspace};
-use pirl_neural::{train_oracle, OracleConfig, Outcome, Progress, RunOptions};
+use pirl_neural::{train_oracle, OracleConfig, Progress, RunOptions, TrainingOutcome};
 use std::time::{Duration, Instant};
 
 #[derive(clap::Args)]
@@ -63,7 +63,7 @@ fn oracles() -> anyhow::Result<()> {
         })?;
         let seconds = started.elapsed().as_secs_f64();
         std::fs::remove_dir_all(&dir).ok();
-        if let Outcome::Trained(trained) = outcome {
+        if let TrainingOutcome::Trained(trained) = outcome {
             outln!(
                 "  {env:<16} {} {:>7} steps {seconds:>7.1} s  greedy 100 episodes {:.2} ± {:.2}",
                 config.algo.name(),
@@ -212,7 +212,7 @@ fn racing(budget: Duration) -> anyhow::Result<()> {
     let mut actions = Vec::new();
     loop {
         let controls = driver.controls(race.readings());
-        let done = race.drive(&controls, &mut observation)?.done();
+        let done = race.step_controls(&controls, &mut observation)?.done();
         actions.push(controls);
         if done {
             break;
@@ -221,7 +221,7 @@ fn racing(budget: Duration) -> anyhow::Result<()> {
     let per_lap = best_time(budget, || {
         race.reset(Some(0), &mut observation);
         for controls in &actions {
-            std::hint::black_box(race.drive(controls, &mut observation).ok());
+            std::hint::black_box(race.step_controls(controls, &mut observation).ok());
         }
     });
     let rate = actions.len() as f64 / per_lap;

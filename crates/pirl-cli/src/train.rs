@@ -10,7 +10,7 @@ use crate::{interrupt, InputError, Interrupted};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
 use pirl_neural::{
-    resume_oracle, train_oracle, Algo, OracleConfig, Outcome, Progress, RunOptions, TrainedOracle,
+    resume_oracle, train_oracle, Algo, OracleConfig, Progress, RunOptions, TrainedOracle, TrainingOutcome,
 };
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -91,13 +91,13 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             ))
             .into());
         }
-        let trained = drive(&config, &args.out, args.checkpoint_every, |options| {
+        let trained = train_with_progress(&config, &args.out, args.checkpoint_every, |options| {
             resume_oracle(options, args.steps)
         })?;
         (config, trained)
     } else {
         let config = configuration(args)?;
-        let trained = drive(&config, &args.out, args.checkpoint_every, |options| {
+        let trained = train_with_progress(&config, &args.out, args.checkpoint_every, |options| {
             train_oracle(&config, args.seed, options)
         })?;
         (config, trained)
@@ -123,17 +123,17 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
 /// does for each oracle it lacks.
 pub fn train_and_record(config: &OracleConfig, seed: u64, dir: &Path) -> anyhow::Result<TrainedOracle> {
     let started = Instant::now();
-    let trained = drive(config, dir, 10_000, |options| train_oracle(config, seed, options))?;
+    let trained = train_with_progress(config, dir, 10_000, |options| train_oracle(config, seed, options))?;
     write_record(dir, config, seed, started.elapsed().as_secs_f64(), &trained)?;
     Ok(trained)
 }
 
 /// Runs `start` with a progress bar and Ctrl-C as a request to stop after a checkpoint.
-fn drive(
+fn train_with_progress(
     config: &OracleConfig,
     dir: &Path,
     checkpoint_every: usize,
-    start: impl FnOnce(RunOptions) -> Result<Outcome, pirl_neural::TrainError>,
+    start: impl FnOnce(RunOptions) -> Result<TrainingOutcome, pirl_neural::TrainError>,
 ) -> anyhow::Result<TrainedOracle> {
     let bar = ProgressBar::new(0);
     bar.set_style(
@@ -171,7 +171,7 @@ fn drive(
     })?;
     bar.finish_and_clear();
     match outcome {
-        Outcome::Interrupted { step } => {
+        TrainingOutcome::Interrupted { step } => {
             eprintln!(
                 "interrupted at step {step}; continue with: pirl train-oracle --env {} --out {} --resume",
                 config.env,
@@ -179,7 +179,7 @@ fn drive(
             );
             Err(Interrupted.into())
         }
-        Outcome::Trained(trained) => Ok(*trained),
+        TrainingOutcome::Trained(trained) => Ok(*trained),
     }
 }
 

@@ -15,7 +15,7 @@ fn race(options: RacingOptions) -> Racing {
 }
 
 /// Drives with the reference driver until the episode ends; every observation.
-fn drive(race: &mut Racing, seed: u64, steps: usize) -> Vec<Vec<f64>> {
+fn observations(race: &mut Racing, seed: u64, steps: usize) -> Vec<Vec<f64>> {
     let mut observation = vec![0.0; race.observation_space().dim()];
     race.reset(Some(seed), &mut observation);
     let mut driver = ReferenceDriver::new(race.track(), race.car_spec());
@@ -42,7 +42,7 @@ fn the_reference_driver_finishes_a_lap_of_cg_speedway_inside_the_track() {
         laps: 1,
         ..RacingOptions::default()
     });
-    let seen = drive(&mut env, 0, 5_000);
+    let seen = observations(&mut env, 0, 5_000);
     let record = env.record();
     assert_eq!(record.laps.len(), 1, "{record:?}");
     assert!(record.crashed_at.is_none());
@@ -65,11 +65,15 @@ fn a_seed_fixes_the_episode_and_faults_blank_their_sensor() {
             ..RacingOptions::default()
         })
     };
-    let first = drive(&mut faulty(), 7, 400);
-    assert_eq!(first, drive(&mut faulty(), 7, 400), "same seed, same episode");
+    let first = observations(&mut faulty(), 7, 400);
+    assert_eq!(
+        first,
+        observations(&mut faulty(), 7, 400),
+        "same seed, same episode"
+    );
     // The reference driver sees the track, not the sensors, so the car moves as without
     // faults; where trackPos reads 0 instead of its value, the sensor failed.
-    let clean = drive(
+    let clean = observations(
         &mut race(RacingOptions {
             laps: 1,
             ..RacingOptions::default()
@@ -96,7 +100,11 @@ fn a_seed_fixes_the_episode_and_faults_blank_their_sensor() {
         (0.2..0.4).contains(&failed),
         "about 30% of trackPos readings fail: {failed}"
     );
-    assert_ne!(first, drive(&mut faulty(), 8, 400), "another seed, other faults");
+    assert_ne!(
+        first,
+        observations(&mut faulty(), 8, 400),
+        "another seed, other faults"
+    );
 }
 
 #[test]
@@ -156,7 +164,7 @@ fn focus_range_finders_answer_once_a_second_within_ninety_degrees() {
         focus: Some(0.0),
         ..Controls::default()
     };
-    env.drive(&ahead, &mut observation).unwrap();
+    env.step_controls(&ahead, &mut observation).unwrap();
     let readings = env.readings().clone();
     // Straight ahead the middle focus ray is the middle track ray (track_9 looks at 0°).
     assert!(readings.focus[2] > 0.0);
@@ -167,20 +175,20 @@ fn focus_range_finders_answer_once_a_second_within_ninety_degrees() {
     // Its neighbours look one and two degrees to either side.
     assert!(readings.focus.iter().all(|&d| d > 0.0 && d <= 200.0));
     // Asked again within the second: no reading.
-    env.drive(&ahead, &mut observation).unwrap();
+    env.step_controls(&ahead, &mut observation).unwrap();
     assert_eq!(env.readings().focus, [-1.0; 5]);
     for _ in 0..48 {
-        env.drive(&Controls::default(), &mut observation).unwrap();
+        env.step_controls(&Controls::default(), &mut observation).unwrap();
     }
-    env.drive(&ahead, &mut observation).unwrap();
+    env.step_controls(&ahead, &mut observation).unwrap();
     assert!(env.readings().focus[2] > 0.0, "a second later it answers again");
     for _ in 0..50 {
-        env.drive(&Controls::default(), &mut observation).unwrap();
+        env.step_controls(&Controls::default(), &mut observation).unwrap();
     }
     let beyond = Controls {
         focus: Some(120.0),
         ..Controls::default()
     };
-    env.drive(&beyond, &mut observation).unwrap();
+    env.step_controls(&beyond, &mut observation).unwrap();
     assert_eq!(env.readings().focus, [-1.0; 5], "beyond 90 degrees");
 }

@@ -1,5 +1,5 @@
 //! The reference interpreter: what programs mean, written once over any [`Arithmetic`] and any
-//! source of [`Readings`].
+//! [`ReadingSource`] (a history, or symbolic terms).
 //!
 //! Over float64 ([`Expr::eval`] on one [`History`]) it is the definition the batch evaluator in
 //! [`crate::batch`] must agree with (a property test holds it to that): IEEE arithmetic, so
@@ -92,7 +92,7 @@ pub trait Arithmetic {
 ///
 /// Both branches of an `if` and both sides of `and`/`or` are always evaluated, so errors do not
 /// hide behind a branch not taken.
-pub trait Readings<N> {
+pub trait ReadingSource<N> {
     /// The history's window: how many readings of each sensor a sequence holds.
     fn window(&self) -> usize;
     /// The channel a sensor reference reads.
@@ -148,7 +148,7 @@ impl Arithmetic for Float64 {
     }
 }
 
-impl Readings<f64> for Scope<'_> {
+impl ReadingSource<f64> for Scope<'_> {
     fn window(&self) -> usize {
         self.history.window()
     }
@@ -173,7 +173,7 @@ impl Expr {
     }
 
     /// The value of the expression in `arithmetic` over `readings`.
-    pub fn eval_in<A: Arithmetic, R: Readings<A::Num>>(
+    pub fn eval_in<A: Arithmetic, R: ReadingSource<A::Num>>(
         &self,
         arithmetic: &A,
         readings: &R,
@@ -221,7 +221,7 @@ impl Expr {
 /// `fold(+, s) / c` (L the length). In real arithmetic that is the plain sum; in float64 it is
 /// one rounding instead of L, and it is what the batch evaluator computes, to the bit. Only
 /// `(c / s)` is summed element by element. Plain sums add the oldest element first.
-fn fold<A: Arithmetic, R: Readings<A::Num>>(
+fn fold<A: Arithmetic, R: ReadingSource<A::Num>>(
     seq: &Seq,
     tails: usize,
     arithmetic: &A,
@@ -271,7 +271,7 @@ impl Cond {
     }
 
     /// The condition's truth value in `arithmetic` over `readings`.
-    pub fn eval_in<A: Arithmetic, R: Readings<A::Num>>(
+    pub fn eval_in<A: Arithmetic, R: ReadingSource<A::Num>>(
         &self,
         arithmetic: &A,
         readings: &R,
@@ -302,7 +302,7 @@ impl Seq {
     }
 
     /// The sequence's elements in `arithmetic` over `readings`, oldest first.
-    pub fn eval_in<A: Arithmetic, R: Readings<A::Num>>(
+    pub fn eval_in<A: Arithmetic, R: ReadingSource<A::Num>>(
         &self,
         arithmetic: &A,
         readings: &R,

@@ -41,7 +41,7 @@ mod typer;
 pub use ast::{BinOp, CmpOp, Cond, Expr, Header, Output, Program, SensorRef, Seq};
 pub use batch::{CompiledExpr, HistoryBatch, Workspace};
 pub use error::{ParseError, Pos};
-pub use interp::{resolve_sensor, Arithmetic, EvalError, Float64, Readings, Scope};
+pub use interp::{resolve_sensor, Arithmetic, EvalError, Float64, ReadingSource, Scope};
 pub use lexer::MAX_PARAMS;
 pub use parser::{parse_program, MAX_WINDOW};
 pub use policy::{BindError, ProgramPolicy};

@@ -6,7 +6,7 @@
 //! every tensor's presence, type, length and finiteness, and says which is wrong. (Files from
 //! before the checksums, without them, are read unchecked.)
 
-use crate::mlp::{Mlp, Output};
+use crate::mlp::{Mlp, OutputActivation};
 use crate::normalize::Normalizer;
 use crate::td3::Actor;
 use crate::{Network, QNetwork};
@@ -280,8 +280,8 @@ impl Network {
     /// The network `meta` describes, with the parameters under `name`.
     pub fn load(meta: &NetworkMeta, store: &mut Store, name: &str) -> Result<Self, CheckpointError> {
         let (sizes, output) = match meta {
-            NetworkMeta::Q { sizes, .. } => (sizes, Output::Linear),
-            NetworkMeta::Actor { sizes, .. } => (sizes, Output::Tanh),
+            NetworkMeta::Q { sizes, .. } => (sizes, OutputActivation::Linear),
+            NetworkMeta::Actor { sizes, .. } => (sizes, OutputActivation::Tanh),
         };
         if sizes.len() < 2 || sizes.contains(&0) {
             return Err(store.error(format!("network `{name}` has layer sizes {sizes:?}")));

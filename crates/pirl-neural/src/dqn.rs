@@ -9,7 +9,7 @@
 
 use crate::adam::{clip_grad_norm, Adam};
 use crate::checkpoint::{agent_meta, CheckpointError, Store};
-use crate::mlp::{Activations, Mlp, Output};
+use crate::mlp::{Activations, Mlp, OutputActivation};
 use crate::normalize::Normalizer;
 use crate::policy::Network;
 use crate::replay::{Batch, Replay};
@@ -162,7 +162,7 @@ impl DqnAgent {
     /// A fresh agent for observations of `obs_dim` and `actions` actions.
     pub(crate) fn new(config: DqnConfig, obs_dim: usize, actions: usize, rng: &mut SplitMix64) -> Self {
         let sizes = [vec![obs_dim], config.hidden.clone(), vec![actions + 1]].concat();
-        let net = Mlp::new(&sizes, Output::Linear, rng);
+        let net = Mlp::new(&sizes, OutputActivation::Linear, rng);
         Self {
             target: net.clone(),
             adam: Adam::new(net.params.len(), config.lr),

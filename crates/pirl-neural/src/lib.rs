@@ -27,12 +27,12 @@ pub use adam::{clip_grad_norm, Adam};
 pub use checkpoint::{CheckpointError, NetworkMeta, Store};
 pub use config::{Algo, ConfigError, OracleConfig};
 pub use dqn::{DqnConfig, QNetwork};
-pub use mlp::{Activations, Mlp, Output};
+pub use mlp::{Activations, Mlp, OutputActivation};
 pub use normalize::Normalizer;
 pub use nstep::NStep;
 pub use oracle::{
-    env_spec, load_oracle, resume_oracle, save_oracle, train_oracle, OracleManifest, Outcome, RunOptions,
-    TrainedOracle, ORACLE_FILE, TRAIN_STATE_FILE,
+    env_spec, load_oracle, resume_oracle, save_oracle, train_oracle, OracleManifest, RunOptions,
+    TrainedOracle, TrainingOutcome, ORACLE_FILE, TRAIN_STATE_FILE,
 };
 pub use policy::{Network, NeuralPolicy};
 pub use replay::{Batch, Replay};

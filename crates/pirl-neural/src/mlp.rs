@@ -11,18 +11,18 @@ use serde::{Deserialize, Serialize};
 /// The nonlinearity after the last layer (hidden layers use ReLU).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
-pub enum Output {
+pub enum OutputActivation {
     /// No nonlinearity: Q-values, critics.
     Linear,
     /// `tanh`, for actors with bounded actions.
     Tanh,
 }
 
-/// A fully connected network: ReLU between layers, [`Output`] after the last.
+/// A fully connected network: ReLU between layers, [`OutputActivation`] after the last.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mlp {
     sizes: Vec<usize>,
-    output: Output,
+    output: OutputActivation,
     /// Every layer's weights then biases, in layer order.
     pub params: Vec<f32>,
 }
@@ -47,7 +47,7 @@ impl Activations {
 impl Mlp {
     /// A network with layer sizes `sizes` (input first, output last), initialised as PyTorch's
     /// `nn.Linear` is: weights and biases uniform in ±1/√inputs.
-    pub fn new(sizes: &[usize], output: Output, rng: &mut SplitMix64) -> Self {
+    pub fn new(sizes: &[usize], output: OutputActivation, rng: &mut SplitMix64) -> Self {
         assert!(
             sizes.len() >= 2 && sizes.iter().all(|&s| s > 0),
             "a network needs layer sizes"
@@ -68,7 +68,7 @@ impl Mlp {
     }
 
     /// A network with these sizes and parameters (from a checkpoint), if they fit.
-    pub fn from_params(sizes: &[usize], output: Output, params: Vec<f32>) -> Option<Self> {
+    pub fn from_params(sizes: &[usize], output: OutputActivation, params: Vec<f32>) -> Option<Self> {
         let count: usize = sizes.windows(2).map(|w| w[0] * w[1] + w[1]).sum();
         (sizes.len() >= 2 && params.len() == count).then(|| Self {
             sizes: sizes.to_vec(),
@@ -83,7 +83,7 @@ impl Mlp {
     }
 
     /// The output nonlinearity.
-    pub fn output_kind(&self) -> Output {
+    pub fn output_kind(&self) -> OutputActivation {
         self.output
     }
 
@@ -123,8 +123,8 @@ impl Mlp {
             let last = l + 1 == layers;
             match (last, self.output) {
                 (false, _) => out.iter_mut().for_each(|v| *v = v.max(0.0)),
-                (true, Output::Tanh) => out.iter_mut().for_each(|v| *v = v.tanh()),
-                (true, Output::Linear) => {}
+                (true, OutputActivation::Tanh) => out.iter_mut().for_each(|v| *v = v.tanh()),
+                (true, OutputActivation::Linear) => {}
             }
         }
     }
@@ -159,8 +159,10 @@ impl Mlp {
                         *d = 0.0
                     }
                 }),
-                (true, Output::Tanh) => delta.iter_mut().zip(out).for_each(|(d, a)| *d *= 1.0 - a * a),
-                (true, Output::Linear) => {}
+                (true, OutputActivation::Tanh) => {
+                    delta.iter_mut().zip(out).for_each(|(d, a)| *d *= 1.0 - a * a)
+                }
+                (true, OutputActivation::Linear) => {}
             }
             let (weight_grads, bias_grads) =
                 grads[offset..offset + fan_in * fan_out + fan_out].split_at_mut(fan_in * fan_out);
@@ -222,7 +224,7 @@ mod tests {
 
     #[test]
     fn gradients_match_finite_differences() {
-        for output in [Output::Linear, Output::Tanh] {
+        for output in [OutputActivation::Linear, OutputActivation::Tanh] {
             let mut rng = SplitMix64::new(3);
             let net = Mlp::new(&[3, 5, 4, 2], output, &mut rng);
             let batch = 4;

@@ -66,7 +66,7 @@ struct TrainStateManifest {
 
 /// How a run went.
 #[derive(Clone, Debug)]
-pub enum Outcome {
+pub enum TrainingOutcome {
     /// Training finished: the oracle is written and evaluated.
     Trained(Box<TrainedOracle>),
     /// Training stopped on request; `train-state` holds the run at `step`.
@@ -141,13 +141,17 @@ fn spec_of(
 }
 
 /// Trains per `config` from `seed`, checkpointing into `options.dir`.
-pub fn train_oracle(config: &OracleConfig, seed: u64, options: RunOptions) -> Result<Outcome, TrainError> {
+pub fn train_oracle(
+    config: &OracleConfig,
+    seed: u64,
+    options: RunOptions,
+) -> Result<TrainingOutcome, TrainError> {
     train_from(config, seed, options, None)
 }
 
 /// Resumes the run whose state is in `options.dir`, with its own configuration and seed (its
 /// step budget replaced by `total_steps` if given).
-pub fn resume_oracle(options: RunOptions, total_steps: Option<usize>) -> Result<Outcome, TrainError> {
+pub fn resume_oracle(options: RunOptions, total_steps: Option<usize>) -> Result<TrainingOutcome, TrainError> {
     let (manifest, store): (TrainStateManifest, Store) = Store::read(options.dir, TRAIN_STATE_FILE)?;
     check_format(
         &manifest.format,
@@ -183,7 +187,7 @@ fn train_from(
     seed: u64,
     options: RunOptions,
     resume: Option<Snapshot>,
-) -> Result<Outcome, TrainError> {
+) -> Result<TrainingOutcome, TrainError> {
     let spec = env_spec(config)?;
     let probe = spec.make();
     let obs_dim = probe.observation_space().dim();
@@ -195,7 +199,7 @@ fn train_from(
                 .clone()
                 .ok_or_else(|| TrainError::Unsuitable("no [dqn] section".into()))?;
             let agent = DqnAgent::new(dqn, obs_dim, names.len(), &mut init);
-            drive(config, seed, agent, options, resume)
+            run_training(config, seed, agent, options, resume)
         }
         (Algo::Ddpg | Algo::Td3, ActionSpace::Continuous(bounds)) => {
             let ac = config
@@ -209,7 +213,7 @@ fn train_from(
                 bounds.high().to_vec(),
                 &mut init,
             );
-            drive(config, seed, agent, options, resume)
+            run_training(config, seed, agent, options, resume)
         }
         (algo, _) => Err(TrainError::Unsuitable(format!(
             "{} cannot train on {}: DQN needs discrete actions, DDPG and TD3 continuous ones",
@@ -219,13 +223,13 @@ fn train_from(
     }
 }
 
-fn drive<A: Agent>(
+fn run_training<A: Agent>(
     config: &OracleConfig,
     seed: u64,
     mut agent: A,
     options: RunOptions,
     resume: Option<Snapshot>,
-) -> Result<Outcome, TrainError> {
+) -> Result<TrainingOutcome, TrainError> {
     let dir = options.dir;
     std::fs::create_dir_all(dir).map_err(|source| CheckpointError::Io {
         path: dir.to_path_buf(),
@@ -258,7 +262,7 @@ fn drive<A: Agent>(
         resume,
     )?;
     if let Finish::Interrupted { step } = finish {
-        return Ok(Outcome::Interrupted { step });
+        return Ok(TrainingOutcome::Interrupted { step });
     }
     let steps = evaluator.curve.last().map_or(0, |p| p.step);
     let network = evaluator.best_or(agent.model()).to_network();
@@ -274,7 +278,7 @@ fn drive<A: Agent>(
             .max(1),
         seed ^ FINAL_SALT,
     )?;
-    Ok(Outcome::Trained(Box::new(TrainedOracle {
+    Ok(TrainingOutcome::Trained(Box::new(TrainedOracle {
         network,
         curve: evaluator.curve,
         steps,

@@ -10,7 +10,7 @@
 use crate::adam::{clip_grad_norm, Adam};
 use crate::checkpoint::{agent_meta, CheckpointError, Store};
 use crate::dqn::{normalize_rows, soft_update};
-use crate::mlp::{Activations, Mlp, Output};
+use crate::mlp::{Activations, Mlp, OutputActivation};
 use crate::normalize::Normalizer;
 use crate::policy::Network;
 use crate::replay::{Batch, Replay};
@@ -176,7 +176,11 @@ impl Td3Agent {
     ) -> Self {
         let act_dim = low.len();
         let layers = |input, hidden: &[usize], output| [vec![input], hidden.to_vec(), vec![output]].concat();
-        let mut net = Mlp::new(&layers(obs_dim, &config.actor_hidden, act_dim), Output::Tanh, rng);
+        let mut net = Mlp::new(
+            &layers(obs_dim, &config.actor_hidden, act_dim),
+            OutputActivation::Tanh,
+            rng,
+        );
         let biases = net.params.len() - act_dim;
         for (b, shift) in net.params[biases..].iter_mut().zip(&config.output_bias) {
             *b += shift;
@@ -192,7 +196,7 @@ impl Td3Agent {
             .map(|_| {
                 Mlp::new(
                     &layers(obs_dim + act_dim, &config.critic_hidden, 1),
-                    Output::Linear,
+                    OutputActivation::Linear,
                     rng,
                 )
             })

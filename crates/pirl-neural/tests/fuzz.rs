@@ -11,8 +11,8 @@
 
 use pirl_core::{History, Policy, SplitMix64};
 use pirl_neural::{
-    load_oracle, save_oracle, Mlp, Network, NeuralPolicy, Normalizer, OracleConfig, OracleManifest, Output,
-    QNetwork,
+    load_oracle, save_oracle, Mlp, Network, NeuralPolicy, Normalizer, OracleConfig, OracleManifest,
+    OutputActivation, QNetwork,
 };
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};
@@ -25,7 +25,7 @@ fn original() -> &'static (Vec<u8>, Vec<u8>) {
     FILES.get_or_init(|| {
         let dir = scratch();
         let network = Network::Q(QNetwork {
-            net: Mlp::new(&[4, 8, 3], Output::Linear, &mut SplitMix64::new(7)),
+            net: Mlp::new(&[4, 8, 3], OutputActivation::Linear, &mut SplitMix64::new(7)),
             normalizer: Normalizer::identity(4),
         });
         save_oracle(

@@ -2,8 +2,8 @@
 
 use pirl_core::{rollout, EnvFactory, History, Policy, ReturnStats, SplitMix64};
 use pirl_neural::{
-    load_oracle, resume_oracle, save_oracle, train_oracle, Network, NeuralPolicy, OracleConfig, Outcome,
-    Progress, RunOptions, TrainedOracle,
+    load_oracle, resume_oracle, save_oracle, train_oracle, Network, NeuralPolicy, OracleConfig, Progress,
+    RunOptions, TrainedOracle, TrainingOutcome,
 };
 use std::path::{Path, PathBuf};
 
@@ -23,7 +23,7 @@ fn tiny(env: &str, steps: usize) -> OracleConfig {
     config
 }
 
-fn train(config: &OracleConfig, seed: u64, dir: &Path, stop_after: Option<usize>) -> Outcome {
+fn train(config: &OracleConfig, seed: u64, dir: &Path, stop_after: Option<usize>) -> TrainingOutcome {
     let mut progress = |p: &Progress| stop_after.is_none_or(|limit| p.step < limit);
     let options = RunOptions {
         dir,
@@ -34,10 +34,10 @@ fn train(config: &OracleConfig, seed: u64, dir: &Path, stop_after: Option<usize>
     train_oracle(config, seed, options).unwrap()
 }
 
-fn trained(outcome: Outcome) -> TrainedOracle {
+fn trained(outcome: TrainingOutcome) -> TrainedOracle {
     match outcome {
-        Outcome::Trained(t) => *t,
-        Outcome::Interrupted { step } => panic!("interrupted at {step}"),
+        TrainingOutcome::Trained(t) => *t,
+        TrainingOutcome::Interrupted { step } => panic!("interrupted at {step}"),
     }
 }
 
@@ -120,7 +120,7 @@ fn a_resumed_run_is_the_run_that_was_not_interrupted() {
         let config = tiny(env, 2_000);
         let (whole, parts) = (scratch_dir("whole"), scratch_dir("parts"));
         let uninterrupted = trained(train(&config, 5, &whole, None));
-        let Outcome::Interrupted { step } = train(&config, 5, &parts, Some(900)) else {
+        let TrainingOutcome::Interrupted { step } = train(&config, 5, &parts, Some(900)) else {
             panic!("{env}: the run should stop when asked")
         };
         assert!(

@@ -160,7 +160,7 @@ impl Server {
                     (client, angles) = self.await_handshake(stop, warn)?;
                     continue 'race;
                 }
-                let done = match self.race.drive(&action.controls(), &mut observation) {
+                let done = match self.race.step_controls(&action.controls(), &mut observation) {
                     Ok(step) => step.done(),
                     Err(_) => true,
                 };

@@ -151,7 +151,7 @@ fn hostile_packets_are_counted_and_never_take_over() {
         ..Default::default()
     };
     for _ in 0..30 {
-        race.drive(&controls, &mut observation).unwrap();
+        race.step_controls(&controls, &mut observation).unwrap();
     }
     assert_eq!(last.unwrap().as_ref(), race.readings(), "only the client drove");
 }
@@ -206,7 +206,7 @@ fn a_race_s_sensors_cross_the_wire_exactly() {
             "{text}"
         );
         let controls = driver.controls(race.readings());
-        if race.drive(&controls, &mut observation).unwrap().done() {
+        if race.step_controls(&controls, &mut observation).unwrap().done() {
             break;
         }
     }

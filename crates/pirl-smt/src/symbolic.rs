@@ -1,6 +1,6 @@
 //! Symbolic execution: the interpreter of `pirl-lang` run over Z3 real terms.
 //!
-//! [`Reals`] is the interpreter's [`Arithmetic`] in Z3 reals and [`Terms`] its [`Readings`], so a
+//! [`Reals`] is the interpreter's [`Arithmetic`] in Z3 reals and [`Terms`] its [`ReadingSource`], so a
 //! program or template means here exactly what it means when it runs, `peek`, `tl` and the
 //! folds included. Readings and
 //! parameters are whatever terms the caller supplies: constants of a concrete history with θ
@@ -9,7 +9,7 @@
 
 use crate::number::real;
 use pirl_core::History;
-use pirl_lang::{resolve_sensor, Arithmetic, BinOp, CmpOp, EvalError, Expr, Readings, SensorRef};
+use pirl_lang::{resolve_sensor, Arithmetic, BinOp, CmpOp, EvalError, Expr, ReadingSource, SensorRef};
 use z3::ast::{Bool, Real};
 
 /// Z3's real arithmetic, exact, optionally with a margin on comparisons.
@@ -84,7 +84,7 @@ pub struct Terms<'a> {
     pub params: &'a [Real],
 }
 
-impl Readings<Real> for Terms<'_> {
+impl ReadingSource<Real> for Terms<'_> {
     fn window(&self) -> usize {
         self.window
     }

@@ -300,7 +300,7 @@ impl Racing {
 
     /// Advances one control step with full controls (gear and clutch included), as the SCR
     /// protocol drives the car.
-    pub fn drive(&mut self, controls: &Controls, observation: &mut [f64]) -> Result<Step, EnvError> {
+    pub fn step_controls(&mut self, controls: &Controls, observation: &mut [f64]) -> Result<Step, EnvError> {
         if !self.running {
             return Err(EnvError::NeedsReset("Racing-v0".into()));
         }
@@ -593,6 +593,6 @@ impl Env for Racing {
                 action: action.clone(),
             });
         };
-        self.drive(&controls, observation)
+        self.step_controls(&controls, observation)
     }
 }

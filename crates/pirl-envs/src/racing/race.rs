@@ -103,7 +103,7 @@ pub fn run(
     let max_steps = (max_seconds * CONTROL_HZ) as usize + racing.countdown_steps();
     for _ in 0..max_steps {
         let controls = driver.controls(racing.readings(), &history);
-        let Ok(step) = racing.drive(&controls, &mut observation) else {
+        let Ok(step) = racing.step_controls(&controls, &mut observation) else {
             break;
         };
         if racing.record().steps > 0 {

@@ -174,7 +174,7 @@ impl Recording {
         race.reset(Some(0), &mut observation);
         let mut seen = vec![race.readings().clone()];
         for action in rows.iter().map_while(|row| row.action) {
-            match race.drive(&action, &mut observation) {
+            match race.step_controls(&action, &mut observation) {
                 Ok(step) => {
                     seen.push(race.readings().clone());
                     if step.done() {

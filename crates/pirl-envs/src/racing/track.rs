@@ -34,7 +34,7 @@ pub enum TrackError {
 
 /// A piece of the centre line.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Shape {
+pub enum SegmentShape {
     /// A straight.
     Straight,
     /// A circular arc around `center` of `radius`, turning left or right.
@@ -54,7 +54,7 @@ pub struct Segment {
     /// The name of the TORCS segment it belongs to.
     pub name: String,
     /// Its shape.
-    pub shape: Shape,
+    pub shape: SegmentShape,
     /// Distance from the start line to its beginning, along the centre line.
     pub start: f64,
     /// Its length along the centre line.
@@ -263,7 +263,7 @@ impl Track {
             let ripple = surface.map(|s| s.ripple);
             let kind = section.string("type").ok_or_else(|| at("has no `type`"))?;
             // The pieces of this TORCS segment: shape, length, end heading, end point.
-            let mut pieces: Vec<(Shape, f64, f64, [f64; 2])> = Vec::new();
+            let mut pieces: Vec<(SegmentShape, f64, f64, [f64; 2])> = Vec::new();
             match kind {
                 "str" => {
                     let length = section
@@ -274,7 +274,7 @@ impl Track {
                         origin[0] + length * heading.cos(),
                         origin[1] + length * heading.sin(),
                     ];
-                    pieces.push((Shape::Straight, length, heading, end));
+                    pieces.push((SegmentShape::Straight, length, heading, end));
                 }
                 "lft" | "rgt" => {
                     let left = kind == "lft";
@@ -322,7 +322,7 @@ impl Track {
                             center[1] - r * end_heading.cos() * sign,
                         ];
                         pieces.push((
-                            Shape::Arc {
+                            SegmentShape::Arc {
                                 center,
                                 radius: r,
                                 left,
@@ -395,14 +395,14 @@ impl Track {
     pub fn point(&self, i: usize, along: f64, across: f64) -> [f64; 2] {
         let segment = &self.segments[i];
         match segment.shape {
-            Shape::Straight => {
+            SegmentShape::Straight => {
                 let (s, c) = segment.heading.sin_cos();
                 [
                     segment.origin[0] + along * c - across * s,
                     segment.origin[1] + along * s + across * c,
                 ]
             }
-            Shape::Arc { center, radius, left } => {
+            SegmentShape::Arc { center, radius, left } => {
                 let sign = if left { 1.0 } else { -1.0 };
                 let heading = segment.heading + sign * along / radius;
                 let r = radius - sign * across;
@@ -446,8 +446,8 @@ impl Track {
     pub fn heading_at(&self, i: usize, along: f64) -> f64 {
         let segment = &self.segments[i];
         match segment.shape {
-            Shape::Straight => segment.heading,
-            Shape::Arc { radius, left, .. } => {
+            SegmentShape::Straight => segment.heading,
+            SegmentShape::Arc { radius, left, .. } => {
                 segment.heading + if left { 1.0 } else { -1.0 } * along / radius
             }
         }
@@ -485,12 +485,12 @@ impl Track {
     fn project(&self, i: usize, p: [f64; 2]) -> Option<(Location, f64)> {
         let segment = &self.segments[i];
         let (along, to_middle) = match segment.shape {
-            Shape::Straight => {
+            SegmentShape::Straight => {
                 let (s, c) = segment.heading.sin_cos();
                 let d = [p[0] - segment.origin[0], p[1] - segment.origin[1]];
                 (d[0] * c + d[1] * s, -d[0] * s + d[1] * c)
             }
-            Shape::Arc { center, radius, left } => {
+            SegmentShape::Arc { center, radius, left } => {
                 let sign = if left { 1.0 } else { -1.0 };
                 let d = [p[0] - center[0], p[1] - center[1]];
                 let distance = (d[0] * d[0] + d[1] * d[1]).sqrt();
@@ -579,7 +579,7 @@ impl Track {
     fn ray_hits_edge(&self, i: usize, p: [f64; 2], d: [f64; 2], across: f64) -> Option<f64> {
         let segment = &self.segments[i];
         match segment.shape {
-            Shape::Straight => {
+            SegmentShape::Straight => {
                 let (s, c) = segment.heading.sin_cos();
                 let o = [segment.origin[0] - across * s, segment.origin[1] + across * c];
                 let t_dir = [c, s];
@@ -593,7 +593,7 @@ impl Track {
                 let u = (w[0] * d[1] - w[1] * d[0]) / denominator;
                 (t > 0.0 && (0.0..=segment.length).contains(&u)).then_some(t)
             }
-            Shape::Arc { center, radius, left } => {
+            SegmentShape::Arc { center, radius, left } => {
                 let sign = if left { 1.0 } else { -1.0 };
                 let r = radius - sign * across;
                 let w = [p[0] - center[0], p[1] - center[1]];

@@ -1,6 +1,6 @@
 //! What the search's tests share.
 
-use pirl_neural::{train_oracle, NeuralPolicy, OracleConfig, Outcome, Progress, RunOptions};
+use pirl_neural::{train_oracle, NeuralPolicy, OracleConfig, Progress, RunOptions, TrainingOutcome};
 
 /// A CartPole oracle trained for `steps` steps from seed 0 (CartPole's default configuration
 /// solves it within a few thousand), its files written to a scratch directory named `tag`.
@@ -15,7 +15,7 @@ pub fn cartpole_oracle(steps: usize, tag: &str) -> NeuralPolicy {
         final_episodes: 5,
         progress: &mut go_on,
     };
-    let Outcome::Trained(trained) = train_oracle(&config, 0, options).unwrap() else {
+    let TrainingOutcome::Trained(trained) = train_oracle(&config, 0, options).unwrap() else {
         panic!("not interrupted")
     };
     std::fs::remove_dir_all(&dir).unwrap();
