@@ -17,6 +17,22 @@ pub enum HistoryError {
     /// The environment refused a step.
     #[error(transparent)]
     Env(#[from] EnvError),
+    /// The oracle answered with an action of another kind or size than the environment's, or
+    /// with a value that is not finite.
+    #[error("the oracle's action {action:?} is not one of the environment's ({expected})")]
+    OracleAction {
+        /// What the oracle answered.
+        action: Action,
+        /// What the environment takes.
+        expected: String,
+    },
+    /// The oracle's action values are not one finite number per action, at every history or
+    /// at none.
+    #[error("the oracle's action values must be {actions} finite numbers, at every history or at none")]
+    ActionValues {
+        /// How many actions the environment has.
+        actions: usize,
+    },
     /// The program reads another window than the set stores.
     #[error("the program reads histories of {program} steps, but the set keeps {set}")]
     WindowMismatch {
@@ -172,19 +188,28 @@ impl LabelledHistories {
         seed: u64,
     ) -> Result<(), HistoryError> {
         let mut env = spec.make();
+        let mut refused = None;
         for episode in 0..episodes {
             let episode_seed = pirl_core::episode_seed(seed, episode as u64);
             run_episode(&mut env, driver, episode_seed, |history, _, _| {
-                self.kept.push(history.clone());
+                if refused.is_some() {
+                    return;
+                }
                 let mut oracle = oracle.borrow_mut();
                 let label = oracle.act(history);
                 let values = oracle.action_values(history);
-                push_label(&mut self.labels, label, values);
+                match push_label(&mut self.labels, label, values, self.kept.is_empty()) {
+                    Ok(()) => self.kept.push(history.clone()),
+                    Err(e) => refused = Some(e),
+                }
             })?;
+            if refused.is_some() {
+                break;
+            }
         }
         self.trim();
         self.rebuild();
-        Ok(())
+        refused.map_or(Ok(()), Err)
     }
 
     /// Drops the oldest histories beyond the capacity.
@@ -215,20 +240,44 @@ impl LabelledHistories {
     }
 }
 
-fn push_label(labels: &mut Labels, action: Action, q_values: Option<Vec<f32>>) {
+/// Adds the oracle's label (and action values) for one more history, after checking them
+/// against the labels' kind: `first` says the set is empty, so the values may start or not.
+fn push_label(
+    labels: &mut Labels,
+    action: Action,
+    values: Option<Vec<f32>>,
+    first: bool,
+) -> Result<(), HistoryError> {
     match (labels, action) {
-        (Labels::Discrete { actions, q, .. }, Action::Discrete(a)) => {
-            actions.push(a);
-            if let Some(values) = q_values {
-                q.get_or_insert_with(Vec::new).extend(values);
+        (Labels::Discrete { actions, q, n }, Action::Discrete(a)) if a < *n => {
+            let refused = HistoryError::ActionValues { actions: *n };
+            match (values, q.as_mut()) {
+                (Some(values), _) if values.len() != *n || !values.iter().all(|v| v.is_finite()) => {
+                    return Err(refused)
+                }
+                (Some(values), Some(q)) => q.extend(values),
+                (Some(values), None) if first => *q = Some(values),
+                (None, None) => {}
+                _ => return Err(refused),
             }
+            actions.push(a);
+            Ok(())
         }
-        (Labels::Continuous { outputs }, Action::Continuous(values)) => {
+        (Labels::Continuous { outputs }, Action::Continuous(values))
+            if values.len() == outputs.len() && values.iter().all(|v| v.is_finite()) =>
+        {
             for (column, v) in outputs.iter_mut().zip(values) {
                 column.push(v);
             }
+            Ok(())
         }
-        _ => unreachable!("an oracle acts in its environment's action space"),
+        (labels, action) => Err(HistoryError::OracleAction {
+            action,
+            expected: match labels {
+                Labels::Discrete { n, .. } => format!("one of {n} discrete actions"),
+                Labels::Continuous { outputs } => format!("{} finite numbers", outputs.len()),
+            },
+        }),
     }
 }
 

@@ -2,12 +2,12 @@
 
 mod common;
 
-use pirl_core::{EnvFactory, History, SplitMix64};
+use pirl_core::{Action, EnvFactory, History, SplitMix64};
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, ProgramPolicy, Workspace};
 use pirl_ndps::{
-    discrete_distance, fit, least_squares, linear_params, BayesConfig, FitOptions, Fitter, LabelledHistories,
-    Labels, MaxSmtOptions, Weighting,
+    discrete_distance, fit, least_squares, linear_params, BayesConfig, FitOptions, Fitter, HistoryError,
+    LabelledHistories, Labels, MaxSmtOptions, Weighting,
 };
 
 fn template(text: &str) -> pirl_lang::Expr {
@@ -263,4 +263,28 @@ fn each_weight_is_scaled_by_the_spread_of_the_reading_it_multiplies() {
         (scales[1] - 0.5).abs() < 1e-12 && (scales[2] - 20.0).abs() < 1e-9,
         "{scales:?}"
     );
+}
+
+#[test]
+fn an_oracle_outside_the_action_space_is_refused_not_a_panic() {
+    let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
+    let mut set = LabelledHistories::new(&spec, 5, 1_000);
+    let mut program = ProgramPolicy::new(
+        &parse_program("0").unwrap(),
+        spec.make().observation_space(),
+        spec.make().action_space(),
+    )
+    .unwrap();
+    let mut third_action = |_: &History| Action::Discrete(2);
+    let refused = set.update(&spec, &mut program, &mut third_action, 1, 0);
+    assert!(
+        matches!(refused, Err(HistoryError::OracleAction { .. })),
+        "{refused:?}"
+    );
+    let mut continuous = |_: &History| Action::Continuous(vec![0.5]);
+    let refused = set.update(&spec, &mut program, &mut continuous, 1, 0);
+    assert!(matches!(refused, Err(HistoryError::OracleAction { .. })));
+    assert!(set.is_empty(), "nothing half-labelled is kept");
+    // Driving, an oracle with an action the environment refuses stops at the environment.
+    assert!(set.create(&spec, &mut third_action, 1, 0).is_err());
 }
