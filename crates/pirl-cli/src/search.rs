@@ -5,14 +5,16 @@
 //! iteration).
 
 use crate::plot::{LineChart, Series};
+use crate::reproduce::racing::{race_search, race_spec};
 use crate::show::read_source;
 use crate::{interrupt, InputError, Interrupted};
 use anyhow::Context;
 use pirl_core::Oracle;
 use pirl_envs::EnvSpec;
+use pirl_envs::DEFAULT_TRACK;
 use pirl_lang::{Sketch, Style};
 use pirl_ndps::paper::{self, ClassicFitter};
-use pirl_ndps::{search, Found, Iteration, SearchConfig, SearchError, StopReason};
+use pirl_ndps::{search, Found, Iteration, Objective, SearchConfig, SearchError, StopReason};
 use pirl_neural::{env_spec, load_oracle, NeuralPolicy};
 use std::io::Write;
 use std::ops::ControlFlow;
@@ -35,18 +37,20 @@ pub struct Args {
     /// Where the program and the record go.
     #[arg(long)]
     out: PathBuf,
-    /// A sketch file (default: the classic-control sketch for discrete actions).
+    /// A sketch file (default: the classic-control sketch for discrete actions, the PID sketch
+    /// for a race).
     #[arg(long)]
     sketch: Option<PathBuf>,
-    /// Iterations at most.
-    #[arg(long, default_value_t = Budget::default().iterations, value_parser = crate::args::count)]
-    iterations: usize,
-    /// Episodes each program's reward is averaged over.
-    #[arg(long, default_value_t = Budget::default().reward_episodes, value_parser = crate::args::episodes)]
-    reward_episodes: usize,
-    /// Every template parameter is searched within ±this.
-    #[arg(long, default_value_t = Budget::default().bound, value_parser = crate::args::positive)]
-    bound: f64,
+    /// Iterations at most (default: the paper's budget, 10 for Table 6's tasks, 15 for a race).
+    #[arg(long, value_parser = crate::args::count)]
+    iterations: Option<usize>,
+    /// Episodes each program's reward is averaged over (default: 500; 1 for a race from the
+    /// grid, which is deterministic).
+    #[arg(long, value_parser = crate::args::episodes)]
+    reward_episodes: Option<usize>,
+    /// Every template parameter is searched within ±this (default: 2).
+    #[arg(long, value_parser = crate::args::positive)]
+    bound: Option<f64>,
 }
 
 /// The fitter, as the command line names it.
@@ -77,28 +81,6 @@ impl FitterArg {
     }
 }
 
-/// How hard a search tries, beyond the defaults: what `pirl search` lets a user set.
-pub struct Budget {
-    /// Iterations at most.
-    pub iterations: usize,
-    /// Episodes each program's reward is averaged over.
-    pub reward_episodes: usize,
-    /// Every parameter is searched within ±this.
-    pub bound: f64,
-}
-
-/// Table 6's budget.
-impl Default for Budget {
-    fn default() -> Self {
-        let paper = paper::classic(ClassicFitter::MaxSmt, Sketch::classic(), 0);
-        Self {
-            iterations: paper.max_iterations,
-            reward_episodes: paper.reward_episodes,
-            bound: paper.bound,
-        }
-    }
-}
-
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let _out = crate::lock_out(&args.out)?;
     let (manifest, network) = load_oracle(&args.oracle).map_err(|e| InputError(e.to_string()))?;
@@ -112,40 +94,47 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             .into());
         }
     }
-    let spec = env_spec(&manifest.config)?;
     let sketch = match &args.sketch {
         Some(path) => {
             let (name, text) = read_source(path)?;
-            Sketch::parse(&text).map_err(|e| InputError(format!("{name}:{e}")))?
+            Some(Sketch::parse(&text).map_err(|e| InputError(format!("{name}:{e}")))?)
         }
-        None => Sketch::classic(),
+        None => None,
     };
-    let budget = Budget {
-        iterations: args.iterations,
-        reward_episodes: args.reward_episodes,
-        bound: args.bound,
+    // A racing oracle is imitated on the race the racing tables judge, by their search.
+    let (spec, paper_config) = if manifest.config.env == "Racing-v0" {
+        let track = manifest.config.track.as_deref().unwrap_or(DEFAULT_TRACK);
+        let sketch = sketch.unwrap_or_else(Sketch::pid);
+        (race_spec(track)?, race_search(sketch, args.seed, false))
+    } else {
+        let sketch = sketch.unwrap_or_else(Sketch::classic);
+        let config = paper::classic(args.fitter.into(), sketch, args.seed);
+        (env_spec(&manifest.config)?, config)
     };
-    let config = classic_config(args.fitter, sketch, args.seed, &budget);
+    let config = SearchConfig {
+        max_iterations: args.iterations.unwrap_or(paper_config.max_iterations),
+        reward_episodes: args.reward_episodes.unwrap_or(paper_config.reward_episodes),
+        bound: args.bound.unwrap_or(paper_config.bound),
+        ..paper_config
+    };
     let found = search_into(&spec, &mut NeuralPolicy::new(network), &config, &args.out)?;
+    let score = match config.objective {
+        Objective::MeanReturn => format!(
+            "reward {:.2} over {} episodes",
+            found.reward, config.reward_episodes
+        ),
+        Objective::LapTime { .. } => match config.objective.average_lap(found.reward) {
+            Some(lap) => format!("average lap {lap:.2} s"),
+            None => "the race was not finished".to_string(),
+        },
+    };
     outln!(
-        "{}: reward {:.2} over {} episodes (the search ended: {})\n{}",
+        "{}: {score} (the search ended: {})\n{}",
         spec.id(),
-        found.reward,
-        config.reward_episodes,
         found.stop,
         found.program.to_text(Style::Paper).trim_end()
     );
     Ok(())
-}
-
-/// Table 6's search of `fitter` over `sketch`, within `budget`.
-pub fn classic_config(fitter: FitterArg, sketch: Sketch, seed: u64, budget: &Budget) -> SearchConfig {
-    SearchConfig {
-        max_iterations: budget.iterations,
-        reward_episodes: budget.reward_episodes,
-        bound: budget.bound,
-        ..paper::classic(fitter.into(), sketch, seed)
-    }
 }
 
 /// Runs the search, logging each iteration to stderr and to `out/search.jsonl` as it happens,

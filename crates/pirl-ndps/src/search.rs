@@ -139,6 +139,17 @@ pub enum Objective {
     },
 }
 
+impl Objective {
+    /// Under [`Objective::LapTime`], the average lap (s) a score stands for, if the race was
+    /// finished; `None` for an unfinished or crashed race, and for [`Objective::MeanReturn`].
+    pub fn average_lap(&self, score: f64) -> Option<f64> {
+        match self {
+            Objective::LapTime { .. } if finished(score) => Some(-score),
+            _ => None,
+        }
+    }
+}
+
 /// Under [`Objective::LapTime`], a crash scores this plus a little for each metre's reward.
 const CRASHED: f64 = -1e5;
 /// Under [`Objective::LapTime`], a race cut off by the step limit before its last lap (a
@@ -731,5 +742,12 @@ mod tests {
         assert!(finished(finished_slowly));
         assert!(!finished(cut_off) && !finished(crashed_far));
         assert!(finished_slowly > cut_off && cut_off > cut_off_sooner && cut_off_sooner > crashed_far);
+        let objective = Objective::LapTime {
+            laps,
+            steps_per_second: hz,
+        };
+        assert_eq!(objective.average_lap(finished_slowly), Some(-finished_slowly));
+        assert_eq!(objective.average_lap(cut_off), None);
+        assert_eq!(Objective::MeanReturn.average_lap(-20.0), None);
     }
 }

@@ -4,7 +4,7 @@
 //! reuses what an earlier run of the same settings finished (trained oracles, programs found),
 //! so an interrupted run picks up where it stopped and a finished one re-prints at once.
 
-mod racing;
+pub(crate) mod racing;
 mod table6;
 
 use crate::train::train_and_record;

@@ -182,19 +182,23 @@ impl Args {
             Variant::NoSketch => Sketch::unrestricted(),
             _ => guide.sketch.clone(),
         };
-        let objective = Objective::LapTime {
-            laps: LAPS,
-            steps_per_second: pirl_envs::racing::env::CONTROL_HZ,
-        };
-        let config = if self.quick {
-            paper::racing_smoke(sketch, objective, self.seed)
-        } else {
-            paper::racing(sketch, objective, self.seed)
-        };
         SearchConfig {
             update_episodes: usize::from(variant != Variant::NoAug),
-            ..config
+            ..race_search(sketch, self.seed, self.quick)
         }
+    }
+}
+
+/// The tables' search over `sketch` (on the smoke budget if `quick`), by a race's average lap.
+pub(crate) fn race_search(sketch: Sketch, seed: u64, quick: bool) -> SearchConfig {
+    let objective = Objective::LapTime {
+        laps: LAPS,
+        steps_per_second: pirl_envs::racing::env::CONTROL_HZ,
+    };
+    if quick {
+        paper::racing_smoke(sketch, objective, seed)
+    } else {
+        paper::racing(sketch, objective, seed)
     }
 }
 
@@ -278,7 +282,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             args,
             guide: &guide,
             track: track.name,
-            spec: search_spec(track.name)?,
+            spec: race_spec(track.name)?,
             oracle: &oracle,
             reuse: reused && !args.fresh,
         };
@@ -330,7 +334,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
 /// The environment the searches imitate and race in: the race the tables judge (`LAPS` laps
 /// from a standing start), steering and throttle only (the oracle's actions and the programs'
 /// outputs).
-fn search_spec(track: &str) -> anyhow::Result<EnvSpec> {
+pub(crate) fn race_spec(track: &str) -> anyhow::Result<EnvSpec> {
     let options = EnvOptions {
         track: Some(track.to_string()),
         brake: Some(false),
