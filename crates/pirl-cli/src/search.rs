@@ -14,7 +14,7 @@ use pirl_envs::EnvSpec;
 use pirl_envs::DEFAULT_TRACK;
 use pirl_lang::{Sketch, Style};
 use pirl_ndps::paper::{self, ClassicFitter};
-use pirl_ndps::{search, Found, Iteration, Objective, SearchConfig, SearchError, StopReason};
+use pirl_ndps::{search, Found, Iteration, SearchConfig, SearchError, StopReason};
 use pirl_neural::{env_spec, load_oracle, NeuralPolicy};
 use std::io::Write;
 use std::ops::ControlFlow;
@@ -105,7 +105,9 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let (spec, paper_config) = if manifest.config.env == "Racing-v0" {
         let track = manifest.config.track.as_deref().unwrap_or(DEFAULT_TRACK);
         let sketch = sketch.unwrap_or_else(Sketch::pid);
-        (race_spec(track)?, race_search(sketch, args.seed, false))
+        let spec = race_spec(track)?;
+        let config = race_search(&spec, sketch, args.seed, false);
+        (spec, config)
     } else {
         let sketch = sketch.unwrap_or_else(Sketch::classic);
         let config = paper::classic(args.fitter.into(), sketch, args.seed);
@@ -118,19 +120,11 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         ..paper_config
     };
     let found = search_into(&spec, &mut NeuralPolicy::new(network), &config, &args.out)?;
-    let score = match config.objective {
-        Objective::MeanReturn => format!(
-            "reward {:.2} over {} episodes",
-            found.reward, config.reward_episodes
-        ),
-        Objective::LapTime { .. } => match config.objective.average_lap(found.reward) {
-            Some(lap) => format!("average lap {lap:.2} s"),
-            None => "the race was not finished".to_string(),
-        },
-    };
     outln!(
-        "{}: {score} (the search ended: {})\n{}",
+        "{}: {} over {} episodes (the search ended: {})\n{}",
         spec.id(),
+        config.objective.describe(found.reward),
+        config.reward_episodes,
         found.stop,
         found.program.to_text(Style::Paper).trim_end()
     );

@@ -14,7 +14,7 @@ use pirl_core::{
     ReturnStats, SplitMix64, Step,
 };
 use pirl_lang::{ProgramPolicy, Sketch, Style};
-use pirl_ndps::{search, Fitter, MaxSmtOptions, Objective, SearchConfig, StopReason, Weighting};
+use pirl_ndps::{search, Fitter, MaxSmtOptions, MeanReturn, SearchConfig, StopReason, Weighting};
 use std::ops::ControlFlow;
 
 /// The room: its temperature, and the generator of its starting temperatures.
@@ -125,7 +125,7 @@ fn run() -> (String, StopReason, f64, f64) {
         },
         weighting: Weighting::Uniform,
         bound: 2.0,
-        objective: Objective::MeanReturn,
+        objective: std::sync::Arc::new(MeanReturn),
         ridge: 0.0,
         seed: 0,
     };

@@ -33,8 +33,7 @@ pub use fit::{fit, Fit, FitError, FitOptions, Fitter};
 pub use histories::{HistoryError, LabelledHistories, Labels};
 pub use least_squares::{least_squares, linear_params};
 pub use naive::naive_search;
+pub use pirl_core::{MeanReturn, Objective};
 pub use pirl_smt::MaxSmtOptions;
 pub use scale::parameter_scales;
-pub use search::{
-    search, Candidate, Found, Iteration, Objective, Part, SearchConfig, SearchError, StopReason,
-};
+pub use search::{search, Candidate, Found, Iteration, Part, SearchConfig, SearchError, StopReason};

@@ -101,7 +101,7 @@ pub fn naive_search(
         log.push(entry);
         let wins = match &best {
             None => true,
-            Some((top, top_value)) => better(config.objective, (&candidate, value), (top, *top_value)),
+            Some((top, top_value)) => better(&*config.objective, (&candidate, value), (top, *top_value)),
         };
         if wins {
             best = Some((candidate, value));

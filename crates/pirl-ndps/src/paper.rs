@@ -3,8 +3,10 @@
 //! plain [`SearchConfig`], to adjust field by field (the racing ablations do: NoAug sets
 //! `update_episodes` to 0, NoIF takes the sketch without `if`s).
 
-use crate::{BayesConfig, Fitter, MaxSmtOptions, Objective, SearchConfig, Weighting};
+use crate::{BayesConfig, Fitter, MaxSmtOptions, SearchConfig, Weighting};
+use pirl_core::{MeanReturn, Objective};
 use pirl_lang::Sketch;
+use std::sync::Arc;
 
 /// The fitter of the paper's two classic-control searches (Table 6's rows).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -52,7 +54,7 @@ pub fn classic(fitter: ClassicFitter, sketch: Sketch, seed: u64) -> SearchConfig
         fitter,
         weighting: Weighting::QGap,
         bound: 2.0,
-        objective: Objective::MeanReturn,
+        objective: Arc::new(MeanReturn),
         ridge: 0.0,
         seed,
     }
@@ -77,11 +79,12 @@ pub fn classic_smoke(fitter: ClassicFitter, seed: u64) -> SearchConfig {
 }
 
 /// The racing experiment's search over `sketch` (the PID sketch, `Sketch::pid()`, in the
-/// tables), scoring each program by `objective` (a race's average lap): histories from one
+/// tables), scoring each program by `objective` (a race's average lap, `LapTime` of
+/// `pirl_envs::racing::race`): histories from one
 /// race of the oracle and one of each program, 40 templates at the start with 64 combinations
 /// simulated, pools of 40 all simulated, at most 15 iterations with a patience of 5, θ by
 /// Bayesian optimisation (least squares for the PID gains, with a small ridge).
-pub fn racing(sketch: Sketch, objective: Objective, seed: u64) -> SearchConfig {
+pub fn racing(sketch: Sketch, objective: Arc<dyn Objective>, seed: u64) -> SearchConfig {
     SearchConfig {
         sketch,
         window: pirl_core::DEFAULT_WINDOW,
@@ -110,7 +113,7 @@ pub fn racing(sketch: Sketch, objective: Objective, seed: u64) -> SearchConfig {
 }
 
 /// [`racing`] on a budget that only checks a pipeline end to end (its numbers mean nothing).
-pub fn racing_smoke(sketch: Sketch, objective: Objective, seed: u64) -> SearchConfig {
+pub fn racing_smoke(sketch: Sketch, objective: Arc<dyn Objective>, seed: u64) -> SearchConfig {
     SearchConfig {
         initial_templates: 4,
         initial_simulated: 2,

@@ -33,14 +33,13 @@ use crate::fit::{fit, FitError, FitOptions, Fitter};
 use crate::histories::{HistoryError, LabelledHistories};
 use crate::scale::parameter_scales;
 use crate::{BayesConfig, MaxSmtOptions};
-use pirl_core::{
-    episode_seed, rollout, ActionSpace, Env, EnvError, EnvFactory, Episode, Oracle, ReturnStats,
-};
+use pirl_core::{episode_seed, rollout, ActionSpace, Env, EnvError, EnvFactory, Objective, Oracle};
 use pirl_lang::{
     BindError, Expr, Header, Output, Program, ProgramPolicy, Shape, Sketch, Template, TemplateError,
 };
 use rayon::prelude::*;
 use std::ops::ControlFlow;
+use std::sync::Arc;
 use thiserror::Error;
 
 /// Why a search failed.
@@ -111,55 +110,13 @@ pub struct SearchConfig {
     pub weighting: Weighting,
     /// Every parameter is searched within ±this, by either fitter.
     pub bound: f64,
-    /// What "better" means.
-    pub objective: Objective,
+    /// What "better" means: the mean return (`pirl_core::MeanReturn`), a race's average lap
+    /// (`pirl_envs::racing::race::LapTime`), or any objective of one's own.
+    pub objective: Arc<dyn Objective>,
     /// Least squares' relative ridge on linear gains (0: exact).
     pub ridge: f64,
     /// The seed of histories, rewards and fits.
     pub seed: u64,
-}
-
-/// What the search maximises.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub enum Objective {
-    /// The mean return over the reward episodes.
-    #[default]
-    MeanReturn,
-    /// A race's pace, for episodes that are races of this many laps: a finished race scores
-    /// minus its average lap in seconds; a race still running at the step limit scores less
-    /// than any finish, and a crash less than that (either way, a longer drive more than a
-    /// shorter one). Of two races within a second a lap of each other, the one
-    /// with fewer `if`s is preferred, as the paper prefers it.
-    LapTime {
-        /// Laps in an episode.
-        laps: usize,
-        /// Environment steps per simulated second (racing's control rate), which turn an
-        /// episode's length into seconds.
-        steps_per_second: f64,
-    },
-}
-
-impl Objective {
-    /// Under [`Objective::LapTime`], the average lap (s) a score stands for, if the race was
-    /// finished; `None` for an unfinished or crashed race, and for [`Objective::MeanReturn`].
-    pub fn average_lap(&self, score: f64) -> Option<f64> {
-        match self {
-            Objective::LapTime { .. } if finished(score) => Some(-score),
-            _ => None,
-        }
-    }
-}
-
-/// Under [`Objective::LapTime`], a crash scores this plus a little for each metre's reward.
-const CRASHED: f64 = -1e5;
-/// Under [`Objective::LapTime`], a race cut off by the step limit before its last lap (a
-/// program that crawls) scores this plus a little for each metre's reward: it has no lap time.
-const UNFINISHED: f64 = -5e4;
-
-/// Whether a score under [`Objective::LapTime`] is a finished race's (minus its average lap):
-/// unfinished and crashed races score far below any lap a race could take.
-fn finished(score: f64) -> bool {
-    score > UNFINISHED / 2.0
 }
 
 /// A template with fitted parameters, for one action output.
@@ -329,7 +286,7 @@ pub fn search(
             stop = Some(StopReason::Interrupted);
         }
         log.push(entry);
-        if better(config.objective, (&chosen, chosen_reward), (&best, best_reward)) {
+        if better(&*config.objective, (&chosen, chosen_reward), (&best, best_reward)) {
             (best, best_reward, stale) = (chosen, chosen_reward, 0);
         } else {
             stale += 1;
@@ -462,18 +419,13 @@ pub(crate) fn first_choices(outputs: usize, wanted: usize, available: usize) -> 
     choices
 }
 
-/// Whether `a` (a candidate and its score) is better than `b` under `objective`.
-pub(crate) fn better(objective: Objective, a: (&Candidate, f64), b: (&Candidate, f64)) -> bool {
-    match objective {
-        Objective::MeanReturn => a.1 > b.1,
-        Objective::LapTime { .. } => {
-            let both_finished = finished(a.1) && finished(b.1);
-            if both_finished && (a.1 - b.1).abs() < 1.0 && a.0.ifs() != b.0.ifs() {
-                a.0.ifs() < b.0.ifs()
-            } else {
-                a.1 > b.1
-            }
-        }
+/// Whether `a` (a candidate and its score) is better than `b` under `objective`: the higher
+/// score, or between scores the objective calls close, the one with fewer `if`s.
+pub(crate) fn better(objective: &dyn Objective, a: (&Candidate, f64), b: (&Candidate, f64)) -> bool {
+    if objective.close(a.1, b.1) && a.0.ifs() != b.0.ifs() {
+        a.0.ifs() < b.0.ifs()
+    } else {
+        a.1 > b.1
     }
 }
 
@@ -491,7 +443,7 @@ fn best_by_score(
         let reward = score(spec, &candidate, config)?;
         let wins = match &best {
             None => true,
-            Some((top, top_reward)) => better(config.objective, (&candidate, reward), (top, *top_reward)),
+            Some((top, top_reward)) => better(&*config.objective, (&candidate, reward), (top, *top_reward)),
         };
         if wins {
             best = Some((candidate, reward));
@@ -654,9 +606,7 @@ fn policy_of(
     )
 }
 
-/// The candidate's score over the search's reward episodes: their mean return, or under
-/// [`Objective::LapTime`] the mean of each race's minus average lap (a crash: [`CRASHED`], a
-/// race cut off by the step limit: [`UNFINISHED`], each plus a little for each metre's reward).
+/// The candidate's score over the search's reward episodes, by the search's objective.
 pub(crate) fn score(
     spec: &dyn EnvFactory,
     candidate: &Candidate,
@@ -669,32 +619,7 @@ pub(crate) fn score(
         config.reward_episodes.max(1),
         config.seed ^ REWARD_SALT,
     )?;
-    Ok(match config.objective {
-        Objective::MeanReturn => ReturnStats::of(&episodes).expect("at least one episode").mean,
-        Objective::LapTime {
-            laps,
-            steps_per_second,
-        } => {
-            let each = episodes
-                .iter()
-                .map(|e| race_score(e, spec.max_steps(), laps, steps_per_second));
-            each.sum::<f64>() / episodes.len() as f64
-        }
-    })
-}
-
-/// One race's score under [`Objective::LapTime`]: minus its average lap if it finished its
-/// `laps` before the `max_steps` limit, else [`UNFINISHED`] (cut off by the limit) or
-/// [`CRASHED`] (ended by the environment), each plus a little for each metre's reward.
-fn race_score(race: &Episode, max_steps: usize, laps: usize, steps_per_second: f64) -> f64 {
-    let drive = race.total_reward.max(0.0) * 1e-6;
-    if race.terminated {
-        CRASHED + drive
-    } else if race.length >= max_steps {
-        UNFINISHED + drive
-    } else {
-        -(race.length as f64) / steps_per_second / laps.max(1) as f64
-    }
+    Ok(config.objective.score(&episodes))
 }
 
 fn step_log(
@@ -716,38 +641,5 @@ fn step_log(
             .collect::<Vec<_>>()
             .join("; "),
         reward,
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn race(length: usize, terminated: bool, total_reward: f64) -> Episode {
-        Episode {
-            total_reward,
-            length,
-            terminated,
-        }
-    }
-
-    #[test]
-    fn a_race_cut_off_by_the_step_limit_has_no_lap_time() {
-        let (limit, laps, hz) = (30_000, 3, 50.0);
-        let finished_slowly = race_score(&race(limit - 1, false, 1e5), limit, laps, hz);
-        let cut_off = race_score(&race(limit, false, 5e5), limit, laps, hz);
-        let cut_off_sooner = race_score(&race(limit, false, 4e5), limit, laps, hz);
-        let crashed_far = race_score(&race(20_000, true, 9e5), limit, laps, hz);
-        assert!((finished_slowly + (limit - 1) as f64 / hz / 3.0).abs() < 1e-9);
-        assert!(finished(finished_slowly));
-        assert!(!finished(cut_off) && !finished(crashed_far));
-        assert!(finished_slowly > cut_off && cut_off > cut_off_sooner && cut_off_sooner > crashed_far);
-        let objective = Objective::LapTime {
-            laps,
-            steps_per_second: hz,
-        };
-        assert_eq!(objective.average_lap(finished_slowly), Some(-finished_slowly));
-        assert_eq!(objective.average_lap(cut_off), None);
-        assert_eq!(Objective::MeanReturn.average_lap(-20.0), None);
     }
 }

@@ -6,7 +6,7 @@ mod common;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::Sketch;
 use pirl_ndps::{
-    search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, Objective, SearchConfig, StopReason,
+    search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, MeanReturn, SearchConfig, StopReason,
     Weighting,
 };
 use pirl_neural::NeuralPolicy;
@@ -29,7 +29,7 @@ fn config(fitter: Fitter) -> SearchConfig {
         fitter,
         weighting: Weighting::Uniform,
         bound: 2.0,
-        objective: Objective::MeanReturn,
+        objective: std::sync::Arc::new(MeanReturn),
         ridge: 0.0,
         seed: 7,
     }

@@ -1,6 +1,7 @@
 //! A race from the grid to its end, and what it gives: lap times, reward per step, distance,
 //! where it crashed, how much it steered. `pirl race`, `pirl drive`, the SCR server, the
-//! fidelity suite and the racing tables all report races as [`RaceReport`]s.
+//! fidelity suite and the racing tables all report races as [`RaceReport`]s; a search judges
+//! a program's races by [`LapTime`].
 //!
 //! ```
 //! use pirl_envs::racing::driver::ReferenceDriver;
@@ -18,7 +19,7 @@ use super::car::Controls;
 use super::driver::ReferenceDriver;
 use super::env::{Racing, CONTROL_HZ};
 use super::sensors::Readings;
-use pirl_core::{Action, Env, History, Policy, DEFAULT_WINDOW};
+use pirl_core::{Action, Env, Episode, History, Objective, Policy, DEFAULT_WINDOW};
 use serde::{Deserialize, Serialize};
 
 /// Whoever chooses the controls of each step: the reference driver reads the SCR readings, a
@@ -167,5 +168,100 @@ impl Tally {
             crashed_at,
             steer_std: variance.sqrt(),
         }
+    }
+}
+
+/// A search's objective for races of `laps` laps from the grid, truncated at `max_steps`
+/// steps (the race's own limit, `EnvFactory::max_steps`): a finished race scores minus its
+/// average lap in seconds; a race still running at the limit (a program that crawls) scores
+/// less than any finish, and a crash less than that, a longer drive more than a shorter one
+/// either way. Of two finished races within a second a lap of each other, the simpler program
+/// is preferred, as the paper prefers it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LapTime {
+    /// Laps in a race.
+    pub laps: usize,
+    /// The step limit races are truncated at (countdown included).
+    pub max_steps: usize,
+}
+
+impl LapTime {
+    /// Under this objective, a crash scores this plus a little for each metre's reward.
+    const CRASHED: f64 = -1e5;
+    /// A race cut off by the step limit scores this plus a little for each metre's reward:
+    /// it has no lap time.
+    const UNFINISHED: f64 = -5e4;
+
+    /// The average lap (s) a score stands for, if the race was finished.
+    pub fn average_lap(&self, score: f64) -> Option<f64> {
+        // Unfinished and crashed races score far below any lap a race could take.
+        (score > Self::UNFINISHED / 2.0).then_some(-score)
+    }
+
+    /// One race's score.
+    fn race_score(&self, race: &Episode) -> f64 {
+        let drive = race.total_reward.max(0.0) * 1e-6;
+        if race.terminated {
+            Self::CRASHED + drive
+        } else if race.length >= self.max_steps {
+            Self::UNFINISHED + drive
+        } else {
+            -(race.length as f64) / CONTROL_HZ / self.laps.max(1) as f64
+        }
+    }
+}
+
+impl Objective for LapTime {
+    /// The mean of each race's score.
+    fn score(&self, episodes: &[Episode]) -> f64 {
+        let total: f64 = episodes.iter().map(|race| self.race_score(race)).sum();
+        total / episodes.len().max(1) as f64
+    }
+
+    fn close(&self, a: f64, b: f64) -> bool {
+        self.average_lap(a).is_some() && self.average_lap(b).is_some() && (a - b).abs() < 1.0
+    }
+
+    fn describe(&self, score: f64) -> String {
+        match self.average_lap(score) {
+            Some(lap) => format!("average lap {lap:.2} s"),
+            None => "the race was not finished".to_string(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn race(length: usize, terminated: bool, total_reward: f64) -> Episode {
+        Episode {
+            total_reward,
+            length,
+            terminated,
+        }
+    }
+
+    #[test]
+    fn a_race_cut_off_by_the_step_limit_has_no_lap_time() {
+        let objective = LapTime {
+            laps: 3,
+            max_steps: 30_000,
+        };
+        let score = |length, terminated, reward| objective.score(&[race(length, terminated, reward)]);
+        let finished_slowly = score(29_999, false, 1e5);
+        let cut_off = score(30_000, false, 5e5);
+        let cut_off_sooner = score(30_000, false, 4e5);
+        let crashed_far = score(20_000, true, 9e5);
+        assert!((finished_slowly + 29_999.0 / CONTROL_HZ / 3.0).abs() < 1e-9);
+        assert_eq!(objective.average_lap(finished_slowly), Some(-finished_slowly));
+        assert_eq!(objective.average_lap(cut_off), None);
+        assert_eq!(objective.average_lap(crashed_far), None);
+        assert!(finished_slowly > cut_off && cut_off > cut_off_sooner && cut_off_sooner > crashed_far);
+        assert!(objective.close(-60.0, -60.5) && !objective.close(-60.0, -61.5));
+        assert!(
+            !objective.close(cut_off, cut_off_sooner),
+            "only finished races tie"
+        );
     }
 }

@@ -25,13 +25,16 @@ use crate::search::{record_search, search_into};
 use crate::show::read_source;
 use crate::InputError;
 use evaluate::evaluate_track;
+use pirl_core::EnvFactory;
+use pirl_envs::racing::race::LapTime;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{Program, Sketch, PID_SKETCH, UNRESTRICTED_SKETCH};
-use pirl_ndps::{naive_search, paper, Objective, SearchConfig};
+use pirl_ndps::{naive_search, paper, SearchConfig};
 use pirl_neural::{NeuralPolicy, OracleConfig};
 use report::{markdown, Report};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::Instant;
 
 #[derive(clap::Args)]
@@ -176,7 +179,7 @@ impl Args {
     /// augments them at each iteration and scores it, by its average lap. (The paper drives one
     /// lap for each; a lap from a standing start is not the laps that follow it, and programs
     /// that finish the first crashed in the second.)
-    fn search_config(&self, variant: Variant, guide: &Guide) -> SearchConfig {
+    fn search_config(&self, spec: &EnvSpec, variant: Variant, guide: &Guide) -> SearchConfig {
         let sketch = match variant {
             Variant::NoIf => guide.sketch.clone().with_max_ifs(0),
             Variant::NoSketch => Sketch::unrestricted(),
@@ -184,17 +187,18 @@ impl Args {
         };
         SearchConfig {
             update_episodes: usize::from(variant != Variant::NoAug),
-            ..race_search(sketch, self.seed, self.quick)
+            ..race_search(spec, sketch, self.seed, self.quick)
         }
     }
 }
 
-/// The tables' search over `sketch` (on the smoke budget if `quick`), by a race's average lap.
-pub(crate) fn race_search(sketch: Sketch, seed: u64, quick: bool) -> SearchConfig {
-    let objective = Objective::LapTime {
+/// The tables' search over `sketch` (on the smoke budget if `quick`) in the race `spec`, by
+/// its average lap.
+pub(crate) fn race_search(spec: &EnvSpec, sketch: Sketch, seed: u64, quick: bool) -> SearchConfig {
+    let objective = Arc::new(LapTime {
         laps: LAPS,
-        steps_per_second: pirl_envs::racing::env::CONTROL_HZ,
-    };
+        max_steps: spec.max_steps(),
+    });
     if quick {
         paper::racing_smoke(sketch, objective, seed)
     } else {
@@ -392,7 +396,7 @@ impl Searches<'_> {
             }
         }
         let started = Instant::now();
-        let config = args.search_config(variant, self.guide);
+        let config = args.search_config(&self.spec, variant, self.guide);
         let spec = &self.spec;
         let found = match variant {
             Variant::Naive => record_search(spec, &config, &dir, &mut |report| {

@@ -1,0 +1,37 @@
+//! What a program search maximises.
+
+use crate::{Episode, ReturnStats};
+
+/// What makes one program better than another, judged from the episodes it played (the same
+/// seeded episodes for every program): a higher score is better. A search takes any; pirl
+/// has the mean return ([`MeanReturn`]) and, for races, the average lap
+/// (`pirl_envs::racing::race::LapTime`).
+pub trait Objective: Send + Sync + std::fmt::Debug {
+    /// The score of a program that played `episodes`.
+    fn score(&self, episodes: &[Episode]) -> f64;
+
+    /// Whether two scores are close enough for the simpler program (fewer `if`s) to be
+    /// preferred, as the paper prefers it between lap times within a second. Never, by default.
+    fn close(&self, _a: f64, _b: f64) -> bool {
+        false
+    }
+
+    /// A score in words, for logs and reports.
+    fn describe(&self, score: f64) -> String {
+        format!("score {score:.2}")
+    }
+}
+
+/// The mean return over the episodes: Gymnasium's measure, and Table 6's.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct MeanReturn;
+
+impl Objective for MeanReturn {
+    fn score(&self, episodes: &[Episode]) -> f64 {
+        ReturnStats::of(episodes).map_or(f64::NEG_INFINITY, |stats| stats.mean)
+    }
+
+    fn describe(&self, score: f64) -> String {
+        format!("mean return {score:.2}")
+    }
+}
