@@ -28,9 +28,10 @@ pub struct Args {
     /// The directory of a trained oracle (`pirl train-oracle --out`).
     #[arg(long)]
     oracle: PathBuf,
-    /// How template parameters are fitted.
-    #[arg(long, value_enum, default_value = "smt")]
-    fitter: FitterArg,
+    /// How template parameters are fitted (default: smt; a race's steering and throttle are
+    /// fitted by Bayesian optimisation, as the racing tables fit them).
+    #[arg(long, value_enum)]
+    fitter: Option<FitterArg>,
     /// The search's seed.
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -104,13 +105,22 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     // A racing oracle is imitated on the race the racing tables judge, by their search.
     let (spec, paper_config) = if manifest.config.env == "Racing-v0" {
         let track = manifest.config.track.as_deref().unwrap_or(DEFAULT_TRACK);
+        if args.fitter == Some(FitterArg::Smt) {
+            return Err(InputError(
+                "MaxSMT fits discrete actions; a race's steering and throttle are fitted with \
+                 --fitter bayes"
+                    .into(),
+            )
+            .into());
+        }
         let sketch = sketch.unwrap_or_else(Sketch::pid);
         let spec = race_spec(track)?;
         let config = race_search(&spec, sketch, args.seed, false);
         (spec, config)
     } else {
         let sketch = sketch.unwrap_or_else(Sketch::classic);
-        let config = paper::classic(args.fitter.into(), sketch, args.seed);
+        let fitter = args.fitter.unwrap_or(FitterArg::Smt);
+        let config = paper::classic(fitter.into(), sketch, args.seed);
         (env_spec(&manifest.config)?, config)
     };
     let config = SearchConfig {
