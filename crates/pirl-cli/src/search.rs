@@ -114,7 +114,8 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             .into());
         }
         let sketch = sketch.unwrap_or_else(Sketch::pid);
-        let spec = race_spec(track)?;
+        // The oracle's own actions: with the brake unless it was trained without.
+        let spec = race_spec(track, manifest.config.brake.unwrap_or(true))?;
         let config = race_search(&spec, sketch, args.seed, false);
         (spec, config)
     } else {

@@ -286,7 +286,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             args,
             guide: &guide,
             track: track.name,
-            spec: race_spec(track.name)?,
+            spec: race_spec(track.name, false)?,
             oracle: &oracle,
             reuse: reused && !args.fresh,
         };
@@ -336,12 +336,12 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
 }
 
 /// The environment the searches imitate and race in: the race the tables judge (`LAPS` laps
-/// from a standing start), steering and throttle only (the oracle's actions and the programs'
-/// outputs).
-pub(crate) fn race_spec(track: &str) -> anyhow::Result<EnvSpec> {
+/// from a standing start), with the brake as an action if `brake` (the tables' oracles and
+/// programs steer and throttle only).
+pub(crate) fn race_spec(track: &str, brake: bool) -> anyhow::Result<EnvSpec> {
     let options = EnvOptions {
         track: Some(track.to_string()),
-        brake: Some(false),
+        brake: Some(brake),
         laps: Some(LAPS),
         ..EnvOptions::default()
     };
