@@ -131,11 +131,14 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         ..paper_config
     };
     let found = search_into(&spec, &mut NeuralPolicy::new(network), &config, &args.out)?;
+    let episodes = match config.reward_episodes {
+        1 => "1 episode".to_string(),
+        n => format!("{n} episodes"),
+    };
     outln!(
-        "{}: {} over {} episodes (the search ended: {})\n{}",
+        "{}: {} ({episodes}; the search ended: {})\n{}",
         spec.id(),
         config.objective.describe(found.reward),
-        config.reward_episodes,
         found.stop,
         found.program.to_text(Style::Paper).trim_end()
     );

@@ -85,3 +85,72 @@ fn a_search_writes_a_program_that_eval_runs() {
         .contains("trained on CartPole-v0"));
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// A racing oracle is searched as the racing tables search: the PID sketch, both outputs, the
+/// race from the grid; MaxSMT, which fits discrete actions, is refused.
+#[test]
+fn a_racing_oracle_gets_the_racing_tables_search() {
+    let dir = common::scratch("search-cli", "racing");
+    let (oracle, out) = (dir.join("oracle"), dir.join("search"));
+    let trained = pirl(
+        &[
+            "train-oracle",
+            "--env",
+            "Racing-v0",
+            "--steps",
+            "300",
+            "--out",
+            oracle.to_str().unwrap(),
+        ],
+        "",
+    );
+    assert!(
+        trained.status.success(),
+        "{}",
+        String::from_utf8_lossy(&trained.stderr)
+    );
+    let oracle = oracle.to_str().unwrap();
+    let refused = pirl(
+        &[
+            "search",
+            "--oracle",
+            oracle,
+            "--fitter",
+            "smt",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "",
+    );
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("--fitter bayes"));
+    let searched = pirl(
+        &[
+            "search",
+            "--oracle",
+            oracle,
+            "--iterations",
+            "1",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "",
+    );
+    assert!(
+        searched.status.success(),
+        "{}",
+        String::from_utf8_lossy(&searched.stderr)
+    );
+    let printed = String::from_utf8_lossy(&searched.stdout);
+    assert!(printed.contains("(1 episode; the search ended:"), "{printed}");
+    let program = std::fs::read_to_string(out.join("program.pirl")).unwrap();
+    assert!(
+        program.contains("steer = ") && program.contains("accel = "),
+        "{program}"
+    );
+    assert!(
+        program.contains("h_TrackPos") || program.contains("h_RPM"),
+        "{program}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
