@@ -92,23 +92,7 @@ fn a_search_writes_a_program_that_eval_runs() {
 fn a_racing_oracle_gets_the_racing_tables_search() {
     let dir = common::scratch("search-cli", "racing");
     let (oracle, out) = (dir.join("oracle"), dir.join("search"));
-    let trained = pirl(
-        &[
-            "train-oracle",
-            "--env",
-            "Racing-v0",
-            "--steps",
-            "300",
-            "--out",
-            oracle.to_str().unwrap(),
-        ],
-        "",
-    );
-    assert!(
-        trained.status.success(),
-        "{}",
-        String::from_utf8_lossy(&trained.stderr)
-    );
+    common::tiny_oracle("Racing-v0", 300, &oracle);
     let oracle = oracle.to_str().unwrap();
     let refused = pirl(
         &[

@@ -198,7 +198,7 @@ impl LabelledHistories {
                 let mut oracle = oracle.borrow_mut();
                 let label = oracle.act(history);
                 let values = oracle.action_values(history);
-                match push_label(&mut self.labels, label, values, self.kept.is_empty()) {
+                match push_label(&mut self.labels, label, values) {
                     Ok(()) => self.kept.push(history.clone()),
                     Err(e) => refused = Some(e),
                 }
@@ -241,13 +241,8 @@ impl LabelledHistories {
 }
 
 /// Adds the oracle's label (and action values) for one more history, after checking them
-/// against the labels' kind: `first` says the set is empty, so the values may start or not.
-fn push_label(
-    labels: &mut Labels,
-    action: Action,
-    values: Option<Vec<f32>>,
-    first: bool,
-) -> Result<(), HistoryError> {
+/// against the labels' kind; the first label decides whether the set keeps action values.
+fn push_label(labels: &mut Labels, action: Action, values: Option<Vec<f32>>) -> Result<(), HistoryError> {
     match (labels, action) {
         (Labels::Discrete { actions, q, n }, Action::Discrete(a)) if a < *n => {
             let refused = HistoryError::ActionValues { actions: *n };
@@ -256,7 +251,7 @@ fn push_label(
                     return Err(refused)
                 }
                 (Some(values), Some(q)) => q.extend(values),
-                (Some(values), None) if first => *q = Some(values),
+                (Some(values), None) if actions.is_empty() => *q = Some(values),
                 (None, None) => {}
                 _ => return Err(refused),
             }

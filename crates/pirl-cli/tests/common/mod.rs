@@ -45,17 +45,14 @@ pub fn scratch(test: &str, name: &str) -> PathBuf {
 
 /// Trains a CartPole-v0 oracle on a tiny budget into `out`, as a search's tests need one.
 pub fn tiny_cartpole_oracle(out: &std::path::Path) {
-    let out = out.to_str().unwrap();
+    tiny_oracle("CartPole-v0", 3_000, out);
+}
+
+/// Trains an oracle for `env` with the shipped configuration cut to `steps` steps, into `out`.
+pub fn tiny_oracle(env: &str, steps: usize, out: &std::path::Path) {
+    let (steps, out) = (steps.to_string(), out.to_str().unwrap());
     let trained = pirl(
-        &[
-            "train-oracle",
-            "--env",
-            "CartPole-v0",
-            "--steps",
-            "3000",
-            "--out",
-            out,
-        ],
+        &["train-oracle", "--env", env, "--steps", &steps, "--out", out],
         "",
     );
     assert!(
