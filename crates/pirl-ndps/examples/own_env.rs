@@ -14,7 +14,7 @@ use pirl_core::{
     ReturnStats, SplitMix64, Step,
 };
 use pirl_lang::{ProgramPolicy, Sketch, Style};
-use pirl_ndps::{search, Fitter, MaxSmtOptions, MeanReturn, SearchConfig, StopReason, Weighting};
+use pirl_ndps::{MaxSmtFitter, MaxSmtOptions, MeanReturn, Runner, SearchConfig, StopReason, Weighting};
 use std::ops::ControlFlow;
 
 /// The room: its temperature, and the generator of its starting temperatures.
@@ -118,11 +118,11 @@ fn run() -> (String, StopReason, f64, f64) {
         simulated_per_iteration: 5,
         max_iterations: 3,
         patience: 1,
-        fitter: Fitter::MaxSmt {
+        fitter: std::sync::Arc::new(MaxSmtFitter {
             options: MaxSmtOptions::default(),
             max_histories: 100,
             tolerance: 0.0,
-        },
+        }),
         weighting: Weighting::Uniform,
         bound: 2.0,
         objective: std::sync::Arc::new(MeanReturn),
@@ -130,14 +130,16 @@ fn run() -> (String, StopReason, f64, f64) {
         seed: 0,
     };
     let mut oracle = thermostat;
-    let found = search(&rooms, &mut oracle, &config, &mut |step| {
-        eprintln!(
-            "iteration {}: reward {:.1}: {}",
-            step.iteration, step.reward, step.program
-        );
-        ControlFlow::Continue(())
-    })
-    .expect("the search runs");
+    let found = Runner::new(config)
+        .with_hook(|step| {
+            eprintln!(
+                "iteration {}: reward {:.1}: {}",
+                step.iteration, step.reward, step.program
+            );
+            ControlFlow::Continue(())
+        })
+        .run(&rooms, &mut oracle)
+        .expect("the search runs");
 
     let env = rooms.make();
     let program = ProgramPolicy::new(&found.program, env.observation_space(), env.action_space())

@@ -5,9 +5,10 @@
 //! (from the oracle's rollouts, then DAgger-like from the program's); the imitation distance
 //! ([`discrete_distance`], [`continuous_distance`]); and exact least squares for the
 //! parameters a template is linear in ([`linear_params`], [`least_squares`]); and Bayesian
-//! optimisation in a box ([`minimize`]) for the rest; and [`fit`], which fits a template's θ
-//! with either Bayesian optimisation or MaxSMT ([`Fitter`]); and [`search`], the loop of
-//! Algorithm 1 over a sketch's templates.
+//! optimisation in a box ([`minimize`]) for the rest; the [`Fitter`]s, which fit a template's
+//! θ by Bayesian optimisation ([`BayesFitter`]) or MaxSMT ([`MaxSmtFitter`]); and the
+//! [`Runner`], which runs the loop of Algorithm 1 over a sketch's templates (or the paper's
+//! Naive ablation), with hooks on every step.
 //!
 //! The search takes any source of environments ([`pirl_core::EnvFactory`]: a registry entry,
 //! or `pirl_core::env_factory` over a closure) and any oracle ([`pirl_core::Oracle`]: a trained
@@ -24,16 +25,17 @@ mod least_squares;
 mod linalg;
 mod naive;
 pub mod paper;
+mod run;
 mod scale;
 mod search;
 
 pub use bayes::{minimize, BayesConfig, Minimum};
 pub use distance::{continuous_distance, discrete_distance, Weighting};
-pub use fit::{fit, Fit, FitError, FitOptions, Fitter};
+pub use fit::{BayesFitter, Fit, FitError, FitProblem, Fitter, MaxSmtFitter};
 pub use histories::{HistoryError, LabelledHistories, Labels};
 pub use least_squares::{least_squares, linear_params};
-pub use naive::naive_search;
 pub use pirl_core::{MeanReturn, Objective};
 pub use pirl_smt::MaxSmtOptions;
+pub use run::{Hook, Runner};
 pub use scale::parameter_scales;
-pub use search::{search, Candidate, Found, Iteration, Part, SearchConfig, SearchError, StopReason};
+pub use search::{Candidate, Found, Iteration, Part, SearchConfig, SearchError, StopReason};

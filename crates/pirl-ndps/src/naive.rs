@@ -3,11 +3,10 @@
 //!
 //! Templates are taken smallest first (for several outputs, every combination of each output's
 //! first few); each combination's parameters are optimised jointly, and the best program found
-//! is returned. The budget is the search's: its Bayesian optimisation settings per
-//! combination, and `initial_simulated` combinations.
+//! is returned. The budget: the optimiser's settings per combination, and the search's
+//! `initial_simulated` combinations.
 
 use crate::bayes::minimize;
-use crate::fit::Fitter;
 use crate::search::{
     better, first_choices, program_of, score, templates_for, Candidate, Found, Iteration, Part, SearchConfig,
     SearchError, StopReason,
@@ -16,19 +15,17 @@ use crate::BayesConfig;
 use pirl_core::{episode_seed, EnvFactory};
 use std::ops::ControlFlow;
 
-/// Runs the Naive search on `spec`; `report` sees each combination's result as it comes, and
+/// Runs the Naive search on `spec`, each combination optimised with `optimiser`'s budget
+/// (`Runner::run_naive` does); `report` sees each combination's result as it comes, and
 /// stops the search by returning [`ControlFlow::Break`]. A stop (the report's, or the
 /// process's) returns the best program of the combinations finished, if there is one.
-pub fn naive_search(
+pub(crate) fn naive_search(
     spec: &dyn EnvFactory,
     config: &SearchConfig,
+    optimiser: &BayesConfig,
     report: &mut dyn FnMut(&Iteration) -> ControlFlow<()>,
 ) -> Result<Found, SearchError> {
     let (_, outputs, templates) = templates_for(spec, config)?;
-    let bayes = match &config.fitter {
-        Fitter::Bayes(bayes) => bayes.clone(),
-        Fitter::MaxSmt { .. } => BayesConfig::default(),
-    };
     let combinations = config.initial_simulated.max(1);
     let mut combos = first_choices(outputs, combinations, templates.len());
     combos.sort_by_key(|c| c.iter().map(|&t| templates[t].expr.size()).sum::<usize>());
@@ -76,7 +73,7 @@ pub fn naive_search(
             &vec![0.0; total],
             &BayesConfig {
                 seed: episode_seed(config.seed, i as u64),
-                ..bayes.clone()
+                ..optimiser.clone()
             },
         );
         if pirl_core::stop::requested() {

@@ -3,7 +3,7 @@
 //! plain [`SearchConfig`], to adjust field by field (the racing ablations do: NoAug sets
 //! `update_episodes` to 0, NoIF takes the sketch without `if`s).
 
-use crate::{BayesConfig, Fitter, MaxSmtOptions, SearchConfig, Weighting};
+use crate::{BayesConfig, BayesFitter, Fitter, MaxSmtFitter, MaxSmtOptions, SearchConfig, Weighting};
 use pirl_core::{MeanReturn, Objective};
 use pirl_lang::Sketch;
 use std::sync::Arc;
@@ -22,22 +22,7 @@ pub enum ClassicFitter {
 /// of 60 with the 10 closest simulated, at most 10 iterations with a patience of 3, each
 /// reward over 500 episodes, mismatches weighed by the oracle's Q-gap.
 pub fn classic(fitter: ClassicFitter, sketch: Sketch, seed: u64) -> SearchConfig {
-    let fitter = match fitter {
-        ClassicFitter::MaxSmt => Fitter::MaxSmt {
-            options: MaxSmtOptions {
-                rlimit: 300_000,
-                ..MaxSmtOptions::default()
-            },
-            max_histories: 100,
-            tolerance: 0.05,
-        },
-        ClassicFitter::Bayes => Fitter::Bayes(BayesConfig {
-            initial: 12,
-            iterations: 60,
-            candidates: 1_000,
-            seed: 0,
-        }),
-    };
+    let fitter = classic_fitter(fitter, 100);
     SearchConfig {
         sketch,
         window: pirl_core::DEFAULT_WINDOW,
@@ -61,22 +46,56 @@ pub fn classic(fitter: ClassicFitter, sketch: Sketch, seed: u64) -> SearchConfig
 }
 
 /// [`classic`] on a budget that only checks a pipeline end to end (its numbers mean nothing):
-/// a smaller sketch, 2 iterations, rewards over 5 episodes.
+/// a smaller sketch, 2 iterations, rewards over 5 episodes, MaxSMT on 40 histories.
 pub fn classic_smoke(fitter: ClassicFitter, seed: u64) -> SearchConfig {
     let sketch = Sketch::classic().with_max_size(16).with_max_ifs(1);
-    let mut config = SearchConfig {
+    SearchConfig {
         max_iterations: 2,
         reward_episodes: 5,
         initial_templates: 20,
         initial_simulated: 3,
         pool_size: 10,
+        fitter: classic_fitter(fitter, 40),
         ..classic(fitter, sketch, seed)
-    };
-    if let Fitter::MaxSmt { max_histories, .. } = &mut config.fitter {
-        *max_histories = 40;
     }
-    config
 }
+
+/// Table 6's fitters: MaxSMT on `max_histories` histories, or Bayesian optimisation.
+fn classic_fitter(fitter: ClassicFitter, max_histories: usize) -> Arc<dyn Fitter> {
+    match fitter {
+        ClassicFitter::MaxSmt => Arc::new(MaxSmtFitter {
+            options: MaxSmtOptions {
+                rlimit: 300_000,
+                ..MaxSmtOptions::default()
+            },
+            max_histories,
+            tolerance: 0.05,
+        }),
+        ClassicFitter::Bayes => Arc::new(BayesFitter(BayesConfig {
+            initial: 12,
+            iterations: 60,
+            candidates: 1_000,
+            seed: 0,
+        })),
+    }
+}
+
+/// The racing searches' Bayesian optimisation budget per fit (and per combination of the
+/// Naive ablation).
+pub const RACING_BAYES: BayesConfig = BayesConfig {
+    initial: 10,
+    iterations: 30,
+    candidates: 500,
+    seed: 0,
+};
+
+/// [`RACING_BAYES`] on the smoke budget.
+pub const RACING_SMOKE_BAYES: BayesConfig = BayesConfig {
+    initial: 4,
+    iterations: 4,
+    candidates: 500,
+    seed: 0,
+};
 
 /// The racing experiment's search over `sketch` (the PID sketch, `Sketch::pid()`, in the
 /// tables), scoring each program by `objective` (a race's average lap, `LapTime` of
@@ -98,12 +117,7 @@ pub fn racing(sketch: Sketch, objective: Arc<dyn Objective>, seed: u64) -> Searc
         simulated_per_iteration: 40,
         max_iterations: 15,
         patience: 5,
-        fitter: Fitter::Bayes(BayesConfig {
-            initial: 10,
-            iterations: 30,
-            candidates: 500,
-            seed: 0,
-        }),
+        fitter: Arc::new(BayesFitter(RACING_BAYES)),
         weighting: Weighting::Uniform,
         bound: 2.0,
         objective,
@@ -121,12 +135,7 @@ pub fn racing_smoke(sketch: Sketch, objective: Arc<dyn Objective>, seed: u64) ->
         simulated_per_iteration: 2,
         max_iterations: 1,
         patience: 0,
-        fitter: Fitter::Bayes(BayesConfig {
-            initial: 4,
-            iterations: 4,
-            candidates: 500,
-            seed: 0,
-        }),
+        fitter: Arc::new(BayesFitter(RACING_SMOKE_BAYES)),
         ..racing(sketch, objective, seed)
     }
 }

@@ -29,10 +29,9 @@
 //! average lap.
 
 use crate::distance::Weighting;
-use crate::fit::{fit, FitError, FitOptions, Fitter};
+use crate::fit::{FitError, FitProblem, Fitter};
 use crate::histories::{HistoryError, LabelledHistories};
 use crate::scale::parameter_scales;
-use crate::{BayesConfig, MaxSmtOptions};
 use pirl_core::{episode_seed, rollout, ActionSpace, Env, EnvError, EnvFactory, Objective, Oracle};
 use pirl_lang::{
     BindError, Expr, Header, Output, Program, ProgramPolicy, Shape, Sketch, Template, TemplateError,
@@ -104,8 +103,8 @@ pub struct SearchConfig {
     /// is the paper's `until R_prev >= R`. Each iteration starts from the best program so far,
     /// with the histories grown by its rollouts, so a retry sees a different pool.
     pub patience: usize,
-    /// How θ is fitted.
-    pub fitter: Fitter,
+    /// How θ is fitted: `BayesFitter`, `MaxSmtFitter`, or a fitter of one's own.
+    pub fitter: Arc<dyn Fitter>,
     /// How discrete mismatches are weighed.
     pub weighting: Weighting,
     /// Every parameter is searched within ±this, by either fitter.
@@ -222,11 +221,12 @@ pub struct Found {
 /// Seeds of reward episodes are drawn apart from those of history collection.
 const REWARD_SALT: u64 = 0x5eed_0000_4e3d_0001;
 
-/// Runs NDPS on `spec` imitating `oracle`; `report` sees every step as it happens, and stops
-/// the search by returning [`ControlFlow::Break`]. Once initialisation has chosen a program, a
-/// stop (the report's, or the process's: `pirl_core::stop`) returns the best program so far
-/// with [`StopReason::Interrupted`]; before that, it is [`SearchError::Stopped`].
-pub fn search(
+/// Runs NDPS on `spec` imitating `oracle` (what `Runner::run` does); `report` sees every step
+/// as it happens, and stops the search by returning [`ControlFlow::Break`]. Once
+/// initialisation has chosen a program, a stop (the report's, or the process's:
+/// `pirl_core::stop`) returns the best program so far with [`StopReason::Interrupted`]; before
+/// that, it is [`SearchError::Stopped`].
+pub(crate) fn search(
     spec: &dyn EnvFactory,
     oracle: &mut dyn Oracle,
     config: &SearchConfig,
@@ -517,16 +517,21 @@ fn fit_parts(
         .map(|(i, (output, template, start))| {
             stop_point()?;
             let scales = parameter_scales(&template.expr, sensors, set).map_err(FitError::from)?;
-            let options = FitOptions {
-                low: scales.iter().map(|s| -config.bound * s).collect(),
-                high: scales.iter().map(|s| config.bound * s).collect(),
-                fitter: for_pool(&config.fitter, episode_seed(config.seed, i as u64), config.bound),
-                weighting: config.weighting,
+            let low: Vec<f64> = scales.iter().map(|s| -config.bound * s).collect();
+            let high: Vec<f64> = scales.iter().map(|s| config.bound * s).collect();
+            let found = config.fitter.fit(&FitProblem {
+                template: &template.expr,
+                sensors,
+                set,
+                start,
+                low: &low,
+                high: &high,
+                bound: config.bound,
                 output: *output,
-                scale: 1.0,
+                weighting: config.weighting,
                 ridge: config.ridge,
-            };
-            let found = fit(&template.expr, sensors, set, start, &options)?;
+                seed: episode_seed(config.seed, i as u64),
+            })?;
             Ok(Part {
                 template: template.clone(),
                 theta: found.theta,
@@ -543,28 +548,6 @@ fn stop_point() -> Result<(), SearchError> {
         Err(SearchError::Stopped { iteration: 0 })
     } else {
         Ok(())
-    }
-}
-
-/// The fitter for one fit of a pool: its own seed, and the search's bound on parameters.
-fn for_pool(fitter: &Fitter, seed: u64, bound: f64) -> Fitter {
-    match fitter {
-        Fitter::Bayes(config) => Fitter::Bayes(BayesConfig {
-            seed,
-            ..config.clone()
-        }),
-        Fitter::MaxSmt {
-            options,
-            max_histories,
-            tolerance,
-        } => Fitter::MaxSmt {
-            options: MaxSmtOptions {
-                bound,
-                ..options.clone()
-            },
-            max_histories: *max_histories,
-            tolerance: *tolerance,
-        },
     }
 }
 

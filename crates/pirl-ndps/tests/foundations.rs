@@ -6,8 +6,8 @@ use pirl_core::{Action, EnvFactory, History, SplitMix64};
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{parse_program, CompiledExpr, HistoryBatch, ProgramPolicy, Workspace};
 use pirl_ndps::{
-    discrete_distance, fit, least_squares, linear_params, BayesConfig, FitOptions, Fitter, HistoryError,
-    LabelledHistories, Labels, MaxSmtOptions, Weighting,
+    discrete_distance, least_squares, linear_params, BayesConfig, BayesFitter, FitProblem, Fitter,
+    HistoryError, LabelledHistories, Labels, MaxSmtFitter, MaxSmtOptions, Weighting,
 };
 
 fn template(text: &str) -> pirl_lang::Expr {
@@ -138,16 +138,20 @@ fn bayesian_optimisation_with_least_squares_recovers_a_planted_pid_controller() 
         outputs: vec![outputs_of(&pid, &histories, &planted)],
     };
     let set = LabelledHistories::from_labelled(histories, labels, 10_000).unwrap();
-    let options = FitOptions {
-        low: vec![-100.0, -1.0, -100.0, -100.0],
-        high: vec![100.0, 1.0, 100.0, 100.0],
-        fitter: Fitter::Bayes(BayesConfig::default()),
-        weighting: Weighting::Uniform,
+    let problem = FitProblem {
+        template: &pid,
+        sensors: &names,
+        set: &set,
+        start: &[0.0, 0.0, 0.0, 0.0],
+        low: &[-100.0, -1.0, -100.0, -100.0],
+        high: &[100.0, 1.0, 100.0, 100.0],
+        bound: 100.0,
         output: 0,
-        scale: 1.0,
+        weighting: Weighting::Uniform,
         ridge: 0.0,
+        seed: 0,
     };
-    let found = fit(&pid, &names, &set, &[0.0, 0.0, 0.0, 0.0], &options).unwrap();
+    let found = BayesFitter(BayesConfig::default()).fit(&problem).unwrap();
     // Only the target is searched; the gains follow exactly from it.
     assert!((found.theta[1] - 0.44).abs() < 1e-3, "{found:?}");
     for (got, want) in found.theta.iter().zip(planted) {
@@ -175,30 +179,37 @@ fn planted_rule() -> (pirl_lang::Expr, LabelledHistories) {
     )
 }
 
-fn rule_options(fitter: Fitter) -> FitOptions {
-    FitOptions {
-        low: vec![-1.0, -2.0],
-        high: vec![1.0, 2.0],
-        fitter,
-        weighting: Weighting::Uniform,
-        output: 0,
-        scale: 1.0,
-        ridge: 0.0,
-    }
+const RULE_SENSORS: [&str; 2] = ["TrackPos", "RPM"];
+
+/// Fits the planted rule with `fitter` from `start`, θ within ±1 and ±2.
+fn fit_rule(
+    fitter: &dyn Fitter,
+    rule: &pirl_lang::Expr,
+    set: &LabelledHistories,
+    start: &[f64],
+) -> pirl_ndps::Fit {
+    let sensors = RULE_SENSORS.map(String::from);
+    fitter
+        .fit(&FitProblem {
+            template: rule,
+            sensors: &sensors,
+            set,
+            start,
+            low: &[-1.0, -2.0],
+            high: &[1.0, 2.0],
+            bound: 2.0,
+            output: 0,
+            weighting: Weighting::Uniform,
+            ridge: 0.0,
+            seed: 0,
+        })
+        .unwrap()
 }
 
 #[test]
 fn bayesian_optimisation_reproduces_a_planted_decision_rule() {
     let (rule, set) = planted_rule();
-    let options = rule_options(Fitter::Bayes(BayesConfig::default()));
-    let found = fit(
-        &rule,
-        &["TrackPos".to_string(), "RPM".to_string()],
-        &set,
-        &[0.0, 1.0],
-        &options,
-    )
-    .unwrap();
+    let found = fit_rule(&BayesFitter(BayesConfig::default()), &rule, &set, &[0.0, 1.0]);
     // Any θ with the same threshold -θ0/θ1 (and sign) reproduces the rule; a handful of the
     // 300 histories may sit between a near-equivalent threshold and the planted one.
     assert!(found.distance <= 3.0, "{found:?}");
@@ -208,19 +219,12 @@ fn bayesian_optimisation_reproduces_a_planted_decision_rule() {
 #[test]
 fn maxsmt_reproduces_the_planted_decision_rule_exactly() {
     let (rule, set) = planted_rule();
-    let options = rule_options(Fitter::MaxSmt {
+    let maxsmt = MaxSmtFitter {
         options: MaxSmtOptions::default(),
         max_histories: 300,
         tolerance: 0.0,
-    });
-    let found = fit(
-        &rule,
-        &["TrackPos".to_string(), "RPM".to_string()],
-        &set,
-        &[0.0, 1.0],
-        &options,
-    )
-    .unwrap();
+    };
+    let found = fit_rule(&maxsmt, &rule, &set, &[0.0, 1.0]);
     assert_eq!(found.distance, 0.0, "{found:?}");
 }
 
@@ -228,13 +232,12 @@ fn maxsmt_reproduces_the_planted_decision_rule_exactly() {
 fn a_maxsmt_fit_on_a_coarse_subsample_keeps_a_better_start() {
     let (rule, set) = planted_rule();
     // Three histories cannot pin the threshold down; the planted θ, given as the start, can.
-    let options = rule_options(Fitter::MaxSmt {
+    let maxsmt = MaxSmtFitter {
         options: MaxSmtOptions::default(),
         max_histories: 3,
         tolerance: 0.0,
-    });
-    let names = ["TrackPos".to_string(), "RPM".to_string()];
-    let found = fit(&rule, &names, &set, &[0.3, -1.0], &options).unwrap();
+    };
+    let found = fit_rule(&maxsmt, &rule, &set, &[0.3, -1.0]);
     assert_eq!(found.distance, 0.0, "{found:?}");
 }
 

@@ -6,13 +6,14 @@ mod common;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::Sketch;
 use pirl_ndps::{
-    search, BayesConfig, Fitter, Found, Iteration, MaxSmtOptions, MeanReturn, SearchConfig, StopReason,
-    Weighting,
+    BayesConfig, BayesFitter, Fitter, Found, Iteration, MaxSmtFitter, MaxSmtOptions, MeanReturn, Runner,
+    SearchConfig, StopReason, Weighting,
 };
 use pirl_neural::NeuralPolicy;
 use std::ops::ControlFlow;
+use std::sync::Arc;
 
-fn config(fitter: Fitter) -> SearchConfig {
+fn config(fitter: Arc<dyn Fitter>) -> SearchConfig {
     SearchConfig {
         sketch: Sketch::classic().with_max_size(16).with_max_ifs(1),
         window: 5,
@@ -38,31 +39,33 @@ fn config(fitter: Fitter) -> SearchConfig {
 fn run(oracle: &NeuralPolicy, config: &SearchConfig) -> (Found, Vec<Iteration>) {
     let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
     let mut seen = Vec::new();
-    let found = search(&spec, &mut oracle.clone(), config, &mut |step| {
-        seen.push(step.clone());
-        ControlFlow::Continue(())
-    })
-    .unwrap();
+    let found = Runner::new(config.clone())
+        .with_hook(|step| {
+            seen.push(step.clone());
+            ControlFlow::Continue(())
+        })
+        .run(&spec, &mut oracle.clone())
+        .unwrap();
     (found, seen)
 }
 
 #[test]
 fn the_search_ends_no_worse_than_it_starts_and_repeats_itself() {
     let oracle = common::cartpole_oracle(5_000, "search");
-    let bayes = Fitter::Bayes(BayesConfig {
+    let bayes: Arc<dyn Fitter> = Arc::new(BayesFitter(BayesConfig {
         initial: 6,
         iterations: 10,
         candidates: 300,
         seed: 0,
-    });
-    let maxsmt = Fitter::MaxSmt {
+    }));
+    let maxsmt: Arc<dyn Fitter> = Arc::new(MaxSmtFitter {
         options: MaxSmtOptions {
             rlimit: 200_000,
             ..MaxSmtOptions::default()
         },
         max_histories: 60,
         tolerance: 0.0,
-    };
+    });
     for fitter in [bayes, maxsmt] {
         let config = config(fitter);
         let (found, seen) = run(&oracle, &config);
@@ -85,8 +88,11 @@ fn the_search_ends_no_worse_than_it_starts_and_repeats_itself() {
         let best_logged = found.log.iter().map(|s| s.reward).fold(f64::MIN, f64::max);
         assert_eq!(found.reward, best_logged, "the best program seen is returned");
         eprintln!(
-            "{:?}: {} -> {} with {}",
-            config.fitter, initial, found.reward, found.program
+            "{}: {} -> {} with {}",
+            config.fitter.name(),
+            initial,
+            found.reward,
+            found.program
         );
     }
 }
@@ -95,34 +101,41 @@ fn the_search_ends_no_worse_than_it_starts_and_repeats_itself() {
 fn a_report_that_breaks_stops_the_search() {
     let oracle = common::cartpole_oracle(5_000, "stop");
     let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
-    let config = config(Fitter::Bayes(BayesConfig {
+    let config = config(Arc::new(BayesFitter(BayesConfig {
         initial: 4,
         iterations: 2,
         candidates: 50,
         seed: 0,
-    }));
+    })));
     // Stopped at once: the initial program is the answer.
-    let stopped = search(&spec, &mut oracle.clone(), &config, &mut |_| {
-        ControlFlow::Break(())
-    })
-    .unwrap();
+    let stopped = Runner::new(config.clone())
+        .with_hook(|_| ControlFlow::Break(()))
+        .run(&spec, &mut oracle.clone())
+        .unwrap();
     assert_eq!(stopped.stop, StopReason::Interrupted);
     assert_eq!(stopped.log.len(), 1, "only initialisation ran");
     assert_eq!(stopped.reward, stopped.log[0].reward);
-    // Stopped after the first iteration: the better of the two programs seen.
-    let config = SearchConfig {
-        max_iterations: 10,
-        patience: 10,
-        ..config
-    };
-    let mut stop_after_first = |step: &Iteration| {
+    // Stopped after the first iteration by one hook: the better of the two programs seen, and
+    // the other hook saw every step.
+    let stop_after_first = |step: &Iteration| {
         if step.iteration == 1 {
             ControlFlow::Break(())
         } else {
             ControlFlow::Continue(())
         }
     };
-    let stopped = search(&spec, &mut oracle.clone(), &config, &mut stop_after_first).unwrap();
+    let mut seen = Vec::new();
+    let stopped = Runner::new(config)
+        .with_iteration_limit(10)
+        .with_patience(10)
+        .with_hook(stop_after_first)
+        .with_hook(|step| {
+            seen.push(step.iteration);
+            ControlFlow::Continue(())
+        })
+        .run(&spec, &mut oracle.clone())
+        .unwrap();
+    assert_eq!(seen, stopped.log.iter().map(|s| s.iteration).collect::<Vec<_>>());
     if stopped.log[0].reward < 200.0 {
         assert_eq!(stopped.stop, StopReason::Interrupted);
         assert_eq!(stopped.log.len(), 2);
@@ -134,4 +147,51 @@ fn a_report_that_breaks_stops_the_search() {
             "CartPole's maximum needs no iteration"
         );
     }
+}
+
+/// A fitter of one's own: the paper's Bayesian optimisation, counting its fits.
+#[derive(Debug)]
+struct Counting {
+    inner: BayesFitter,
+    fits: Arc<std::sync::atomic::AtomicUsize>,
+}
+
+impl Fitter for Counting {
+    fn fit(&self, problem: &pirl_ndps::FitProblem<'_>) -> Result<pirl_ndps::Fit, pirl_ndps::FitError> {
+        self.fits.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        self.inner.fit(problem)
+    }
+
+    fn name(&self) -> &str {
+        "counting"
+    }
+}
+
+#[test]
+fn the_runner_fits_with_the_fitter_it_is_given() {
+    let oracle = common::cartpole_oracle(5_000, "fitter");
+    let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
+    let bayes = BayesFitter(BayesConfig {
+        initial: 4,
+        iterations: 2,
+        candidates: 50,
+        seed: 0,
+    });
+    let fits = Arc::new(std::sync::atomic::AtomicUsize::new(0));
+    let counting = Counting {
+        inner: bayes.clone(),
+        fits: fits.clone(),
+    };
+    let found = Runner::new(config(Arc::new(bayes.clone())))
+        .with_iteration_limit(1)
+        .with_fitter(counting)
+        .run(&spec, &mut oracle.clone())
+        .unwrap();
+    assert!(fits.load(std::sync::atomic::Ordering::Relaxed) > 0);
+    // Counting changes nothing else: the same search with the plain fitter finds the same.
+    let plain = Runner::new(config(Arc::new(bayes)))
+        .with_iteration_limit(1)
+        .run(&spec, &mut oracle.clone())
+        .unwrap();
+    assert_eq!(found, plain);
 }
