@@ -16,7 +16,7 @@ impl fmt::Display for Pos {
     }
 }
 
-/// A text that is not a valid program or sketch, with where and why.
+/// A text that is not a valid program, sketch or property file, with where and why.
 #[derive(Clone, Debug, Error, PartialEq, Eq)]
 #[error("{pos}: {message}")]
 pub struct ParseError {
@@ -27,7 +27,8 @@ pub struct ParseError {
 }
 
 impl ParseError {
-    pub(crate) fn new(pos: Pos, message: impl Into<String>) -> Self {
+    /// The error `message` at `pos`.
+    pub fn new(pos: Pos, message: impl Into<String>) -> Self {
         Self {
             pos,
             message: message.into(),

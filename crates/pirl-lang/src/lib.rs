@@ -27,9 +27,10 @@
 
 pub mod ast;
 mod batch;
+pub mod cursor;
 mod error;
 mod interp;
-mod lexer;
+pub mod lex;
 mod parser;
 mod policy;
 mod print;
@@ -42,9 +43,9 @@ pub use ast::{BinOp, CmpOp, Cond, Expr, Header, Output, Program, SensorRef, Seq}
 pub use batch::{CompiledExpr, HistoryBatch, Workspace};
 pub use error::{ParseError, Pos};
 pub use interp::{resolve_sensor, Arithmetic, EvalError, Float64, ReadingSource, Scope};
-pub use lexer::MAX_PARAMS;
+pub use lex::MAX_PARAMS;
 pub use parser::{parse_program, MAX_WINDOW};
 pub use policy::{BindError, ProgramPolicy};
 pub use print::Style;
 pub use shape::Shape;
-pub use sketch::{Sketch, Template, TemplateError, PID_SKETCH, UNRESTRICTED_SKETCH};
+pub use sketch::{Sketch, Template, TemplateError, CLASSIC_SKETCH, PID_SKETCH, UNRESTRICTED_SKETCH};

@@ -1,8 +1,9 @@
 //! The parser: text to [`Term`]s (expressions), and whole programs.
 
 use crate::ast::{BinOp, CmpOp, Header, Output, Program, SensorRef};
+use crate::cursor::Cursor;
 use crate::error::{ParseError, Pos};
-use crate::lexer::{tokenize, Tok, Token};
+use crate::lex::{Language, Tok};
 use crate::term::{Term, TermKind, MAX_DEPTH};
 use crate::typer::Typer;
 
@@ -22,10 +23,10 @@ pub const MAX_WINDOW: usize = 10_000;
 /// policy and those numbers are its actions.
 pub fn parse_program(text: &str) -> Result<Program, ParseError> {
     let mut parser = Parser::new(text, Mode::Program)?;
-    let header = match parser.peek().clone() {
+    let header = match parser.cursor.peek().clone() {
         Tok::Header(line) => {
-            let pos = parser.pos();
-            parser.bump();
+            let pos = parser.cursor.pos();
+            parser.cursor.bump();
             parse_header(&line, pos)?
         }
         _ => Header::default(),
@@ -34,10 +35,10 @@ pub fn parse_program(text: &str) -> Result<Program, ParseError> {
     // Output names bind to actions without regard to ASCII case, as every name does, so
     // `steer` and `STEER` are one output defined twice.
     let mut names = std::collections::HashSet::new();
-    let named = matches!(parser.peek(), Tok::Ident(_)) && parser.peek_at(1) == &Tok::Assign;
+    let named = matches!(parser.cursor.peek(), Tok::Ident(_)) && parser.cursor.peek_at(1) == &Tok::Assign;
     if named {
-        while let Tok::Ident(name) = parser.peek().clone() {
-            let pos = parser.pos();
+        while let Tok::Ident(name) = parser.cursor.peek().clone() {
+            let pos = parser.cursor.pos();
             if KEYWORDS.contains(&name.as_str()) || SensorRef::from_text(&name).is_some() {
                 return Err(ParseError::new(
                     pos,
@@ -47,8 +48,10 @@ pub fn parse_program(text: &str) -> Result<Program, ParseError> {
             if !names.insert(name.to_ascii_lowercase()) {
                 return Err(ParseError::new(pos, format!("output `{name}` is defined twice")));
             }
-            parser.bump();
-            parser.expect(Tok::Assign, "`=` after the output's name")?;
+            parser.cursor.bump();
+            parser
+                .cursor
+                .expect(&Tok::Assign, "`=` after the output's name")?;
             let term = parser.expr()?;
             let body = Typer::program().output(&term)?;
             outputs.push(Output {
@@ -57,9 +60,9 @@ pub fn parse_program(text: &str) -> Result<Program, ParseError> {
             });
         }
     } else {
-        if parser.peek() == &Tok::Eof {
+        if parser.cursor.at_end() {
             return Err(ParseError::new(
-                parser.pos(),
+                parser.cursor.pos(),
                 "expected an expression: the text has none",
             ));
         }
@@ -69,13 +72,13 @@ pub fn parse_program(text: &str) -> Result<Program, ParseError> {
             body: Typer::program().output(&term)?,
         });
     }
-    if parser.peek() != &Tok::Eof {
+    if !parser.cursor.at_end() {
         let what = if named {
             "another `name = expression` output or the end of the text"
         } else {
             "an operator or the end of the text"
         };
-        return Err(parser.unexpected(what));
+        return Err(parser.cursor.unexpected(what));
     }
     Ok(Program { header, outputs })
 }
@@ -128,10 +131,6 @@ fn parse_header(line: &str, pos: Pos) -> Result<Header, ParseError> {
     Ok(header)
 }
 
-fn expected_expression(pos: Pos, found: &Tok) -> ParseError {
-    ParseError::new(pos, format!("expected an expression, found {}", found.describe()))
-}
-
 /// What the text is: a program, or a sketch with holes, variables and nonterminals.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Mode {
@@ -139,13 +138,9 @@ pub(crate) enum Mode {
     Sketch,
 }
 
-pub(crate) struct Parser {
-    tokens: Vec<Token>,
-    next: usize,
+pub(crate) struct Parser<'a> {
+    pub(crate) cursor: Cursor<'a>,
     mode: Mode,
-    /// How many expressions are being parsed inside each other: bounds the recursion on
-    /// inputs like `((((…` or `----…`.
-    nesting: u32,
 }
 
 // Binding powers, loosest first. Comparisons do not chain.
@@ -164,51 +159,18 @@ enum Infix {
     Arith(BinOp),
 }
 
-impl Parser {
-    pub(crate) fn new(text: &str, mode: Mode) -> Result<Self, ParseError> {
+fn too_deep() -> String {
+    format!("expression nested more than {MAX_DEPTH} deep")
+}
+
+impl<'a> Parser<'a> {
+    pub(crate) fn new(text: &'a str, mode: Mode) -> Result<Self, ParseError> {
+        // The cursor's depth counts the expressions being parsed inside each other: it bounds
+        // the recursion on inputs like `((((…` or `----…`.
         Ok(Self {
-            tokens: tokenize(text)?,
-            next: 0,
+            cursor: Cursor::new(text, Language::Policy, MAX_DEPTH, too_deep())?,
             mode,
-            nesting: 0,
         })
-    }
-
-    pub(crate) fn peek(&self) -> &Tok {
-        self.peek_at(0)
-    }
-
-    pub(crate) fn peek_at(&self, ahead: usize) -> &Tok {
-        let last = self.tokens.len() - 1;
-        &self.tokens[(self.next + ahead).min(last)].tok
-    }
-
-    pub(crate) fn pos(&self) -> Pos {
-        self.tokens[self.next.min(self.tokens.len() - 1)].pos
-    }
-
-    pub(crate) fn bump(&mut self) -> Tok {
-        let tok = self.peek().clone();
-        if self.next < self.tokens.len() - 1 {
-            self.next += 1;
-        }
-        tok
-    }
-
-    pub(crate) fn unexpected(&self, expected: &str) -> ParseError {
-        ParseError::new(
-            self.pos(),
-            format!("expected {expected}, found {}", self.peek().describe()),
-        )
-    }
-
-    pub(crate) fn expect(&mut self, tok: Tok, expected: &str) -> Result<(), ParseError> {
-        if self.peek() == &tok {
-            self.bump();
-            Ok(())
-        } else {
-            Err(self.unexpected(expected))
-        }
     }
 
     /// One expression, as long as the text allows.
@@ -219,31 +181,23 @@ impl Parser {
     fn node(&self, kind: TermKind, pos: Pos) -> Result<Term, ParseError> {
         let term = Term::new(kind, pos);
         if term.depth > MAX_DEPTH {
-            return Err(ParseError::new(
-                pos,
-                format!("expression nested more than {MAX_DEPTH} deep"),
-            ));
+            return Err(ParseError::new(pos, too_deep()));
         }
         Ok(term)
     }
 
     fn expr_bp(&mut self, min_bp: u8) -> Result<Term, ParseError> {
-        if self.nesting >= MAX_DEPTH {
-            return Err(ParseError::new(
-                self.pos(),
-                format!("expression nested more than {MAX_DEPTH} deep"),
-            ));
-        }
-        self.nesting += 1;
+        let depth = self.cursor.depth();
+        self.cursor.descend()?;
         let result = self.expr_bp_inner(min_bp);
-        self.nesting -= 1;
+        self.cursor.ascend_to(depth);
         result
     }
 
     fn expr_bp_inner(&mut self, min_bp: u8) -> Result<Term, ParseError> {
         let mut lhs = self.prefix()?;
         loop {
-            let infix = match self.peek() {
+            let infix = match self.cursor.peek() {
                 Tok::Ident(w) if w == "or" => Infix::Or,
                 Tok::Ident(w) if w == "and" => Infix::And,
                 Tok::Lt => Infix::Cmp(CmpOp::Lt),
@@ -266,7 +220,7 @@ impl Parser {
             if bp <= min_bp {
                 return Ok(lhs);
             }
-            self.bump();
+            self.cursor.bump();
             let rhs = Box::new(self.expr_bp(bp)?);
             let start = lhs.pos;
             let lhs_box = Box::new(lhs);
@@ -278,10 +232,10 @@ impl Parser {
             };
             lhs = self.node(kind, start)?;
             if matches!(lhs.kind, TermKind::Cmp(..))
-                && matches!(self.peek(), Tok::Lt | Tok::Le | Tok::Gt | Tok::Ge)
+                && matches!(self.cursor.peek(), Tok::Lt | Tok::Le | Tok::Gt | Tok::Ge)
             {
                 return Err(ParseError::new(
-                    self.pos(),
+                    self.cursor.pos(),
                     "comparisons do not chain: write `a < b and b < c`",
                 ));
             }
@@ -289,12 +243,14 @@ impl Parser {
     }
 
     fn prefix(&mut self) -> Result<Term, ParseError> {
-        let pos = self.pos();
-        let kind = match self.bump() {
+        let pos = self.cursor.pos();
+        // Errors are reported at the token, as it is written: consumed, it is put back first.
+        let before = self.cursor.mark();
+        let kind = match self.cursor.bump() {
             Tok::Number { value, int } => TermKind::Number { value, int },
             Tok::Minus => {
-                if let Tok::Number { value, .. } = *self.peek() {
-                    self.bump();
+                if let Tok::Number { value, .. } = *self.cursor.peek() {
+                    self.cursor.bump();
                     TermKind::Number {
                         value: -value,
                         int: None,
@@ -305,24 +261,30 @@ impl Parser {
             }
             Tok::LParen => {
                 let inner = self.expr()?;
-                self.expect(Tok::RParen, "`)`")?;
+                self.cursor.expect(&Tok::RParen, "`)`")?;
                 return Ok(inner);
             }
             Tok::ParamIndex(i) => TermKind::Param(i),
             Tok::HoleName(name) if self.mode == Mode::Sketch => TermKind::Hole(name),
             Tok::SensorVar(name) if self.mode == Mode::Sketch => TermKind::SensorVar(name),
             Tok::ActionVar(name) if self.mode == Mode::Sketch => TermKind::ActionVar(name),
-            tok @ (Tok::HoleName(_) | Tok::SensorVar(_) | Tok::ActionVar(_)) => {
+            Tok::HoleName(_) | Tok::SensorVar(_) | Tok::ActionVar(_) => {
+                self.cursor.reset(before);
                 return Err(ParseError::new(
                     pos,
                     format!(
                         "{} belongs in a sketch, not a program; parameters are written ?0, ?1, …",
-                        tok.describe()
+                        self.cursor.found()
                     ),
-                ))
+                ));
             }
-            Tok::Ident(word) => return self.word(word, pos),
-            other => return Err(expected_expression(pos, &other)),
+            Tok::Ident(word) if !matches!(word.as_str(), "then" | "else" | "and" | "or") => {
+                return self.word(word, pos)
+            }
+            _ => {
+                self.cursor.reset(before);
+                return Err(self.cursor.unexpected("an expression"));
+            }
         };
         self.node(kind, pos)
     }
@@ -331,17 +293,17 @@ impl Parser {
         let kind = match word.as_str() {
             "if" => {
                 let cond = self.expr()?;
-                self.expect(Tok::Ident("then".into()), "`then`")?;
+                self.cursor.expect(&Tok::Ident("then".into()), "`then`")?;
                 let then = self.expr()?;
-                self.expect(Tok::Ident("else".into()), "`else`")?;
+                self.cursor.expect(&Tok::Ident("else".into()), "`else`")?;
                 let otherwise = self.expr()?;
                 TermKind::If(Box::new(cond), Box::new(then), Box::new(otherwise))
             }
             "not" => TermKind::Not(Box::new(self.expr_bp(BP_NOT)?)),
             "hd" | "tl" => {
-                self.expect(Tok::LParen, &format!("`(` after `{word}`"))?;
+                self.cursor.expect(&Tok::LParen, &format!("`(` after `{word}`"))?;
                 let seq = Box::new(self.expr()?);
-                self.expect(Tok::RParen, "`)`")?;
+                self.cursor.expect(&Tok::RParen, "`)`")?;
                 if word == "hd" {
                     TermKind::Peek(seq, -1)
                 } else {
@@ -349,30 +311,33 @@ impl Parser {
                 }
             }
             "peek" => {
-                self.expect(Tok::LParen, "`(` after `peek`")?;
+                self.cursor.expect(&Tok::LParen, "`(` after `peek`")?;
                 let seq = Box::new(self.expr()?);
-                self.expect(Tok::Comma, "`,` and an index, as in `peek(h_TrackPos, -1)`")?;
+                self.cursor
+                    .expect(&Tok::Comma, "`,` and an index, as in `peek(h_TrackPos, -1)`")?;
                 let index = self.index()?;
-                self.expect(Tok::RParen, "`)`")?;
+                self.cursor.expect(&Tok::RParen, "`)`")?;
                 TermKind::Peek(seq, index)
             }
             "fold" => {
-                self.expect(Tok::LParen, "`(` after `fold`")?;
-                match self.peek() {
+                self.cursor.expect(&Tok::LParen, "`(` after `fold`")?;
+                match self.cursor.peek() {
                     Tok::Plus => {
-                        self.bump();
+                        self.cursor.bump();
                     }
                     Tok::Star | Tok::Minus | Tok::Slash => {
-                        return Err(ParseError::new(self.pos(), "only `fold(+, …)` is supported"))
+                        return Err(ParseError::new(
+                            self.cursor.pos(),
+                            "only `fold(+, …)` is supported",
+                        ))
                     }
-                    _ => return Err(self.unexpected("`+`, as in `fold(+, h_TrackPos)`")),
+                    _ => return Err(self.cursor.unexpected("`+`, as in `fold(+, h_TrackPos)`")),
                 }
-                self.expect(Tok::Comma, "`,` after `fold(+`")?;
+                self.cursor.expect(&Tok::Comma, "`,` after `fold(+`")?;
                 let seq = Box::new(self.expr()?);
-                self.expect(Tok::RParen, "`)`")?;
+                self.cursor.expect(&Tok::RParen, "`)`")?;
                 TermKind::Fold(seq)
             }
-            "then" | "else" | "and" | "or" => return Err(expected_expression(pos, &Tok::Ident(word))),
             _ => {
                 if let Some(sensor) = SensorRef::from_text(&word) {
                     TermKind::Sensor(sensor)
@@ -390,12 +355,9 @@ impl Parser {
     }
 
     fn index(&mut self) -> Result<i64, ParseError> {
-        let pos = self.pos();
-        let negative = self.peek() == &Tok::Minus;
-        if negative {
-            self.bump();
-        }
-        match self.bump() {
+        let pos = self.cursor.pos();
+        let negative = self.cursor.eat(&Tok::Minus);
+        match self.cursor.bump() {
             Tok::Number { int: Some(i), .. } if i <= i64::MAX as u64 => {
                 Ok(if negative { -(i as i64) } else { i as i64 })
             }

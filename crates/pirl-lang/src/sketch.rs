@@ -26,7 +26,7 @@
 
 use crate::ast::SensorRef;
 use crate::error::{ParseError, Pos};
-use crate::lexer::Tok;
+use crate::lex::Tok;
 use crate::parser::{Mode, Parser, KEYWORDS};
 use crate::term::{Term, TermKind};
 use crate::typer::{Sort, SortTable, Typer};
@@ -110,21 +110,21 @@ impl Sketch {
         let mut sensor_choices = BTreeMap::new();
         let mut action_choices = BTreeMap::new();
         loop {
-            let pos = parser.pos();
-            let word = match parser.peek().clone() {
+            let pos = parser.cursor.pos();
+            let word = match parser.cursor.peek().clone() {
                 Tok::Eof => break,
                 Tok::Ident(word) => word,
-                _ => return Err(parser.unexpected("a directive or a rule `Name ::= …`")),
+                _ => return Err(parser.cursor.unexpected("a directive or a rule `Name ::= …`")),
             };
-            if parser.peek_at(1) == &Tok::Defines {
+            if parser.cursor.peek_at(1) == &Tok::Defines {
                 if KEYWORDS.contains(&word.as_str()) || SensorRef::from_text(&word).is_some() {
                     return Err(ParseError::new(
                         pos,
                         format!("`{word}` cannot name a rule: it is a keyword or a sensor"),
                     ));
                 }
-                parser.bump();
-                parser.bump();
+                parser.cursor.bump();
+                parser.cursor.bump();
                 let alternatives = rules.entry(word.clone()).or_insert_with(|| {
                     order.push(word.clone());
                     rule_pos.insert(word.clone(), pos);
@@ -134,16 +134,15 @@ impl Sketch {
                     let term = parser.expr()?;
                     check_production(&term)?;
                     alternatives.push(term);
-                    if parser.peek() != &Tok::Bar {
+                    if !parser.cursor.eat(&Tok::Bar) {
                         break;
                     }
-                    parser.bump();
                 }
                 continue;
             }
-            parser.bump();
+            parser.cursor.bump();
             match word.as_str() {
-                "start" => match parser.bump() {
+                "start" => match parser.cursor.bump() {
                     Tok::Ident(name) => start = Some((name, pos)),
                     _ => return Err(ParseError::new(pos, "expected a rule name after `start`")),
                 },
@@ -184,7 +183,7 @@ impl Sketch {
             Some(s) => s,
             None => match order.first() {
                 Some(first) => (first.clone(), Pos { line: 1, col: 1 }),
-                None => return Err(ParseError::new(parser.pos(), "the sketch has no rules")),
+                None => return Err(ParseError::new(parser.cursor.pos(), "the sketch has no rules")),
             },
         };
         if !rules.contains_key(&start) {
@@ -226,9 +225,9 @@ fn check_production(term: &Term) -> Result<(), ParseError> {
     term.children().into_iter().try_for_each(check_production)
 }
 
-fn whole_number(parser: &mut Parser, directive: &str) -> Result<usize, ParseError> {
-    let pos = parser.pos();
-    match parser.bump() {
+fn whole_number(parser: &mut Parser<'_>, directive: &str) -> Result<usize, ParseError> {
+    let pos = parser.cursor.pos();
+    match parser.cursor.bump() {
         Tok::Number { int: Some(n), .. } if n <= 10_000 => Ok(n as usize),
         _ => Err(ParseError::new(
             pos,
@@ -238,9 +237,9 @@ fn whole_number(parser: &mut Parser, directive: &str) -> Result<usize, ParseErro
 }
 
 /// `$v = a, b, c` (or `@v = …`): the variable's name and the listed tokens.
-fn choices(parser: &mut Parser, directive: &str) -> Result<(String, Vec<(Tok, Pos)>), ParseError> {
-    let pos = parser.pos();
-    let var = match (directive, parser.bump()) {
+fn choices(parser: &mut Parser<'_>, directive: &str) -> Result<(String, Vec<(Tok, Pos)>), ParseError> {
+    let pos = parser.cursor.pos();
+    let var = match (directive, parser.cursor.bump()) {
         ("sensors", Tok::SensorVar(v)) | ("actions", Tok::ActionVar(v)) => v,
         _ => {
             let example = if directive == "sensors" {
@@ -254,15 +253,14 @@ fn choices(parser: &mut Parser, directive: &str) -> Result<(String, Vec<(Tok, Po
             ));
         }
     };
-    parser.expect(Tok::Assign, "`=`")?;
+    parser.cursor.expect(&Tok::Assign, "`=`")?;
     let mut items = Vec::new();
     loop {
-        let at = parser.pos();
-        items.push((parser.bump(), at));
-        if parser.peek() != &Tok::Comma {
+        let at = parser.cursor.pos();
+        items.push((parser.cursor.bump(), at));
+        if !parser.cursor.eat(&Tok::Comma) {
             return Ok((var, items));
         }
-        parser.bump();
     }
 }
 

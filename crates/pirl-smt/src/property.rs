@@ -20,6 +20,8 @@
 //! comparisons chain (`a < b <= c`); terms have `+ - * /`, unary minus and `|…|`. `#` starts a
 //! comment. Each statement starts with `assume` or `prove` and may run over several lines.
 
+use pirl_lang::cursor::Cursor;
+use pirl_lang::lex::{Language, Tok};
 use pirl_lang::{BinOp, ParseError, Pos};
 
 /// A parsed property file.
@@ -149,36 +151,39 @@ pub enum Index {
 impl Property {
     /// Parses a property file.
     pub fn parse(text: &str) -> Result<Self, ParseError> {
-        let tokens = lex(text)?;
+        let too_deep = format!(
+            "the formula nests more than {MAX_NESTING} deep (each `+`, `and` or bracket is a level; write long sums as `sum i in a..b: …`)"
+        );
         let mut parser = Parser {
-            tokens,
-            at: 0,
-            text,
-            depth: 0,
+            cursor: Cursor::new(text, Language::Property, MAX_NESTING, too_deep)?,
             expansion: 1,
         };
         let mut property = Property {
             assumptions: Vec::new(),
             goals: Vec::new(),
         };
-        while let Some(token) = parser.peek().cloned() {
-            let goal = match &token.kind {
-                Tok::Word(w) if w == "assume" => false,
-                Tok::Word(w) if w == "prove" => true,
-                _ => return Err(parser.error_here("expected `assume` or `prove`")),
+        while !parser.cursor.at_end() {
+            let pos = parser.cursor.pos();
+            let goal = if parser.cursor.eat_word("prove") {
+                true
+            } else if parser.cursor.eat_word("assume") {
+                false
+            } else {
+                return Err(parser.cursor.unexpected("`assume` or `prove`"));
             };
-            parser.at += 1;
-            let start = parser.peek().map_or(text.len(), |t| t.start);
+            let start = parser.cursor.mark();
             let formula = parser.formula()?;
-            let end = parser.tokens[parser.at - 1].end;
-            if let Some(next) = parser.peek() {
-                if !matches!(&next.kind, Tok::Word(w) if w == "assume" || w == "prove") {
-                    return Err(parser.error_here("expected the end of the statement"));
-                }
+            let cursor = &parser.cursor;
+            if !(cursor.at_end() || cursor.is_word("assume") || cursor.is_word("prove")) {
+                return Err(cursor.unexpected("the end of the statement"));
             }
             let statement = Statement {
-                pos: token.pos,
-                text: text[start..end].split_whitespace().collect::<Vec<_>>().join(" "),
+                pos,
+                text: cursor
+                    .text_since(start)
+                    .split_whitespace()
+                    .collect::<Vec<_>>()
+                    .join(" "),
                 formula,
             };
             if goal {
@@ -220,135 +225,6 @@ impl Term {
     }
 }
 
-#[derive(Clone, Debug, PartialEq)]
-enum Tok {
-    Number(f64),
-    Int(i64),
-    Word(String),
-    Sym(&'static str),
-}
-
-#[derive(Clone, Debug)]
-struct Token {
-    kind: Tok,
-    pos: Pos,
-    start: usize,
-    end: usize,
-}
-
-const SYMBOLS: [&str; 18] = [
-    "<=", ">=", "!=", "==", "=>", "..", "<", ">", "=", "+", "-", "*", "/", "|", "(", ")", "[", "]",
-];
-
-fn lex(text: &str) -> Result<Vec<Token>, ParseError> {
-    let mut tokens = Vec::new();
-    let (mut line, mut col) = (1u32, 1u32);
-    let mut chars = text.char_indices().peekable();
-    while let Some(&(start, c)) = chars.peek() {
-        let pos = Pos { line, col };
-        let advance = |chars: &mut std::iter::Peekable<std::str::CharIndices>, col: &mut u32| {
-            chars.next();
-            *col += 1;
-        };
-        if c == '\n' {
-            chars.next();
-            line += 1;
-            col = 1;
-            continue;
-        }
-        if c.is_whitespace() {
-            advance(&mut chars, &mut col);
-            continue;
-        }
-        if c == '#' {
-            while chars.peek().is_some_and(|&(_, c)| c != '\n') {
-                advance(&mut chars, &mut col);
-            }
-            continue;
-        }
-        let rest = &text[start..];
-        let kind;
-        if c.is_ascii_digit() {
-            let len = number_len(rest);
-            let literal = &rest[..len];
-            kind = if literal.bytes().all(|b| b.is_ascii_digit()) {
-                literal.parse().map(Tok::Int).map_err(|_| ParseError {
-                    pos,
-                    message: format!("`{literal}` is too large"),
-                })?
-            } else {
-                let value: f64 = literal.parse().map_err(|_| ParseError {
-                    pos,
-                    message: format!("`{literal}` is not a number"),
-                })?;
-                // Past the largest float no float is near; below the least, 0 is nearest.
-                if !value.is_finite() {
-                    return Err(ParseError {
-                        pos,
-                        message: format!("`{literal}` is too large for a 64-bit float"),
-                    });
-                }
-                Tok::Number(value)
-            };
-            for _ in 0..literal.chars().count() {
-                advance(&mut chars, &mut col);
-            }
-        } else if c.is_alphabetic() || c == '_' {
-            let len = rest
-                .find(|c: char| !(c.is_alphanumeric() || c == '_'))
-                .unwrap_or(rest.len());
-            let mut word = rest[..len].to_string();
-            for _ in 0..word.chars().count() {
-                advance(&mut chars, &mut col);
-            }
-            if rest[len..].starts_with('\'') {
-                word.push('\'');
-                advance(&mut chars, &mut col);
-            }
-            kind = Tok::Word(word);
-        } else if c == ':' {
-            advance(&mut chars, &mut col);
-            kind = Tok::Sym(":");
-        } else if let Some(symbol) = SYMBOLS.iter().find(|s| rest.starts_with(**s)) {
-            for _ in 0..symbol.len() {
-                advance(&mut chars, &mut col);
-            }
-            kind = Tok::Sym(symbol);
-        } else {
-            return Err(ParseError {
-                pos,
-                message: format!("unexpected character `{c}`"),
-            });
-        }
-        let end = chars.peek().map_or(text.len(), |&(i, _)| i);
-        tokens.push(Token {
-            kind,
-            pos,
-            start,
-            end,
-        });
-    }
-    Ok(tokens)
-}
-
-/// The length of the number at the start of `text`: digits, a fraction unless `..` follows,
-/// an exponent.
-fn number_len(text: &str) -> usize {
-    let bytes = text.as_bytes();
-    let digits = |from: usize| from + bytes[from..].iter().take_while(|b| b.is_ascii_digit()).count();
-    let mut end = digits(0);
-    if bytes.get(end) == Some(&b'.') && bytes.get(end + 1) != Some(&b'.') {
-        end = digits(end + 1);
-    }
-    if matches!(bytes.get(end), Some(b'e' | b'E')) {
-        let sign = usize::from(matches!(bytes.get(end + 1), Some(b'+' | b'-')));
-        if bytes.get(end + 1 + sign).is_some_and(u8::is_ascii_digit) {
-            end = digits(end + 1 + sign);
-        }
-    }
-    end
-}
-
 /// Deepest nesting a property may have: the passes that walk a formula recurse, so a bound on
 /// depth keeps any input from exhausting the stack. A chain of `+` or `and` nests a level per
 /// operator; long sums are written `sum i in a..b: …`.
@@ -359,40 +235,19 @@ pub const MAX_NESTING: u32 = 256;
 pub const MAX_EXPANSION: u128 = 100_000;
 
 struct Parser<'a> {
-    tokens: Vec<Token>,
-    at: usize,
-    text: &'a str,
-    /// Levels of the tree above what is being parsed (an upper bound).
-    depth: u32,
+    /// Its depth is the levels of the tree above what is being parsed (an upper bound).
+    cursor: Cursor<'a>,
     /// Instances the enclosing `forall`s and `sum`s expand what is being parsed to.
     expansion: u128,
 }
 
 impl Parser<'_> {
-    fn peek(&self) -> Option<&Token> {
-        self.tokens.get(self.at)
-    }
-
-    /// One level deeper, refused past [`MAX_NESTING`].
-    fn descend(&mut self) -> Result<(), ParseError> {
-        if self.depth >= MAX_NESTING {
-            let pos = self.peek().map_or_else(|| self.end_pos(), |t| t.pos);
-            return Err(ParseError {
-                pos,
-                message: format!(
-                    "the formula nests more than {MAX_NESTING} deep (each `+`, `and` or bracket is a level; write long sums as `sum i in a..b: …`)"
-                ),
-            });
-        }
-        self.depth += 1;
-        Ok(())
-    }
-
-    /// Parses `inner` one level deeper.
+    /// Parses `inner` one level deeper, refused past [`MAX_NESTING`].
     fn nested<T>(&mut self, inner: impl FnOnce(&mut Self) -> Result<T, ParseError>) -> Result<T, ParseError> {
-        self.descend()?;
+        let depth = self.cursor.depth();
+        self.cursor.descend()?;
         let parsed = inner(self)?;
-        self.depth -= 1;
+        self.cursor.ascend_to(depth);
         Ok(parsed)
     }
 
@@ -408,96 +263,52 @@ impl Parser<'_> {
         let outer = self.expansion;
         self.expansion = outer.saturating_mul(length.max(1));
         if self.expansion > MAX_EXPANSION {
-            return Err(ParseError {
+            return Err(ParseError::new(
                 pos,
-                message: format!(
-                    "`{from}..{to}` expands the statement to more than {MAX_EXPANSION} instances"
-                ),
-            });
+                format!("`{from}..{to}` expands the statement to more than {MAX_EXPANSION} instances"),
+            ));
         }
         let parsed = self.nested(body)?;
         self.expansion = outer;
         Ok(parsed)
     }
 
-    fn error_here(&self, message: &str) -> ParseError {
-        match self.peek() {
-            Some(token) => ParseError {
-                pos: token.pos,
-                message: format!("{message}, found `{}`", &self.text[token.start..token.end]),
-            },
-            None => ParseError {
-                pos: self.end_pos(),
-                message: format!("{message}, found the end of the file"),
-            },
-        }
-    }
-
-    fn end_pos(&self) -> Pos {
-        let line = self.text.lines().count().max(1);
-        let col = self.text.lines().last().map_or(0, |l| l.chars().count()) + 1;
-        Pos {
-            line: line as u32,
-            col: col as u32,
-        }
-    }
-
-    fn eat_sym(&mut self, symbol: &str) -> bool {
-        let found = matches!(self.peek(), Some(Token { kind: Tok::Sym(s), .. }) if *s == symbol);
-        self.at += usize::from(found);
-        found
-    }
-
-    fn eat_word(&mut self, word: &str) -> bool {
-        let found = matches!(self.peek(), Some(Token { kind: Tok::Word(w), .. }) if w == word);
-        self.at += usize::from(found);
-        found
-    }
-
-    fn expect_sym(&mut self, symbol: &str) -> Result<(), ParseError> {
-        if self.eat_sym(symbol) {
-            Ok(())
-        } else {
-            Err(self.error_here(&format!("expected `{symbol}`")))
-        }
-    }
-
+    /// A bound variable's name: a name that is no keyword, unprimed.
     fn name(&mut self, what: &str) -> Result<String, ParseError> {
-        match self.peek() {
-            Some(Token {
-                kind: Tok::Word(w), ..
-            }) if !is_keyword(w) && !w.ends_with('\'') => {
+        match self.cursor.peek() {
+            Tok::Ident(w) if !is_keyword(w) => {
                 let w = w.clone();
-                self.at += 1;
+                self.cursor.bump();
                 Ok(w)
             }
-            _ => Err(self.error_here(&format!("expected {what}"))),
+            _ => Err(self.cursor.unexpected(what)),
         }
     }
 
     fn integer(&mut self) -> Result<i64, ParseError> {
-        let negative = self.eat_sym("-");
-        match self.peek() {
-            Some(Token {
-                kind: Tok::Int(v), ..
-            }) => {
-                let v = *v;
-                self.at += 1;
+        let negative = self.cursor.eat(&Tok::Minus);
+        let whole = match self.cursor.peek() {
+            Tok::Number { int: Some(v), .. } => i64::try_from(*v).ok(),
+            _ => None,
+        };
+        match whole {
+            Some(v) => {
+                self.cursor.bump();
                 Ok(if negative { -v } else { v })
             }
-            _ => Err(self.error_here("expected a whole number")),
+            None => Err(self.cursor.unexpected("a whole number")),
         }
     }
 
     fn range(&mut self) -> Result<(i64, i64), ParseError> {
         let from = self.integer()?;
-        self.expect_sym("..")?;
+        self.cursor.expect(&Tok::DotDot, "`..`")?;
         Ok((from, self.integer()?))
     }
 
     fn formula(&mut self) -> Result<Formula, ParseError> {
         let lhs = self.disjunction()?;
-        if self.eat_sym("=>") {
+        if self.cursor.eat(&Tok::Implies) {
             let rhs = self.nested(Self::formula)?;
             Ok(Formula::Implies(Box::new(lhs), Box::new(rhs)))
         } else {
@@ -506,41 +317,41 @@ impl Parser<'_> {
     }
 
     fn disjunction(&mut self) -> Result<Formula, ParseError> {
-        let depth = self.depth;
+        let depth = self.cursor.depth();
         let mut lhs = self.conjunction()?;
-        while self.eat_word("or") {
-            self.descend()?;
+        while self.cursor.eat_word("or") {
+            self.cursor.descend()?;
             lhs = Formula::Or(Box::new(lhs), Box::new(self.conjunction()?));
         }
-        self.depth = depth;
+        self.cursor.ascend_to(depth);
         Ok(lhs)
     }
 
     fn conjunction(&mut self) -> Result<Formula, ParseError> {
-        let depth = self.depth;
+        let depth = self.cursor.depth();
         let mut lhs = self.negation()?;
-        while self.eat_word("and") {
-            self.descend()?;
+        while self.cursor.eat_word("and") {
+            self.cursor.descend()?;
             lhs = Formula::And(Box::new(lhs), Box::new(self.negation()?));
         }
-        self.depth = depth;
+        self.cursor.ascend_to(depth);
         Ok(lhs)
     }
 
     fn negation(&mut self) -> Result<Formula, ParseError> {
-        if self.eat_word("not") {
+        if self.cursor.eat_word("not") {
             let inner = self.nested(Self::negation)?;
             return Ok(Formula::Not(Box::new(inner)));
         }
-        if self.eat_word("forall") {
+        if self.cursor.eat_word("forall") {
             let var = self.name("a variable after `forall`")?;
-            let range = if self.eat_word("in") {
-                let pos = self.peek().map_or_else(|| self.end_pos(), |t| t.pos);
+            let range = if self.cursor.eat_word("in") {
+                let pos = self.cursor.pos();
                 Some((self.range()?, pos))
             } else {
                 None
             };
-            self.expect_sym(":")?;
+            self.cursor.expect(&Tok::Colon, "`:`")?;
             // Without a range, `forall` runs over the readings, which the window bounds.
             let body = match range {
                 Some((range, pos)) => self.ranged(range, pos, Self::formula)?,
@@ -553,16 +364,16 @@ impl Parser<'_> {
             });
         }
         // `(` opens either a formula or a term; a term is tried first, as chains are commoner.
-        let (start, depth) = (self.at, self.depth);
+        let start = self.cursor.mark();
         match self.chain() {
             Ok(chain) => Ok(chain),
             Err(error) => {
-                (self.at, self.depth) = (start, depth);
-                if !self.eat_sym("(") {
+                self.cursor.reset(start);
+                if !self.cursor.eat(&Tok::LParen) {
                     return Err(error);
                 }
                 let inner = self.nested(Self::formula)?;
-                self.expect_sym(")")?;
+                self.cursor.expect(&Tok::RParen, "`)`")?;
                 Ok(inner)
             }
         }
@@ -576,61 +387,63 @@ impl Parser<'_> {
             terms.push(self.term()?);
         }
         if relations.is_empty() {
-            return Err(self.error_here("expected a comparison (`<`, `<=`, `>`, `>=`, `=`, `!=`)"));
+            return Err(self
+                .cursor
+                .unexpected("a comparison (`<`, `<=`, `>`, `>=`, `=`, `!=`)"));
         }
         Ok(Formula::Chain { terms, relations })
     }
 
     fn relation(&mut self) -> Option<Relation> {
-        let relation = match self.peek()?.kind {
-            Tok::Sym("<") => Relation::Lt,
-            Tok::Sym("<=") => Relation::Le,
-            Tok::Sym(">") => Relation::Gt,
-            Tok::Sym(">=") => Relation::Ge,
-            Tok::Sym("=" | "==") => Relation::Eq,
-            Tok::Sym("!=") => Relation::Ne,
+        let relation = match self.cursor.peek() {
+            Tok::Lt => Relation::Lt,
+            Tok::Le => Relation::Le,
+            Tok::Gt => Relation::Gt,
+            Tok::Ge => Relation::Ge,
+            Tok::Assign | Tok::EqEq => Relation::Eq,
+            Tok::NotEq => Relation::Ne,
             _ => return None,
         };
-        self.at += 1;
+        self.cursor.bump();
         Some(relation)
     }
 
     fn term(&mut self) -> Result<Term, ParseError> {
-        let depth = self.depth;
+        let depth = self.cursor.depth();
         let mut lhs = self.product()?;
         loop {
-            let op = if self.eat_sym("+") {
+            let op = if self.cursor.eat(&Tok::Plus) {
                 BinOp::Add
-            } else if self.eat_sym("-") {
+            } else if self.cursor.eat(&Tok::Minus) {
                 BinOp::Sub
             } else {
-                self.depth = depth;
+                self.cursor.ascend_to(depth);
                 return Ok(lhs);
             };
-            self.descend()?;
+            self.cursor.descend()?;
             lhs = Term::Binary(op, Box::new(lhs), Box::new(self.product()?));
         }
     }
 
     fn product(&mut self) -> Result<Term, ParseError> {
-        let depth = self.depth;
+        let depth = self.cursor.depth();
         let mut lhs = self.unary()?;
         loop {
-            let op = if self.eat_sym("*") {
+            let op = if self.cursor.eat(&Tok::Star) {
                 BinOp::Mul
-            } else if self.eat_sym("/") {
+            } else if self.cursor.eat(&Tok::Slash) {
                 BinOp::Div
             } else {
-                self.depth = depth;
+                self.cursor.ascend_to(depth);
                 return Ok(lhs);
             };
-            self.descend()?;
+            self.cursor.descend()?;
             lhs = Term::Binary(op, Box::new(lhs), Box::new(self.unary()?));
         }
     }
 
     fn unary(&mut self) -> Result<Term, ParseError> {
-        if self.eat_sym("-") {
+        if self.cursor.eat(&Tok::Minus) {
             let inner = self.nested(Self::unary)?;
             return Ok(Term::Neg(Box::new(inner)));
         }
@@ -638,31 +451,33 @@ impl Parser<'_> {
     }
 
     fn atom(&mut self) -> Result<Term, ParseError> {
-        let Some(token) = self.peek().cloned() else {
-            return Err(self.error_here("expected a term"));
-        };
-        self.at += 1;
-        match token.kind {
-            Tok::Number(v) => Ok(Term::Number(v)),
-            Tok::Int(v) => Ok(Term::Number(v as f64)),
-            Tok::Sym("|") => {
+        let pos = self.cursor.pos();
+        match self.cursor.peek().clone() {
+            Tok::Number { value, .. } => {
+                self.cursor.bump();
+                Ok(Term::Number(value))
+            }
+            Tok::Bar => {
+                self.cursor.bump();
                 let inner = self.nested(Self::term)?;
-                self.expect_sym("|")?;
+                self.cursor.expect(&Tok::Bar, "`|`")?;
                 Ok(Term::Abs(Box::new(inner)))
             }
-            Tok::Sym("(") => {
+            Tok::LParen => {
+                self.cursor.bump();
                 let inner = self.nested(Self::term)?;
-                self.expect_sym(")")?;
+                self.cursor.expect(&Tok::RParen, "`)`")?;
                 Ok(inner)
             }
-            Tok::Word(w) if w == "sum" => {
+            Tok::Ident(w) if w == "sum" => {
+                self.cursor.bump();
                 let var = self.name("a variable after `sum`")?;
-                if !self.eat_word("in") {
-                    return Err(self.error_here("expected `in` and a range `a..b`"));
+                if !self.cursor.eat_word("in") {
+                    return Err(self.cursor.unexpected("`in` and a range `a..b`"));
                 }
-                let pos = self.peek().map_or_else(|| self.end_pos(), |t| t.pos);
+                let pos = self.cursor.pos();
                 let (from, to) = self.range()?;
-                self.expect_sym(":")?;
+                self.cursor.expect(&Tok::Colon, "`:`")?;
                 let body = self.ranged((from, to), pos, Self::term)?;
                 Ok(Term::Sum {
                     var,
@@ -671,48 +486,45 @@ impl Parser<'_> {
                     body: Box::new(body),
                 })
             }
-            Tok::Word(w) if !is_keyword(&w) => {
-                if self.eat_sym("[") {
-                    let sensor = sensor_of(&w).ok_or(ParseError {
-                        pos: token.pos,
-                        message: format!("`{w}[…]`: readings are written `h_Name[i]` or `h3[i]`"),
+            Tok::Ident(w) if !is_keyword(&w) => {
+                self.cursor.bump();
+                if self.cursor.eat(&Tok::LBracket) {
+                    let sensor = sensor_of(&w).ok_or_else(|| {
+                        ParseError::new(
+                            pos,
+                            format!("`{w}[…]`: readings are written `h_Name[i]` or `h3[i]`"),
+                        )
                     })?;
                     let index = self.index()?;
-                    self.expect_sym("]")?;
-                    return Ok(Term::Reading {
-                        sensor,
-                        index,
-                        pos: token.pos,
-                    });
+                    self.cursor.expect(&Tok::RBracket, "`]`")?;
+                    return Ok(Term::Reading { sensor, index, pos });
                 }
-                let (name, next) = match w.strip_suffix('\'') {
-                    Some(name) => (name.to_string(), true),
-                    None => (w, false),
-                };
                 Ok(Term::Output {
-                    name,
-                    next,
-                    pos: token.pos,
+                    name: w,
+                    next: false,
+                    pos,
                 })
             }
-            _ => {
-                self.at -= 1;
-                Err(self.error_here("expected a term"))
+            Tok::Primed(name) => {
+                self.cursor.bump();
+                Ok(Term::Output {
+                    name,
+                    next: true,
+                    pos,
+                })
             }
+            _ => Err(self.cursor.unexpected("a term")),
         }
     }
 
     fn index(&mut self) -> Result<Index, ParseError> {
-        match self.peek().cloned() {
-            Some(Token {
-                kind: Tok::Word(name),
-                pos,
-                ..
-            }) if !is_keyword(&name) => {
-                self.at += 1;
-                let offset = if self.eat_sym("+") {
+        match self.cursor.peek().clone() {
+            Tok::Ident(name) if !is_keyword(&name) => {
+                let pos = self.cursor.pos();
+                self.cursor.bump();
+                let offset = if self.cursor.eat(&Tok::Plus) {
                     self.integer()?
-                } else if self.eat_sym("-") {
+                } else if self.cursor.eat(&Tok::Minus) {
                     -self.integer()?
                 } else {
                     0
