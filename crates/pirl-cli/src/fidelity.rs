@@ -1,14 +1,9 @@
-//! `pirl fidelity`: the racing simulator against real TORCS, recording by recording. Each
-//! recorded race is driven again here by the same driver, and judged by what the fidelity
-//! targets name (lap times, crash points, speeds and gears); the recorded actions are also
-//! replayed open loop, to show how long the two simulators stay together on the same inputs.
+//! `pirl fidelity`: the racing simulator against real TORCS, recording by recording
+//! (`pirl_experiments::fidelity` compares; this picks the recordings and prints).
 
-use crate::race::driver;
-use crate::InputError;
-use pirl_envs::racing::race;
-use pirl_envs::racing::recording::{recordings, recordings_dir, End, Recording, Row, Summary, Verdict};
-use pirl_envs::racing::sensors::Readings;
-use serde::Serialize;
+use crate::{experiment_error, InputError};
+use pirl_envs::racing::recording::{recordings, recordings_dir, End, Recording, Summary};
+use pirl_experiments::fidelity::compare;
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
@@ -23,22 +18,6 @@ pub struct Args {
     /// Print the results as JSON.
     #[arg(long)]
     json: bool,
-}
-
-/// One recording's comparison, as `--json` prints it.
-#[derive(Serialize)]
-pub struct Comparison {
-    /// The recording's name.
-    pub name: String,
-    /// The race in real TORCS.
-    pub torcs: Summary,
-    /// The same driver's race here.
-    pub ours: Summary,
-    /// How ours compares.
-    pub verdict: Verdict,
-    /// Seconds after the green light for which the replayed actions keep our speed within 5%
-    /// (and 1 km/h) of TORCS's.
-    pub replay_agrees_for: f64,
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
@@ -69,7 +48,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     }
     let mut comparisons = Vec::new();
     for recording in chosen {
-        comparisons.push(compare(recording)?);
+        comparisons.push(compare(recording).map_err(experiment_error)?);
     }
     if args.json {
         outln!("{}", serde_json::to_string(&comparisons)?);
@@ -124,55 +103,4 @@ fn outcome(summary: &Summary) -> String {
         Some(lap) => format!("{} {lap:.2} s", summary.end),
         None => format!("{} at {:.0} m", summary.end, summary.distance),
     }
-}
-
-/// The recording, its driver's race here, and the replay of its actions.
-pub fn compare(recording: &Recording) -> anyhow::Result<Comparison> {
-    let rows = recording.rows().map_err(|e| InputError(e.to_string()))?;
-    let mut race = recording.race().map_err(|e| InputError(e.to_string()))?;
-    let who = recording
-        .program_path()
-        .map_or_else(|| "reference".to_string(), |p| p.display().to_string());
-    let mut racer = driver(&who, &race)?;
-    let mut seen = Vec::new();
-    let report = race::run(&mut race, &mut *racer, 0, recording.max_seconds, &mut |race| {
-        seen.push(race.readings().clone())
-    });
-    let end = if report.crashed {
-        End::Crashed
-    } else if report.avg_lap.is_some() {
-        End::Finished
-    } else {
-        End::Cap
-    };
-    let ours = Summary::of(&seen, report.laps.clone(), end, report.distance);
-    let torcs = recording.summary(&rows);
-    let verdict = ours.judge(&torcs, recording.lap_tolerance());
-    let mut replayed = recording.race().map_err(|e| InputError(e.to_string()))?;
-    let replay = recording.replay(&mut replayed, &rows);
-    Ok(Comparison {
-        name: recording.name.clone(),
-        torcs,
-        ours,
-        verdict,
-        replay_agrees_for: agreement(&rows, &replay),
-    })
-}
-
-/// How long (s after the green light) the replay's speed stays within 5% and 1 km/h of the
-/// recording's.
-fn agreement(rows: &[Row], replay: &[Readings]) -> f64 {
-    let mut agreed = 0.0;
-    for (row, ours) in rows.iter().zip(replay) {
-        let theirs = &row.readings;
-        if theirs.cur_lap_time < 0.0 && agreed == 0.0 {
-            continue;
-        }
-        let gap = (ours.speed[0] - theirs.speed[0]).abs();
-        if gap > 1.0 && gap > 0.05 * theirs.speed[0].abs() {
-            break;
-        }
-        agreed = theirs.cur_lap_time.max(agreed);
-    }
-    agreed
 }

@@ -14,7 +14,7 @@ mod bench;
 mod eval;
 mod fidelity;
 mod interrupt;
-mod plot;
+mod progress;
 mod race;
 mod render;
 mod reproduce;
@@ -87,6 +87,24 @@ pub fn lock_out(dir: &std::path::Path) -> anyhow::Result<pirl_core::DirLock> {
             Err(InputError(format!("{e}: give this run another --out, or wait for that one")).into())
         }
         locked => locked.with_context(|| format!("taking {} for this run", dir.display())),
+    }
+}
+
+/// A library's experiment error as the command line reports it: the user's input (exit code
+/// 2), a stop (130), or a failure with its causes.
+pub fn experiment_error(error: pirl_experiments::ExperimentError) -> anyhow::Error {
+    use pirl_experiments::ExperimentError as E;
+    use pirl_neural::{CheckpointError, TrainError};
+    match error {
+        E::Input(message) => InputError(message).into(),
+        E::Interrupted | E::Search(pirl_ndps::SearchError::Stopped { .. }) => Interrupted.into(),
+        // A search the oracle or sketch cannot drive, or a checkpoint that does not read back
+        // (damaged, or not pirl's), is the user's to fix.
+        E::Search(e) => InputError(e.to_string()).into(),
+        E::Train(TrainError::Checkpoint(
+            e @ (CheckpointError::Manifest { .. } | CheckpointError::Tensors { .. }),
+        )) => InputError(e.to_string()).into(),
+        e => e.into(),
     }
 }
 

@@ -4,21 +4,17 @@
 //! JSON line per iteration, written as it happens), and `reward.png` and `distance.png` (per
 //! iteration).
 
-use crate::plot::{LineChart, Series};
-use crate::reproduce::racing::{race_search, race_spec};
+use crate::progress::Reporter;
 use crate::show::read_source;
-use crate::{interrupt, InputError, Interrupted};
-use anyhow::Context;
-use pirl_core::Oracle;
-use pirl_envs::EnvSpec;
+use crate::{experiment_error, InputError, Interrupted};
 use pirl_envs::DEFAULT_TRACK;
+use pirl_experiments::racing::{race_search, race_spec};
+use pirl_experiments::record::search_into;
 use pirl_lang::{Sketch, Style};
 use pirl_ndps::paper::{self, ClassicFitter};
-use pirl_ndps::{search, Found, Iteration, SearchConfig, SearchError, StopReason};
+use pirl_ndps::{Runner, SearchConfig, StopReason};
 use pirl_neural::{env_spec, load_oracle, NeuralPolicy};
-use std::io::Write;
-use std::ops::ControlFlow;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -72,16 +68,6 @@ impl From<FitterArg> for ClassicFitter {
     }
 }
 
-impl FitterArg {
-    /// The name in file names and tables.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Smt => "smt",
-            Self::Bayes => "bayes",
-        }
-    }
-}
-
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let _out = crate::lock_out(&args.out)?;
     let (manifest, network) = load_oracle(&args.oracle).map_err(|e| InputError(e.to_string()))?;
@@ -115,7 +101,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         }
         let sketch = sketch.unwrap_or_else(Sketch::pid);
         // The oracle's own actions: with the brake unless it was trained without.
-        let spec = race_spec(track, manifest.config.brake.unwrap_or(true))?;
+        let spec = race_spec(track, manifest.config.brake.unwrap_or(true)).map_err(experiment_error)?;
         let config = race_search(&spec, sketch, args.seed, false);
         (spec, config)
     } else {
@@ -130,7 +116,29 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         bound: args.bound.unwrap_or(paper_config.bound),
         ..paper_config
     };
-    let found = search_into(&spec, &mut NeuralPolicy::new(network), &config, &args.out)?;
+    let stage = spec.id().to_string();
+    let runner = Runner::new(config.clone());
+    let mut oracle = NeuralPolicy::new(network);
+    let found = search_into(&stage, &args.out, runner, &mut Reporter::default(), |runner| {
+        runner.run(&spec, &mut oracle)
+    })
+    .map_err(|e| {
+        if let pirl_experiments::ExperimentError::Search(pirl_ndps::SearchError::Stopped { iteration }) = &e {
+            eprintln!(
+                "stopped at iteration {iteration}, before the search had a program; {} holds the log",
+                args.out.join("search.jsonl").display()
+            );
+        }
+        experiment_error(e)
+    })?;
+    if found.stop == StopReason::Interrupted {
+        eprintln!(
+            "stopped after iteration {}; the best program so far is in {}",
+            found.log.last().map_or(0, |step| step.iteration),
+            args.out.join("program.pirl").display()
+        );
+        return Err(Interrupted.into());
+    }
     let episodes = match config.reward_episodes {
         1 => "1 episode".to_string(),
         n => format!("{n} episodes"),
@@ -143,114 +151,4 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         found.program.to_text(Style::Paper).trim_end()
     );
     Ok(())
-}
-
-/// Runs the search, logging each iteration to stderr and to `out/search.jsonl` as it happens,
-/// then writes the program and the plots into `out` (see [`record_search`] for Ctrl-C).
-pub fn search_into(
-    spec: &EnvSpec,
-    oracle: &mut dyn Oracle,
-    config: &SearchConfig,
-    out: &Path,
-) -> anyhow::Result<Found> {
-    record_search(spec, config, out, &mut |report| {
-        search(spec, oracle, config, report)
-    })
-}
-
-/// What runs a search, given where to report each iteration.
-pub type Run<'a> =
-    dyn FnMut(&mut dyn FnMut(&Iteration) -> ControlFlow<()>) -> Result<Found, SearchError> + 'a;
-
-/// Runs `run` as [`search_into`] runs NDPS: each iteration logged to stderr and to
-/// `out/search.jsonl`, the program and the plots written into `out` at the end. Ctrl-C stops
-/// it within the iteration under way; the best program so far is written all the same, and the
-/// answer is then [`Interrupted`].
-pub fn record_search(
-    spec: &EnvSpec,
-    config: &SearchConfig,
-    out: &Path,
-    run: &mut Run,
-) -> anyhow::Result<Found> {
-    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
-    let log_path = out.join("search.jsonl");
-    let mut log =
-        std::fs::File::create(&log_path).with_context(|| format!("writing {}", log_path.display()))?;
-    let mut failure = None;
-    let found = run(&mut |step: &Iteration| {
-        eprintln!(
-            "{} iteration {}: {} histories, {} candidates, distance {:.1}, reward {:.2}: {}",
-            spec.id(),
-            step.iteration,
-            step.histories,
-            step.candidates,
-            step.distance,
-            step.reward,
-            step.program
-        );
-        let line = serde_json::to_string(step).expect("plain data serialises");
-        if let Err(e) = writeln!(log, "{line}").and_then(|()| log.flush()) {
-            failure.get_or_insert(e);
-        }
-        if interrupt::requested() {
-            ControlFlow::Break(())
-        } else {
-            ControlFlow::Continue(())
-        }
-    });
-    if let Some(e) = failure {
-        return Err(e).with_context(|| format!("writing {}", log_path.display()));
-    }
-    let found = match found {
-        Ok(found) => found,
-        Err(SearchError::Stopped { iteration }) => {
-            eprintln!(
-                "stopped at iteration {iteration}, before the search had a program; {} holds \
-                 the log",
-                log_path.display()
-            );
-            return Err(Interrupted.into());
-        }
-        Err(e) => return Err(InputError(e.to_string()).into()),
-    };
-    // The program and its plots land whole even when a Ctrl-C's grace runs out meanwhile.
-    let _landing = pirl_core::stop::hold();
-    let text = found.program.to_text(Style::Paper);
-    pirl_core::write_atomically(&out.join("program.pirl"), text.as_bytes())?;
-    pirl_core::write_atomically(
-        &out.join("program.json"),
-        &serde_json::to_vec_pretty(&found.program)?,
-    )?;
-    let per_iteration =
-        |f: fn(&Iteration) -> f64| found.log.iter().map(|s| (s.iteration as f64, f(s))).collect();
-    for (file, label, f) in [
-        (
-            "reward.png",
-            "mean reward",
-            (|s: &Iteration| s.reward) as fn(&Iteration) -> f64,
-        ),
-        ("distance.png", "imitation distance", |s: &Iteration| s.distance),
-    ] {
-        let title = format!("NDPS on {} ({} seed {})", spec.id(), label, config.seed);
-        LineChart {
-            title: &title,
-            x_label: "iteration",
-            y_label: label,
-            series: vec![Series {
-                label,
-                color: [31, 119, 180],
-                points: per_iteration(f),
-            }],
-        }
-        .write_png(&out.join(file))?;
-    }
-    if found.stop == StopReason::Interrupted {
-        eprintln!(
-            "stopped after iteration {}; the best program so far is in {}",
-            found.log.last().map_or(0, |step| step.iteration),
-            out.join("program.pirl").display()
-        );
-        return Err(Interrupted.into());
-    }
-    Ok(found)
 }

@@ -5,14 +5,10 @@
 //! 100-episode greedy evaluation (`eval.json`). Ctrl-C stops at the end of the current episode
 //! after a checkpoint; `--resume` continues the run exactly where it stopped.
 
-use crate::plot::{LineChart, Series};
-use crate::{interrupt, InputError, Interrupted};
-use anyhow::Context;
-use indicatif::{ProgressBar, ProgressStyle};
-use pirl_neural::{
-    resume_oracle, train_oracle, Algo, OracleConfig, Progress, RunOptions, TrainedOracle, TrainingOutcome,
-};
-use serde::Serialize;
+use crate::progress::Reporter;
+use crate::{experiment_error, InputError, Interrupted};
+use pirl_experiments::record::{train_into, Trained};
+use pirl_neural::{resume_oracle, train_oracle, Algo, OracleConfig, RunOptions, TrainingOutcome};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -54,22 +50,6 @@ enum AlgoArg {
     Td3,
 }
 
-/// What `eval.json` holds.
-#[derive(Serialize)]
-struct EvalReport<'a> {
-    env: &'a str,
-    algo: &'static str,
-    seed: u64,
-    steps: usize,
-    seconds: f64,
-    episodes: usize,
-    mean: f64,
-    std: f64,
-    min: f64,
-    max: f64,
-    returns: &'a [f64],
-}
-
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let started = Instant::now();
     let _out = crate::lock_out(&args.out)?;
@@ -91,19 +71,18 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             ))
             .into());
         }
-        let trained = train_with_progress(&config, &args.out, args.checkpoint_every, |options| {
+        let trained = train_with_progress(&config, args.seed, &args.out, args.checkpoint_every, |options| {
             resume_oracle(options, args.steps)
         })?;
         (config, trained)
     } else {
         let config = configuration(args)?;
-        let trained = train_with_progress(&config, &args.out, args.checkpoint_every, |options| {
+        let trained = train_with_progress(&config, args.seed, &args.out, args.checkpoint_every, |options| {
             train_oracle(&config, args.seed, options)
         })?;
         (config, trained)
     };
     let seconds = started.elapsed().as_secs_f64();
-    write_record(&args.out, &config, args.seed, seconds, &trained)?;
     let e = &trained.evaluation;
     outln!(
         "{} {} seed {}: {} steps in {seconds:.1} s; greedy over 100 episodes: {:.2} ± {:.2} (min {:.2}, max {:.2})",
@@ -119,59 +98,26 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Trains a fresh oracle per `config` into `dir` and writes its record: what `pirl reproduce`
-/// does for each oracle it lacks.
-pub fn train_and_record(config: &OracleConfig, seed: u64, dir: &Path) -> anyhow::Result<TrainedOracle> {
-    let started = Instant::now();
-    let trained = train_with_progress(config, dir, 10_000, |options| train_oracle(config, seed, options))?;
-    write_record(dir, config, seed, started.elapsed().as_secs_f64(), &trained)?;
-    Ok(trained)
-}
-
-/// Runs `start` with a progress bar and Ctrl-C as a request to stop after a checkpoint.
+/// Runs `start` with a progress bar, Ctrl-C as a request to stop after a checkpoint, and the
+/// oracle's record written at the end.
 fn train_with_progress(
     config: &OracleConfig,
+    seed: u64,
     dir: &Path,
     checkpoint_every: usize,
     start: impl FnOnce(RunOptions) -> Result<TrainingOutcome, pirl_neural::TrainError>,
-) -> anyhow::Result<TrainedOracle> {
-    let bar = ProgressBar::new(0);
-    bar.set_style(
-        ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} steps {per_sec} {msg}")
-            .expect("valid template")
-            .progress_chars("=> "),
-    );
-    let mut progress = |p: &Progress| {
-        if p.step.is_multiple_of(250) || p.step == p.total {
-            bar.set_length(p.total as u64);
-            bar.set_position(p.step as u64);
-            let show = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1}"));
-            bar.set_message(format!(
-                "{} return {} | eval {}",
-                config.env,
-                show(p.recent_return),
-                show(p.eval_return)
-            ));
-        }
-        !interrupt::requested()
-    };
-    let options = RunOptions {
+) -> anyhow::Result<pirl_neural::TrainedOracle> {
+    let trained = train_into(
+        config,
+        seed,
         dir,
         checkpoint_every,
-        final_episodes: 100,
-        progress: &mut progress,
-    };
-    // A checkpoint that does not read back (damaged, or not pirl's) is the user's to fix.
-    let outcome = start(options).map_err(|e| match e {
-        pirl_neural::TrainError::Checkpoint(
-            e
-            @ (pirl_neural::CheckpointError::Manifest { .. } | pirl_neural::CheckpointError::Tensors { .. }),
-        ) => InputError(e.to_string()).into(),
-        e => anyhow::Error::from(e),
-    })?;
-    bar.finish_and_clear();
-    match outcome {
-        TrainingOutcome::Interrupted { step } => {
+        &mut Reporter::default(),
+        start,
+    )
+    .map_err(experiment_error)?;
+    match trained {
+        Trained::Interrupted { step } => {
             eprintln!(
                 "interrupted at step {step}; continue with: pirl train-oracle --env {} --out {} --resume",
                 config.env,
@@ -179,7 +125,7 @@ fn train_with_progress(
             );
             Err(Interrupted.into())
         }
-        TrainingOutcome::Trained(trained) => Ok(*trained),
+        Trained::Done(trained) => Ok(*trained),
     }
 }
 
@@ -233,62 +179,4 @@ fn configuration(args: &Args) -> anyhow::Result<OracleConfig> {
         config.set_total_steps(steps);
     }
     Ok(config)
-}
-
-fn write_record(
-    dir: &Path,
-    config: &OracleConfig,
-    seed: u64,
-    seconds: f64,
-    trained: &TrainedOracle,
-) -> anyhow::Result<()> {
-    let mut csv = String::from("step,episodes,train_return,eval_return\n");
-    for p in &trained.curve {
-        csv.push_str(&format!(
-            "{},{},{},{}\n",
-            p.step, p.episodes, p.train_return, p.eval_return
-        ));
-    }
-    let csv_path = dir.join("curve.csv");
-    pirl_core::write_atomically(&csv_path, csv.as_bytes())
-        .with_context(|| format!("writing {}", csv_path.display()))?;
-    let points = |f: fn(&pirl_neural::CurvePoint) -> f64| {
-        trained.curve.iter().map(|p| (p.step as f64, f(p))).collect()
-    };
-    let title = format!("{} {} seed {seed}", config.env, config.algo.name());
-    LineChart {
-        title: &title,
-        x_label: "environment steps",
-        y_label: "return",
-        series: vec![
-            Series {
-                label: "training (last 10)",
-                color: [150, 150, 150],
-                points: points(|p| p.train_return),
-            },
-            Series {
-                label: "greedy evaluation",
-                color: [31, 119, 180],
-                points: points(|p| p.eval_return),
-            },
-        ],
-    }
-    .write_png(&dir.join("curve.png"))?;
-    let e = &trained.evaluation;
-    let report = EvalReport {
-        env: &config.env,
-        algo: config.algo.name(),
-        seed,
-        steps: trained.steps,
-        seconds,
-        episodes: trained.returns.len(),
-        mean: e.mean,
-        std: e.std,
-        min: e.min,
-        max: e.max,
-        returns: &trained.returns,
-    };
-    let eval_path = dir.join("eval.json");
-    pirl_core::write_atomically(&eval_path, &serde_json::to_vec_pretty(&report)?)
-        .with_context(|| format!("writing {}", eval_path.display()))
 }

@@ -3,7 +3,7 @@
 //! Self-contained on purpose: a 5×7 bitmap font covers the few characters charts need, so no
 //! font file or system library is involved.
 
-use anyhow::Context;
+use crate::error::Result;
 use std::path::Path;
 
 const WIDTH: usize = 800;
@@ -40,7 +40,7 @@ pub struct LineChart<'a> {
 
 impl LineChart<'_> {
     /// Renders the chart and writes it to `path` as a PNG (atomically).
-    pub fn write_png(&self, path: &Path) -> anyhow::Result<()> {
+    pub fn write_png(&self, path: &Path) -> Result<()> {
         let mut canvas = Canvas::new();
         self.draw(&mut canvas);
         let mut bytes = Vec::new();
@@ -48,12 +48,10 @@ impl LineChart<'_> {
             let mut encoder = png::Encoder::new(&mut bytes, WIDTH as u32, HEIGHT as u32);
             encoder.set_color(png::ColorType::Rgb);
             encoder.set_depth(png::BitDepth::Eight);
-            let mut writer = encoder.write_header().context("encoding the PNG")?;
-            writer
-                .write_image_data(&canvas.pixels)
-                .context("encoding the PNG")?;
+            let mut writer = encoder.write_header()?;
+            writer.write_image_data(&canvas.pixels)?;
         }
-        pirl_core::write_atomically(path, &bytes).with_context(|| format!("writing {}", path.display()))
+        crate::record::write(path, &bytes)
     }
 
     fn draw(&self, canvas: &mut Canvas) {

@@ -1,65 +1,39 @@
 //! Table 6 of the paper's appendix: the DQN oracle, NDPS-SMT and NDPS-BOPT on Acrobot-v1 (capped
 //! at 200 steps, as the paper runs it), CartPole-v0 and MountainCar-v0.
 //!
-//! DIR receives:
-//! - `oracles/<ENV>/`: each oracle, as `pirl train-oracle` writes it (reused when one trained with
-//!   the default configuration and this seed is already there);
-//! - `search/<ENV>-<smt|bayes>/`: each search's record, as `pirl search` writes it, and
-//!   `summary.json` (reused when its seed matches and the program is there);
+//! The pipeline's directory receives:
+//! - `oracles/<ENV>/`: each oracle, as `pirl train-oracle` writes it;
+//! - `search/<ENV>-<smt|bayes>/`: each search's record, as `pirl search` writes it;
 //! - `programs/<ENV>-<smt|bayes>.pirl`: the programs found, each with its `#!` header;
 //! - `table6.md` and `table6.json`: every program and oracle evaluated over the same seeded
 //!   episodes, which neither training nor the searches saw, beside the paper's figures, and the
 //!   time each stage took.
 
-use super::{oracle_in, reused_search, save_search, SearchRecord, Stage};
-use crate::search::{search_into, FitterArg};
-use crate::InputError;
+use crate::error::{ExperimentError, Result};
+use crate::pipeline::{oracle_stage, search_key, Pipeline, Stage};
+use crate::record::{finished_program, search_into, write};
+use crate::table::{Document, Listing, Table};
+use crate::{budget_name, read_program, shipped_oracle_config, EVALUATION_SEED};
 use pirl_core::{rollout, EnvFactory, Policy, ReturnStats};
 use pirl_envs::EnvSpec;
-use pirl_lang::{Program, ProgramPolicy, Sketch, Style};
-use pirl_ndps::{paper, SearchConfig};
-use pirl_neural::{env_spec, NeuralPolicy, OracleConfig};
-use serde::{Deserialize, Serialize};
-use std::fmt::Write as _;
+use pirl_lang::{Program, ProgramPolicy, Sketch, Style, CLASSIC_SKETCH};
+use pirl_ndps::paper::{self, ClassicFitter};
+use pirl_ndps::{Runner, SearchConfig};
+use pirl_neural::{env_spec, NeuralPolicy};
+use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-#[derive(clap::Args)]
-pub struct Args {
-    /// Where the oracles, searches, programs and tables go.
-    #[arg(long, default_value = "out")]
-    out: PathBuf,
+/// A run of Table 6: its seed, how many episodes evaluate each row, and the budget.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Table6 {
     /// The seed of oracle training and of the searches.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
+    pub seed: u64,
     /// Episodes each program and oracle is evaluated over.
-    #[arg(long, default_value_t = 100, value_parser = crate::args::episodes)]
-    episodes: usize,
-    /// Redo every stage instead of reusing what an earlier run finished.
-    #[arg(long)]
-    fresh: bool,
+    pub episodes: usize,
     /// A smoke run on tiny budgets (oracles of 3,000 steps, two-iteration searches over a
     /// small sketch), to check the pipeline end to end; its numbers mean nothing.
-    #[arg(long)]
-    quick: bool,
-}
-
-impl Args {
-    fn budget(&self) -> &'static str {
-        super::budget(self.quick)
-    }
-
-    fn oracle_config(&self, env: &str) -> anyhow::Result<OracleConfig> {
-        super::shipped_oracle_config(env, self.quick)
-    }
-
-    fn search_config(&self, fitter: FitterArg) -> SearchConfig {
-        if self.quick {
-            paper::classic_smoke(fitter.into(), self.seed)
-        } else {
-            paper::classic(fitter.into(), Sketch::classic(), self.seed)
-        }
-    }
+    pub quick: bool,
 }
 
 /// The table's columns, with the paper's rows for each: DRL, NDPS-SMT, NDPS-BOPT.
@@ -70,207 +44,262 @@ const TASKS: [(&str, [f64; 3]); 3] = [
 ];
 
 /// The table's rows after the oracle's.
-const METHODS: [(FitterArg, &str); 2] = [(FitterArg::Smt, "NDPS-SMT"), (FitterArg::Bayes, "NDPS-BOPT")];
+const METHODS: [(ClassicFitter, &str); 2] = [
+    (ClassicFitter::MaxSmt, "NDPS-SMT"),
+    (ClassicFitter::Bayes, "NDPS-BOPT"),
+];
 
-/// Episode `i` of the evaluation is seeded from this and `i`: apart from the seeds training and
-/// search draw from, and what `pirl eval --seed` takes to replay a row.
-const EVALUATION_SEED: u64 = 12_345;
-
-/// What `search/<ENV>-<fitter>/summary.json` holds: enough to reuse a finished search.
-#[derive(Serialize, Deserialize)]
-struct SearchSummary {
-    env: String,
-    fitter: String,
-    seed: u64,
-    budget: String,
-    seconds: f64,
-    search_reward: f64,
-}
-
-impl SearchRecord for SearchSummary {
-    fn seconds(&self) -> f64 {
-        self.seconds
+/// The fitter's name in file names.
+fn fitter_name(fitter: ClassicFitter) -> &'static str {
+    match fitter {
+        ClassicFitter::MaxSmt => "smt",
+        ClassicFitter::Bayes => "bayes",
     }
 }
 
 /// One cell of the table.
-#[derive(Serialize)]
-struct Cell {
-    method: &'static str,
-    env: &'static str,
-    mean: f64,
-    std: f64,
-    paper: f64,
-    /// For programs: how many `if`s, and the program.
-    ifs: Option<usize>,
-    program: Option<String>,
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Cell {
+    /// The row: DRL, NDPS-SMT or NDPS-BOPT.
+    pub method: &'static str,
+    /// The column: the environment.
+    pub env: &'static str,
+    /// The mean return over the evaluation episodes.
+    pub mean: f64,
+    /// Its standard deviation.
+    pub std: f64,
+    /// The paper's figure.
+    pub paper: f64,
+    /// For programs: how many `if`s.
+    pub ifs: Option<usize>,
+    /// For programs: the program.
+    pub program: Option<String>,
 }
 
 /// What `table6.json` holds.
-#[derive(Serialize)]
-struct Report {
-    table: &'static str,
-    seed: u64,
-    budget: &'static str,
-    episodes: usize,
-    evaluation_seed: u64,
-    cells: Vec<Cell>,
-    stages: Vec<Stage>,
-    seconds: f64,
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Table6Report {
+    /// Which table.
+    pub table: &'static str,
+    /// The run's seed.
+    pub seed: u64,
+    /// `default` or `quick`.
+    pub budget: &'static str,
+    /// Episodes per cell.
+    pub episodes: usize,
+    /// The seed of the evaluation episodes.
+    pub evaluation_seed: u64,
+    /// Every cell.
+    pub cells: Vec<Cell>,
+    /// How long each stage took.
+    pub stages: Vec<Stage>,
+    /// The run's seconds.
+    pub seconds: f64,
+    /// The report as it reads: the tables rendered to `table6.md`.
+    pub document: Document,
 }
 
-pub fn run(args: &Args) -> anyhow::Result<()> {
-    let _out = crate::lock_out(&args.out)?;
-    let started = Instant::now();
-    let mut stages = Vec::new();
-    let mut oracles = Vec::new();
-    for (env, _) in TASKS {
-        oracles.push(oracle(&args.out, env, args, &mut stages)?);
-    }
-    let mut programs = Vec::new();
-    for (spec, oracle, reused) in &oracles {
-        for (fitter, _) in METHODS {
-            // A search of an oracle trained in this run is redone: it imitated another one.
-            let reuse = *reused && !args.fresh;
-            programs.push(program(
-                &args.out,
-                spec,
-                oracle,
-                fitter,
-                args,
-                reuse,
-                &mut stages,
-            )?);
+impl Table6 {
+    /// The search Table 6 runs with `fitter`.
+    pub fn search_config(&self, fitter: ClassicFitter) -> SearchConfig {
+        if self.quick {
+            paper::classic_smoke(fitter, self.seed)
+        } else {
+            paper::classic(fitter, Sketch::classic(), self.seed)
         }
     }
-    let evaluated = Instant::now();
-    let mut cells = Vec::new();
-    let mut programs = programs.into_iter();
-    for ((env, paper), (spec, oracle, _)) in TASKS.into_iter().zip(&oracles) {
-        let stats = evaluate(spec, oracle, args.episodes)?;
-        cells.push(Cell {
-            method: "DRL",
-            env,
-            mean: stats.mean,
-            std: stats.std,
-            paper: paper[0],
-            ifs: None,
-            program: None,
-        });
-        for ((fitter, method), paper) in METHODS.into_iter().zip(&paper[1..]) {
-            let program = programs.next().expect("one program per task and method");
-            let probe = spec.make();
-            let policy = ProgramPolicy::new(&program, probe.observation_space(), probe.action_space())
-                .map_err(|e| {
-                    InputError(format!("{}: {e}", program_path(&args.out, env, fitter).display()))
+
+    /// Runs the table's stages in `pipeline` (reusing what an earlier run finished), evaluates
+    /// every row, and writes `table6.md` and `table6.json` into its directory.
+    pub fn run(&self, pipeline: &mut Pipeline) -> Result<Table6Report> {
+        let started = Instant::now();
+        let mut oracles = Vec::new();
+        for (env, _) in TASKS {
+            oracles.push(self.oracle(pipeline, env)?);
+        }
+        let mut programs = Vec::new();
+        for (spec, oracle, oracle_key) in &oracles {
+            for (fitter, _) in METHODS {
+                programs.push(self.program(pipeline, spec, oracle, oracle_key, fitter)?);
+            }
+        }
+        let name = format!(
+            "evaluate 3 oracles and 6 programs, {} episodes each",
+            self.episodes
+        );
+        let out = pipeline.out().to_path_buf();
+        let cells = pipeline.always(name, |_| self.evaluate_all(&out, &oracles, programs))?;
+        let stages = pipeline.stages().to_vec();
+        let seconds = started.elapsed().as_secs_f64();
+        let document = self.document(&cells, &stages, seconds);
+        let report = Table6Report {
+            table: "6",
+            seed: self.seed,
+            budget: budget_name(self.quick),
+            episodes: self.episodes,
+            evaluation_seed: EVALUATION_SEED,
+            cells,
+            stages,
+            seconds,
+            document,
+        };
+        write(&out.join("table6.md"), report.document.to_markdown().as_bytes())?;
+        write(&out.join("table6.json"), &serde_json::to_vec_pretty(&report)?)?;
+        Ok(report)
+    }
+
+    /// The oracle of `env` (trained, or reused if one trained with the default configuration
+    /// and this seed is there), its environment and its stage's key.
+    fn oracle(
+        &self,
+        pipeline: &mut Pipeline,
+        env: &str,
+    ) -> Result<(EnvSpec, NeuralPolicy, serde_json::Value)> {
+        let config = shipped_oracle_config(env, self.quick)?;
+        let dir = pipeline.out().join("oracles").join(env);
+        let name = format!("oracle {env} ({})", config.algo.name());
+        let (oracle, key) = oracle_stage(pipeline, name, &dir, &config, self.seed)?;
+        Ok((env_spec(&config)?, oracle, key))
+    }
+
+    /// The program NDPS finds with `fitter` imitating `oracle` (reused if an earlier run with
+    /// the same oracle and search finished it), also written to `programs/`.
+    fn program(
+        &self,
+        pipeline: &mut Pipeline,
+        spec: &EnvSpec,
+        oracle: &NeuralPolicy,
+        oracle_key: &serde_json::Value,
+        fitter: ClassicFitter,
+    ) -> Result<Program> {
+        let env = spec.id();
+        let config = self.search_config(fitter);
+        let key = search_key(&config, CLASSIC_SKETCH, oracle_key);
+        let dir = pipeline
+            .out()
+            .join("search")
+            .join(format!("{env}-{}", fitter_name(fitter)));
+        let stage = format!("search {env} {}", fitter_name(fitter));
+        let (program, _) = pipeline.stage(
+            stage.clone(),
+            &dir,
+            &key,
+            |dir| read_program(dir).filter(|p| p.header.env.as_deref() == Some(env)),
+            |dir, observer| {
+                let runner = Runner::new(config);
+                let found = search_into(&stage, dir, runner, observer, |runner| {
+                    runner.run(spec, &mut oracle.clone())
                 })?;
-            let stats = evaluate(spec, &policy, args.episodes)?;
+                finished_program(found)
+            },
+        )?;
+        let path = program_path(pipeline.out(), env, fitter);
+        write_program(&path, &program)?;
+        Ok(program)
+    }
+
+    /// Every cell: each oracle and its two programs over the evaluation episodes.
+    fn evaluate_all(
+        &self,
+        out: &Path,
+        oracles: &[(EnvSpec, NeuralPolicy, serde_json::Value)],
+        programs: Vec<Program>,
+    ) -> Result<Vec<Cell>> {
+        let mut cells = Vec::new();
+        let mut programs = programs.into_iter();
+        for ((env, paper), (spec, oracle, _)) in TASKS.into_iter().zip(oracles) {
+            let stats = evaluate(spec, oracle, self.episodes)?;
             cells.push(Cell {
-                method,
+                method: "DRL",
                 env,
                 mean: stats.mean,
                 std: stats.std,
-                paper: *paper,
-                ifs: Some(program.outputs.iter().map(|o| o.body.if_count()).sum()),
-                program: Some(program.to_text(Style::Paper)),
+                paper: paper[0],
+                ifs: None,
+                program: None,
             });
+            for ((fitter, method), paper) in METHODS.into_iter().zip(&paper[1..]) {
+                let program = programs.next().expect("one program per task and method");
+                let probe = spec.make();
+                let policy = ProgramPolicy::new(&program, probe.observation_space(), probe.action_space())
+                    .map_err(|e| {
+                        let path = program_path(out, env, fitter);
+                        ExperimentError::Input(format!("{}: {e}", path.display()))
+                    })?;
+                let stats = evaluate(spec, &policy, self.episodes)?;
+                cells.push(Cell {
+                    method,
+                    env,
+                    mean: stats.mean,
+                    std: stats.std,
+                    paper: *paper,
+                    ifs: Some(program.outputs.iter().map(|o| o.body.if_count()).sum()),
+                    program: Some(program.to_text(Style::Paper)),
+                });
+            }
+        }
+        Ok(cells)
+    }
+
+    /// The report as it reads.
+    fn document(&self, cells: &[Cell], stages: &[Stage], seconds: f64) -> Document {
+        let envs: Vec<&str> = TASKS.iter().map(|(env, _)| *env).collect();
+        let mut header = vec![String::new()];
+        header.extend(envs.iter().map(|e| e.to_string()));
+        let mut table = Table::new(header);
+        for method in ["DRL", "NDPS-SMT", "NDPS-BOPT"] {
+            let mut row = vec![method.to_string()];
+            row.extend(envs.iter().map(|env| {
+                let cell = cells.iter().find(|c| c.method == method && c.env == *env);
+                cell.map_or("-".into(), |c| format!("{:.2} ({:.2})", c.mean, c.paper))
+            }));
+            table.push(row);
+        }
+        let programs = cells
+            .iter()
+            .filter_map(|cell| {
+                let (program, ifs) = (cell.program.as_ref()?, cell.ifs?);
+                Some(Listing {
+                    caption: format!(
+                        "{} {}: {:.2} ± {:.2}, {ifs} `if`{}",
+                        cell.env,
+                        cell.method,
+                        cell.mean,
+                        cell.std,
+                        if ifs == 1 { "" } else { "s" }
+                    ),
+                    text: program.trim_end().to_string(),
+                })
+            })
+            .collect();
+        Document {
+            title: format!("Table 6: average reward over {} episodes", self.episodes),
+            intro: format!(
+                "Ours, with the paper's figure in parentheses. Episode i is seeded from \
+                 {EVALUATION_SEED} and i (`pirl eval --seed {EVALUATION_SEED}` replays a row), \
+                 episodes neither training nor search saw; Acrobot-v1 is capped at 200 steps as \
+                 in the paper. Seed {}, {} budgets.",
+                self.seed,
+                budget_name(self.quick)
+            ),
+            tables: vec![table],
+            programs,
+            stages: Table::of_stages(stages, seconds),
         }
     }
-    stages.push(Stage {
-        stage: format!(
-            "evaluate 3 oracles and 6 programs, {} episodes each",
-            args.episodes
-        ),
-        seconds: evaluated.elapsed().as_secs_f64(),
-        reused: false,
-    });
-    let report = Report {
-        table: "6",
-        seed: args.seed,
-        budget: args.budget(),
-        episodes: args.episodes,
-        evaluation_seed: EVALUATION_SEED,
-        cells,
-        stages,
-        seconds: started.elapsed().as_secs_f64(),
-    };
-    let markdown = markdown(&report);
-    pirl_core::write_atomically(&args.out.join("table6.md"), markdown.as_bytes())?;
-    pirl_core::write_atomically(
-        &args.out.join("table6.json"),
-        &serde_json::to_vec_pretty(&report)?,
-    )?;
-    outln!("{}", markdown.trim_end());
-    Ok(())
 }
 
-/// The oracle of `env`: reused from `DIR/oracles/<env>` if it was trained there with the default
-/// configuration and this seed, trained otherwise; and whether it was reused.
-fn oracle(
-    out: &Path,
-    env: &str,
-    args: &Args,
-    stages: &mut Vec<Stage>,
-) -> anyhow::Result<(EnvSpec, NeuralPolicy, bool)> {
-    let config = args.oracle_config(env)?;
-    let dir = out.join("oracles").join(env);
-    let name = format!("oracle {env} ({})", config.algo.name());
-    let (network, reused) = oracle_in(&dir, &config, args.seed, args.fresh, name, stages)?;
-    Ok((env_spec(&config)?, NeuralPolicy::new(network), reused))
+fn program_path(out: &Path, env: &str, fitter: ClassicFitter) -> PathBuf {
+    out.join("programs")
+        .join(format!("{env}-{}.pirl", fitter_name(fitter)))
 }
 
-fn program_path(out: &Path, env: &str, fitter: FitterArg) -> PathBuf {
-    out.join("programs").join(format!("{env}-{}.pirl", fitter.name()))
-}
-
-/// The program NDPS finds with `fitter`: reused, if `reuse`, when an earlier run with this seed
-/// and budget finished it.
-fn program(
-    out: &Path,
-    spec: &EnvSpec,
-    oracle: &NeuralPolicy,
-    fitter: FitterArg,
-    args: &Args,
-    reuse: bool,
-    stages: &mut Vec<Stage>,
-) -> anyhow::Result<Program> {
-    let env = spec.id();
-    let path = program_path(out, env, fitter);
-    let dir = out.join("search").join(format!("{env}-{}", fitter.name()));
-    let summary_path = dir.join("summary.json");
-    let stage = format!("search {env} {}", fitter.name());
-    if reuse {
-        let same = |summary: &SearchSummary, program: &Program| {
-            summary.seed == args.seed
-                && summary.budget == args.budget()
-                && program.header.env.as_deref() == Some(env)
-        };
-        if let Some(program) = reused_search(&summary_path, &path, &stage, stages, same) {
-            return Ok(program);
-        }
+/// Writes `program` to `path`, creating its folder.
+pub(crate) fn write_program(path: &Path, program: &Program) -> Result<()> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(ExperimentError::io(dir))?;
     }
-    let started = Instant::now();
-    let config = args.search_config(fitter);
-    let found = search_into(spec, &mut oracle.clone(), &config, &dir)?;
-    let seconds = started.elapsed().as_secs_f64();
-    let summary = SearchSummary {
-        env: env.to_string(),
-        fitter: fitter.name().to_string(),
-        seed: args.seed,
-        budget: args.budget().to_string(),
-        seconds,
-        search_reward: found.reward,
-    };
-    save_search(
-        &found.program,
-        &path,
-        &summary,
-        &summary_path,
-        stage,
-        seconds,
-        stages,
-    )?;
-    Ok(found.program)
+    write(path, program.to_text(Style::Paper).as_bytes())
 }
 
 /// Mean return over the evaluation episodes.
@@ -278,62 +307,7 @@ fn evaluate<P: Policy + Clone + Send + Sync>(
     spec: &EnvSpec,
     policy: &P,
     episodes: usize,
-) -> anyhow::Result<ReturnStats> {
+) -> Result<ReturnStats> {
     let played = rollout(|| spec.make(), policy, episodes, EVALUATION_SEED)?;
     Ok(ReturnStats::of(&played).expect("at least one episode"))
-}
-
-fn markdown(report: &Report) -> String {
-    let mut md = String::new();
-    let envs: Vec<&str> = TASKS.iter().map(|(env, _)| *env).collect();
-    let _ = writeln!(
-        md,
-        "# Table 6: average reward over {} episodes\n",
-        report.episodes
-    );
-    let _ = writeln!(
-        md,
-        "Ours, with the paper's figure in parentheses. Episode i is seeded from {} and i \
-         (`pirl eval --seed {}` replays a row), episodes neither training nor search saw; \
-         Acrobot-v1 is capped at 200 steps as in the paper. Seed {}, {} budgets.\n",
-        report.evaluation_seed, report.evaluation_seed, report.seed, report.budget
-    );
-    let _ = writeln!(md, "| | {} |", envs.join(" | "));
-    let _ = writeln!(md, "|---|{}", "---|".repeat(envs.len()));
-    for method in ["DRL", "NDPS-SMT", "NDPS-BOPT"] {
-        let row: Vec<String> = envs
-            .iter()
-            .map(|env| {
-                let cell = report.cells.iter().find(|c| c.method == method && c.env == *env);
-                cell.map_or("-".into(), |c| format!("{:.2} ({:.2})", c.mean, c.paper))
-            })
-            .collect();
-        let _ = writeln!(md, "| {method} | {} |", row.join(" | "));
-    }
-    let _ = writeln!(md, "\n## Programs\n");
-    for cell in &report.cells {
-        if let (Some(program), Some(ifs)) = (&cell.program, cell.ifs) {
-            let _ = writeln!(
-                md,
-                "{} {}: {:.2} ± {:.2}, {ifs} `if`{}\n```\n{}\n```\n",
-                cell.env,
-                cell.method,
-                cell.mean,
-                cell.std,
-                if ifs == 1 { "" } else { "s" },
-                program.trim_end()
-            );
-        }
-    }
-    let _ = writeln!(md, "## Time per stage\n\n| stage | seconds |\n|---|---|");
-    for stage in &report.stages {
-        let note = if stage.reused {
-            " (reused from an earlier run)"
-        } else {
-            ""
-        };
-        let _ = writeln!(md, "| {}{note} | {:.1} |", stage.stage, stage.seconds);
-    }
-    let _ = writeln!(md, "| total, this run | {:.1} |", report.seconds);
-    md
 }

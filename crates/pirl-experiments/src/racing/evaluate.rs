@@ -1,16 +1,17 @@
 //! The races the tables report: every driver on its training track, with blocked sensors and on
 //! the transfer tracks, and how closely each program copies the oracle.
 
-use super::report::{figure3, figure4, Blocked, Entry, Imitation, Report, Transfer};
-use super::{Args, Trained, Variant, BLOCKED, EVALUATION_SEED, FAULT_SEEDS, LAPS, MAX_SECONDS};
-use crate::race::{program_driver, race_on, race_with};
-use crate::InputError;
-use pirl_core::History;
+use super::report::{figure3, figure4, Blocked, Entry, Imitation, RacingReport, Transfer};
+use super::{Trained, Variant, BLOCKED, FAULT_SEEDS, LAPS, MAX_SECONDS};
+use crate::error::{ExperimentError, Result};
+use crate::EVALUATION_SEED;
+use pirl_core::{Env, History};
 use pirl_envs::racing::env::{Racing, RacingOptions};
 use pirl_envs::racing::race::{self, Driver, PolicyDriver, RaceReport};
 use pirl_envs::racing::sensors::Readings;
-use pirl_lang::{parse_program, Program, Style};
+use pirl_lang::{parse_program, Program, ProgramPolicy, Style};
 use pirl_neural::NeuralPolicy;
+use std::path::Path;
 
 /// Who drives a race: the oracle or a program.
 #[derive(Clone, Copy)]
@@ -28,38 +29,47 @@ fn race_of(
     p: f64,
     seed: u64,
     watch: &mut dyn FnMut(&Racing),
-) -> anyhow::Result<RaceReport> {
+) -> Result<RaceReport> {
     let options = RacingOptions {
         laps: LAPS,
         faults: (sensors.iter().map(|s| s.to_string()).collect(), p),
         ..RacingOptions::default()
     };
-    let mut race = race_with(track, options)?;
+    let mut race = race_on(track, options)?;
     let mut driver = driver_of(who, &race)?;
     Ok(race::run(&mut race, &mut *driver, seed, MAX_SECONDS, watch))
 }
 
+/// The race on `track` with the SCR car and `options`.
+fn race_on(track: &str, options: RacingOptions) -> Result<Racing> {
+    pirl_envs::racing::race_on(track, options).map_err(|e| ExperimentError::Input(e.to_string()))
+}
+
 /// The driver `who` is, for `race`.
-fn driver_of(who: Who, race: &Racing) -> anyhow::Result<Box<dyn Driver>> {
+fn driver_of(who: Who, race: &Racing) -> Result<Box<dyn Driver>> {
     Ok(match who {
         Who::Oracle(oracle) => Box::new(PolicyDriver(oracle.clone())),
-        Who::Program(program) => program_driver(program, race).map_err(|e| InputError(e.to_string()))?,
+        Who::Program(program) => {
+            let policy = ProgramPolicy::new(program, race.observation_space(), race.action_space())
+                .map_err(|e| ExperimentError::Input(e.to_string()))?;
+            Box::new(PolicyDriver(policy))
+        }
     })
 }
 
 /// How much of the oracle's steering and throttle each of `programs` reproduces: R² of the
 /// program's controls against the oracle's over every step of the oracle's race (1 is a
 /// perfect copy, 0 no better than the oracle's mean, below 0 worse).
-fn imitation(
-    track: &str,
-    oracle: &NeuralPolicy,
-    programs: &[(Variant, Program)],
-) -> anyhow::Result<Vec<[f64; 2]>> {
-    let mut race = race_on(track, LAPS)?;
+fn imitation(track: &str, oracle: &NeuralPolicy, programs: &[(Variant, Program)]) -> Result<Vec<[f64; 2]>> {
+    let options = RacingOptions {
+        laps: LAPS,
+        ..RacingOptions::default()
+    };
+    let mut race = race_on(track, options)?;
     let mut copies = programs
         .iter()
         .map(|(_, p)| driver_of(Who::Program(p), &race))
-        .collect::<anyhow::Result<Vec<_>>>()?;
+        .collect::<Result<Vec<_>>>()?;
     let mut teacher = PolicyDriver(oracle.clone());
     // Per step: the oracle's steering and throttle, then each program's.
     let mut steps: Vec<Vec<[f64; 2]>> = Vec::new();
@@ -93,8 +103,9 @@ fn r_squared(pairs: &[(f64, f64)]) -> f64 {
 /// The label of the paper's printed NDPS program, raced beside ours.
 pub(super) const PAPER_PROGRAM: &str = "NDPS (paper's program)";
 
-/// Every race of `t`'s drivers the tables report, into `report`, and its figures.
-pub(super) fn evaluate_track(args: &Args, t: &Trained, report: &mut Report) -> anyhow::Result<()> {
+/// Every race of `t`'s drivers the tables report, into `report`, and its figures into `out`
+/// (Figure 4 on one probability only if `quick`).
+pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut RacingReport) -> Result<()> {
     let track = t.track;
     let ndps = &t
         .programs
@@ -102,8 +113,12 @@ pub(super) fn evaluate_track(args: &Args, t: &Trained, report: &mut Report) -> a
         .find(|(v, _)| *v == Variant::Ndps)
         .expect("NDPS ran")
         .1;
-    let printed = parse_program(track.paper_program)
-        .map_err(|e| anyhow::anyhow!("the paper's program for {}: {e}", track.name))?;
+    let printed = parse_program(track.paper_program).unwrap_or_else(|e| {
+        panic!(
+            "the paper's program for {} is shipped and parses: {e}",
+            track.name
+        )
+    });
     // Table 1 (and 2): every driver on its training track, the paper's printed program after
     // ours (with the paper's NDPS figure); Figure 3 from the same races.
     let mut steering: Vec<(&str, Vec<(f64, f64)>)> = Vec::new();
@@ -139,7 +154,7 @@ pub(super) fn evaluate_track(args: &Args, t: &Trained, report: &mut Report) -> a
             paper: track.table1[k.min(track.table1.len() - 1)],
         });
     }
-    figure3(&args.out, track.name, &steering)?;
+    figure3(out, track.name, &steering)?;
     let fidelity = imitation(track.name, &t.oracle, &t.programs)?;
     for ((variant, _), [steer_r2, accel_r2]) in t.programs.iter().zip(fidelity) {
         report.imitation.push(Imitation {
@@ -161,7 +176,7 @@ pub(super) fn evaluate_track(args: &Args, t: &Trained, report: &mut Report) -> a
                 .table3
                 .push(Blocked::race(track.name, label, who, &BLOCKED, p, paper)?);
         }
-        let sweep: &[f64] = if args.quick {
+        let sweep: &[f64] = if quick {
             &[0.5]
         } else {
             &[0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
@@ -174,7 +189,7 @@ pub(super) fn evaluate_track(args: &Args, t: &Trained, report: &mut Report) -> a
             }
         }
     }
-    figure4(&args.out, track.name, &report.figure4)?;
+    figure4(out, track.name, &report.figure4)?;
 
     // Tables 4–5: the tracks neither saw.
     for (transfer, paper) in track.transfer.iter().zip(track.transfer_paper) {
@@ -209,7 +224,7 @@ impl Blocked {
         sensors: &[&'static str],
         p: f64,
         paper: Option<f64>,
-    ) -> anyhow::Result<Self> {
+    ) -> Result<Self> {
         let mut distances = Vec::new();
         let mut finished = 0;
         for k in 0..FAULT_SEEDS {

@@ -8,10 +8,9 @@
 //! with RPM and TrackPos blocked (Table 3, Figure 4) and on two tracks they never saw (Tables
 //! 4–5).
 //!
-//! DIR receives:
-//! - `oracles/Racing-<track>/`: each oracle, as `pirl train-oracle` writes it (reused when one
-//!   trained with the same configuration and seed is there);
-//! - `search/<track>-<variant>/`: each search's record and `summary.json` (reused likewise);
+//! The pipeline's directory receives:
+//! - `oracles/Racing-<track>/`: each oracle, as `pirl train-oracle` writes it;
+//! - `search/<track>-<variant>/`: each search's record, as `pirl search` writes it;
 //! - `programs/<track>-<variant>.pirl`: the programs found;
 //! - `figure3-<track>.png`, `figure4-<track>.png`: steering against distance, oracle and program;
 //!   metres before a crash against the blocking probability;
@@ -20,44 +19,35 @@
 mod evaluate;
 mod report;
 
-use super::{oracle_in, reused_search, save_search, SearchRecord, Stage};
-use crate::search::{record_search, search_into};
-use crate::show::read_source;
-use crate::InputError;
+use crate::error::{ExperimentError, Result};
+use crate::pipeline::{oracle_stage, search_key, Pipeline};
+use crate::record::{finished_program, search_into, write};
+use crate::table6::write_program;
+use crate::{budget_name, read_program, shipped_oracle_config, EVALUATION_SEED};
 use evaluate::evaluate_track;
 use pirl_core::EnvFactory;
 use pirl_envs::racing::race::LapTime;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{Program, Sketch, PID_SKETCH, UNRESTRICTED_SKETCH};
-use pirl_ndps::{naive_search, paper, SearchConfig};
+use pirl_ndps::{paper, Runner, SearchConfig};
 use pirl_neural::{NeuralPolicy, OracleConfig};
-use report::{markdown, Report};
-use serde::{Deserialize, Serialize};
+pub use report::{Blocked, Entry, Imitation, RacingReport, Transfer};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
 
-#[derive(clap::Args)]
-pub struct Args {
-    /// Where the oracles, searches, programs, figures and tables go.
-    #[arg(long, default_value = "out")]
-    out: PathBuf,
+/// A run of the racing tables: the seed, the budget, which training tracks, which sketch.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RacingTables {
     /// The seed of oracle training and of the searches.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
-    /// Redo every stage instead of reusing what an earlier run finished.
-    #[arg(long)]
-    fresh: bool,
+    pub seed: u64,
     /// A smoke run on tiny budgets, to check the pipeline end to end; its numbers mean nothing.
-    #[arg(long)]
-    quick: bool,
+    pub quick: bool,
     /// Only this training track (`g-track-1` or `aalborg`), with its transfer tracks.
-    #[arg(long)]
-    track: Option<String>,
-    /// A sketch file for NDPS, NoAug, NoIF (without its conditionals) and Naive instead of the
-    /// built-in PID sketch.
-    #[arg(long)]
-    sketch: Option<PathBuf>,
+    pub track: Option<String>,
+    /// A sketch for NDPS, NoAug, NoIF (without its conditionals) and Naive instead of the
+    /// built-in PID sketch: its name (for errors) and text.
+    pub sketch: Option<(String, String)>,
 }
 
 /// A training track, its two transfer tracks, and the paper's figures for it.
@@ -92,7 +82,7 @@ const TRACKS: [TrainingTrack; 2] = [
         table2: [0.5981, 0.1312],
         table3: [[21.0, 17.0], [1976.0, 200.0]],
         transfer_paper: [(1608.0, 100.57, 110.18), (1902.0, 111.59, 98.21)],
-        paper_program: include_str!("../../../../../examples/policies/cg-speedway-1.pirl"),
+        paper_program: include_str!("../../../../examples/policies/cg-speedway-1.pirl"),
     },
     TrainingTrack {
         name: "aalborg",
@@ -108,7 +98,7 @@ const TRACKS: [TrainingTrack; 2] = [
         table2: [0.9008, 0.2483],
         table3: [[71.0, 20.0], [1477.0, 287.0]],
         transfer_paper: [(1688.0, 196.68, 67.49), (3232.0, 199.77, 57.69)],
-        paper_program: include_str!("../../../../../examples/policies/aalborg.pirl"),
+        paper_program: include_str!("../../../../examples/policies/aalborg.pirl"),
     },
 ];
 
@@ -153,9 +143,7 @@ impl Variant {
 }
 
 /// Laps of every race, as the paper races.
-const LAPS: usize = 3;
-/// Faults, sensor dropouts and the races' seed: apart from the seeds training and search use.
-const EVALUATION_SEED: u64 = 12_345;
+pub const LAPS: usize = 3;
 /// Races with blocked sensors, each with its own fault sequence, averaged for every point of
 /// Table 3 and Figure 4 (seeds `EVALUATION_SEED`, `EVALUATION_SEED + 1`, …).
 const FAULT_SEEDS: u64 = 5;
@@ -164,37 +152,12 @@ const BLOCKED: [&str; 2] = ["rpm", "trackPos"];
 /// A race is given up after this long (s), far beyond any finished one.
 const MAX_SECONDS: f64 = 900.0;
 
-impl Args {
-    fn budget(&self) -> &'static str {
-        super::budget(self.quick)
-    }
-
-    fn oracle_config(&self, track: &str) -> anyhow::Result<OracleConfig> {
-        let mut config = super::shipped_oracle_config("Racing-v0", self.quick)?;
-        config.track = Some(track.to_string());
-        Ok(config)
-    }
-
-    /// The search of `variant`: the oracle's race creates the histories, the program's race
-    /// augments them at each iteration and scores it, by its average lap. (The paper drives one
-    /// lap for each; a lap from a standing start is not the laps that follow it, and programs
-    /// that finish the first crashed in the second.)
-    fn search_config(&self, spec: &EnvSpec, variant: Variant, guide: &Guide) -> SearchConfig {
-        let sketch = match variant {
-            Variant::NoIf => guide.sketch.clone().with_max_ifs(0),
-            Variant::NoSketch => Sketch::unrestricted(),
-            _ => guide.sketch.clone(),
-        };
-        SearchConfig {
-            update_episodes: usize::from(variant != Variant::NoAug),
-            ..race_search(spec, sketch, self.seed, self.quick)
-        }
-    }
-}
-
 /// The tables' search over `sketch` (on the smoke budget if `quick`) in the race `spec`, by
-/// its average lap.
-pub(crate) fn race_search(spec: &EnvSpec, sketch: Sketch, seed: u64, quick: bool) -> SearchConfig {
+/// its average lap: the oracle's race creates the histories, the program's race augments them
+/// at each iteration and scores it. (The paper drives one lap for each; a lap from a standing
+/// start is not the laps that follow it, and programs that finish the first crashed in the
+/// second.)
+pub fn race_search(spec: &EnvSpec, sketch: Sketch, seed: u64, quick: bool) -> SearchConfig {
     let objective = Arc::new(LapTime {
         laps: LAPS,
         max_steps: spec.max_steps(),
@@ -206,6 +169,19 @@ pub(crate) fn race_search(spec: &EnvSpec, sketch: Sketch, seed: u64, quick: bool
     }
 }
 
+/// The environment the searches imitate and race in: the race the tables judge (`LAPS` laps
+/// from a standing start) on `track`, with the brake as an action if `brake` (the tables'
+/// oracles and programs steer and throttle only).
+pub fn race_spec(track: &str, brake: bool) -> Result<EnvSpec> {
+    let options = EnvOptions {
+        track: Some(track.to_string()),
+        brake: Some(brake),
+        laps: Some(LAPS),
+        ..EnvOptions::default()
+    };
+    EnvSpec::new("Racing-v0", &options).map_err(|e| ExperimentError::Input(e.to_string()))
+}
+
 /// The sketch that guides every search but NoSketch's, and its text.
 struct Guide {
     sketch: Sketch,
@@ -213,13 +189,16 @@ struct Guide {
 }
 
 impl Guide {
-    /// `--sketch`'s file, or the built-in PID sketch.
-    fn new(args: &Args) -> anyhow::Result<Self> {
-        Ok(match &args.sketch {
-            Some(path) => {
-                let (name, text) = read_source(path)?;
-                let sketch = Sketch::parse(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
-                Self { sketch, text }
+    /// The run's sketch, or the built-in PID sketch.
+    fn new(run: &RacingTables) -> Result<Self> {
+        Ok(match &run.sketch {
+            Some((name, text)) => {
+                let sketch =
+                    Sketch::parse(text).map_err(|e| ExperimentError::Input(format!("{name}:{e}")))?;
+                Self {
+                    sketch,
+                    text: text.clone(),
+                }
             }
             None => Self {
                 sketch: Sketch::pid(),
@@ -228,31 +207,13 @@ impl Guide {
         })
     }
 
-    /// The text of the sketch `variant` searches.
-    fn text_for(&self, variant: Variant) -> &str {
+    /// The sketch `variant` searches, and its text.
+    fn for_variant(&self, variant: Variant) -> (Sketch, &str) {
         match variant {
-            Variant::NoSketch => UNRESTRICTED_SKETCH,
-            _ => &self.text,
+            Variant::NoIf => (self.sketch.clone().with_max_ifs(0), &self.text),
+            Variant::NoSketch => (Sketch::unrestricted(), UNRESTRICTED_SKETCH),
+            _ => (self.sketch.clone(), &self.text),
         }
-    }
-}
-
-/// What `search/<track>-<variant>/summary.json` holds: enough to reuse a finished search.
-#[derive(Serialize, Deserialize)]
-struct SearchSummary {
-    track: String,
-    variant: String,
-    seed: u64,
-    budget: String,
-    /// The sketch searched, as written.
-    sketch: String,
-    seconds: f64,
-    score: f64,
-}
-
-impl SearchRecord for SearchSummary {
-    fn seconds(&self) -> f64 {
-        self.seconds
     }
 }
 
@@ -263,98 +224,91 @@ struct Trained {
     programs: Vec<(Variant, Program)>,
 }
 
-pub fn run(args: &Args) -> anyhow::Result<()> {
-    let _out = crate::lock_out(&args.out)?;
-    let started = Instant::now();
-    let mut stages = Vec::new();
-    if let Some(only) = &args.track {
-        if !TRACKS.iter().any(|t| t.name == only) {
-            return Err(InputError(format!(
-                "--track {only}: the paper trains on g-track-1 and aalborg"
-            ))
-            .into());
+impl RacingTables {
+    /// The search of `variant` in the race `spec`.
+    fn search_config(&self, spec: &EnvSpec, variant: Variant, guide: &Guide) -> SearchConfig {
+        let (sketch, _) = guide.for_variant(variant);
+        SearchConfig {
+            update_episodes: usize::from(variant != Variant::NoAug),
+            ..race_search(spec, sketch, self.seed, self.quick)
         }
     }
-    let guide = Guide::new(args)?;
-    let mut trained = Vec::new();
-    for track in TRACKS
-        .iter()
-        .filter(|t| args.track.as_ref().is_none_or(|only| only == t.name))
-    {
-        let (oracle, reused) = oracle(args, track.name, &mut stages)?;
-        let searches = Searches {
-            args,
-            guide: &guide,
-            track: track.name,
-            spec: race_spec(track.name, false)?,
-            oracle: &oracle,
-            reuse: reused && !args.fresh,
+
+    /// Runs the tables' stages in `pipeline` (reusing what an earlier run finished), races
+    /// every driver, draws the figures, and writes `racing.md` and `racing.json` into its
+    /// directory.
+    pub fn run(&self, pipeline: &mut Pipeline) -> Result<RacingReport> {
+        let started = Instant::now();
+        if let Some(only) = &self.track {
+            if !TRACKS.iter().any(|t| t.name == only) {
+                return Err(ExperimentError::Input(format!(
+                    "--track {only}: the paper trains on g-track-1 and aalborg"
+                )));
+            }
+        }
+        let guide = Guide::new(self)?;
+        let mut trained = Vec::new();
+        for track in TRACKS
+            .iter()
+            .filter(|t| self.track.as_ref().is_none_or(|only| only == t.name))
+        {
+            let (oracle, oracle_key) = self.oracle(pipeline, track.name)?;
+            let searches = Searches {
+                run: self,
+                guide: &guide,
+                track: track.name,
+                spec: race_spec(track.name, false)?,
+                oracle: &oracle,
+                oracle_key: &oracle_key,
+            };
+            let programs = VARIANTS
+                .into_iter()
+                .map(|variant| Ok((variant, searches.program(pipeline, variant)?)))
+                .collect::<Result<Vec<_>>>()?;
+            trained.push(Trained {
+                track,
+                oracle,
+                programs,
+            });
+        }
+        let out = pipeline.out().to_path_buf();
+        let mut report = RacingReport {
+            seed: self.seed,
+            budget: budget_name(self.quick),
+            laps: LAPS,
+            evaluation_seed: EVALUATION_SEED,
+            ..RacingReport::default()
         };
-        let programs = VARIANTS
-            .into_iter()
-            .map(|variant| Ok((variant, searches.program(variant, &mut stages)?)))
-            .collect::<anyhow::Result<Vec<_>>>()?;
-        trained.push(Trained {
-            track,
-            oracle,
-            programs,
-        });
+        pipeline.always(
+            "evaluate: every race, blocked sensors and transfer".into(),
+            |_| {
+                trained
+                    .iter()
+                    .try_for_each(|t| evaluate_track(&out, self.quick, t, &mut report))
+            },
+        )?;
+        report.stages = pipeline.stages().to_vec();
+        report.seconds = started.elapsed().as_secs_f64();
+        report.document = report.document();
+        write(&out.join("racing.md"), report.document.to_markdown().as_bytes())?;
+        write(&out.join("racing.json"), &serde_json::to_vec_pretty(&report)?)?;
+        Ok(report)
     }
 
-    let evaluating = Instant::now();
-    let mut report = Report {
-        seed: args.seed,
-        budget: args.budget(),
-        laps: LAPS,
-        evaluation_seed: EVALUATION_SEED,
-        table1: Vec::new(),
-        imitation: Vec::new(),
-        table3: Vec::new(),
-        figure4: Vec::new(),
-        transfer: Vec::new(),
-        stages: Vec::new(),
-        seconds: 0.0,
-    };
-    for t in &trained {
-        evaluate_track(args, t, &mut report)?;
+    /// The oracle of `track` (trained, or reused if one trained with the same configuration
+    /// and seed is there), and its stage's key.
+    fn oracle(&self, pipeline: &mut Pipeline, track: &str) -> Result<(NeuralPolicy, serde_json::Value)> {
+        let config = self.oracle_config(track)?;
+        let dir = pipeline.out().join("oracles").join(format!("Racing-{track}"));
+        let name = format!("oracle {track} ({})", config.algo.name());
+        oracle_stage(pipeline, name, &dir, &config, self.seed)
     }
-    stages.push(Stage {
-        stage: "evaluate: every race, blocked sensors and transfer".into(),
-        seconds: evaluating.elapsed().as_secs_f64(),
-        reused: false,
-    });
-    report.stages = stages;
-    report.seconds = started.elapsed().as_secs_f64();
-    let markdown = markdown(&report);
-    pirl_core::write_atomically(&args.out.join("racing.md"), markdown.as_bytes())?;
-    pirl_core::write_atomically(
-        &args.out.join("racing.json"),
-        &serde_json::to_vec_pretty(&report)?,
-    )?;
-    outln!("{}", markdown.trim_end());
-    Ok(())
-}
 
-/// The environment the searches imitate and race in: the race the tables judge (`LAPS` laps
-/// from a standing start), with the brake as an action if `brake` (the tables' oracles and
-/// programs steer and throttle only).
-pub(crate) fn race_spec(track: &str, brake: bool) -> anyhow::Result<EnvSpec> {
-    let options = EnvOptions {
-        track: Some(track.to_string()),
-        brake: Some(brake),
-        laps: Some(LAPS),
-        ..EnvOptions::default()
-    };
-    EnvSpec::new("Racing-v0", &options).map_err(|e| InputError(e.to_string()).into())
-}
-
-/// The oracle of `track`, reused or trained, and whether it was reused.
-fn oracle(args: &Args, track: &str, stages: &mut Vec<Stage>) -> anyhow::Result<(NeuralPolicy, bool)> {
-    let config = args.oracle_config(track)?;
-    let dir = args.out.join("oracles").join(format!("Racing-{track}"));
-    let name = format!("oracle {track} ({})", config.algo.name());
-    let (network, reused) = oracle_in(&dir, &config, args.seed, args.fresh, name, stages)?;
-    Ok((NeuralPolicy::new(network), reused))
+    fn oracle_config(&self, track: &str) -> Result<OracleConfig> {
+        let mut config = shipped_oracle_config("Racing-v0", self.quick)?;
+        config.track = Some(track.to_string());
+        Ok(config)
+    }
 }
 
 fn program_path(out: &Path, track: &str, variant: Variant) -> PathBuf {
@@ -364,65 +318,48 @@ fn program_path(out: &Path, track: &str, variant: Variant) -> PathBuf {
 
 /// One training track's searches: what every variant's search shares.
 struct Searches<'a> {
-    args: &'a Args,
+    run: &'a RacingTables,
     guide: &'a Guide,
     track: &'static str,
     /// The race the searches imitate in and are scored by.
     spec: EnvSpec,
     oracle: &'a NeuralPolicy,
-    /// Whether a finished search may be reused: not when its oracle was trained anew.
-    reuse: bool,
+    /// The oracle stage's key: a search of another oracle is another search.
+    oracle_key: &'a serde_json::Value,
 }
 
 impl Searches<'_> {
-    /// The program `variant` finds: reused, when allowed, if an earlier run with this seed,
-    /// budget and sketch finished it.
-    fn program(&self, variant: Variant, stages: &mut Vec<Stage>) -> anyhow::Result<Program> {
-        let (args, track) = (self.args, self.track);
-        let path = program_path(&args.out, track, variant);
-        let dir = args
-            .out
+    /// The program `variant` finds (reused if an earlier run with the same oracle and search
+    /// finished it), also written to `programs/`.
+    fn program(&self, pipeline: &mut Pipeline, variant: Variant) -> Result<Program> {
+        let track = self.track;
+        let dir = pipeline
+            .out()
             .join("search")
             .join(format!("{track}-{}", variant.name()));
-        let summary_path = dir.join("summary.json");
         let stage = format!("search {track} {}", variant.label());
-        let sketch = self.guide.text_for(variant);
-        if self.reuse {
-            let same = |summary: &SearchSummary, _: &Program| {
-                summary.seed == args.seed && summary.budget == args.budget() && summary.sketch == sketch
-            };
-            if let Some(program) = reused_search(&summary_path, &path, &stage, stages, same) {
-                return Ok(program);
-            }
-        }
-        let started = Instant::now();
-        let config = args.search_config(&self.spec, variant, self.guide);
+        let config = self.run.search_config(&self.spec, variant, self.guide);
+        let (_, sketch_text) = self.guide.for_variant(variant);
+        // Naive imitates nothing: its key names no oracle.
+        let key = match variant {
+            Variant::Naive => search_key(&config, sketch_text, &serde_json::Value::Null),
+            _ => search_key(&config, sketch_text, self.oracle_key),
+        };
         let spec = &self.spec;
-        let found = match variant {
-            Variant::Naive => record_search(spec, &config, &dir, &mut |report| {
-                naive_search(spec, &config, report)
-            })?,
-            _ => search_into(spec, &mut self.oracle.clone(), &config, &dir)?,
+        let optimiser = if self.run.quick {
+            paper::RACING_SMOKE_BAYES
+        } else {
+            paper::RACING_BAYES
         };
-        let seconds = started.elapsed().as_secs_f64();
-        let summary = SearchSummary {
-            track: track.to_string(),
-            variant: variant.name().to_string(),
-            seed: args.seed,
-            budget: args.budget().to_string(),
-            sketch: sketch.to_string(),
-            seconds,
-            score: found.reward,
-        };
-        save_search(
-            &found.program,
-            &path,
-            &summary,
-            &summary_path,
-            stage,
-            seconds,
-            stages,
-        )?;
-        Ok(found.program)
+        let (program, _) = pipeline.stage(stage.clone(), &dir, &key, read_program, |dir, observer| {
+            let runner = Runner::new(config);
+            let found = search_into(&stage, dir, runner, observer, |runner| match variant {
+                Variant::Naive => runner.run_naive(spec, &optimiser),
+                _ => runner.run(spec, &mut self.oracle.clone()),
+            })?;
+            finished_program(found)
+        })?;
+        write_program(&program_path(pipeline.out(), track, variant), &program)?;
+        Ok(program)
     }
 }

@@ -1,85 +1,113 @@
-//! What the racing experiment reports: `racing.json`'s records, `racing.md`'s tables with the
-//! paper's figures beside ours, and Figures 3–4.
+//! What the racing experiment reports: `racing.json`'s records, the tables of `racing.md` with
+//! the paper's figures beside ours, and Figures 3–4.
 
 use super::evaluate::PAPER_PROGRAM;
 use super::{BLOCKED, FAULT_SEEDS, TRACKS};
+use crate::error::Result;
+use crate::pipeline::Stage;
 use crate::plot::{LineChart, Series};
-use crate::reproduce::Stage;
+use crate::table::{Document, Listing, Table};
 use pirl_envs::racing::race::RaceReport;
 use serde::Serialize;
-use std::fmt::Write as _;
 use std::path::Path;
 
 /// One driver's races on one training track.
-#[derive(Serialize)]
-pub(super) struct Entry {
-    pub(super) track: String,
-    pub(super) driver: &'static str,
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Entry {
+    /// The training track.
+    pub track: String,
+    /// DRL, a search's variant, or the paper's printed program.
+    pub driver: &'static str,
     /// The program, for the searches.
-    pub(super) program: Option<String>,
-    pub(super) ifs: Option<usize>,
+    pub program: Option<String>,
+    /// How many `if`s it has.
+    pub ifs: Option<usize>,
     /// The 3-lap race from a standing start.
-    pub(super) race: RaceReport,
+    pub race: RaceReport,
     /// The paper's lap time and reward per step, if it gives them (absent: its timeout).
-    pub(super) paper: Option<(f64, f64)>,
+    pub paper: Option<(f64, f64)>,
 }
 
 /// Races with `sensors` blocked with probability `p`, one per fault seed.
-#[derive(Serialize)]
-pub(super) struct Blocked {
-    pub(super) track: String,
-    pub(super) driver: &'static str,
-    pub(super) sensors: Vec<&'static str>,
-    pub(super) p: f64,
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Blocked {
+    /// The training track, raced on.
+    pub track: String,
+    /// DRL or NDPS.
+    pub driver: &'static str,
+    /// The sensors blocked.
+    pub sensors: Vec<&'static str>,
+    /// The probability that a reading is blocked.
+    pub p: f64,
     /// Metres raced, one per fault seed.
-    pub(super) distances: Vec<f64>,
+    pub distances: Vec<f64>,
     /// Their mean.
-    pub(super) distance: f64,
+    pub distance: f64,
     /// How many of the races were finished.
-    pub(super) finished: usize,
-    pub(super) paper: Option<f64>,
+    pub finished: usize,
+    /// The paper's figure, for Table 3's cells.
+    pub paper: Option<f64>,
 }
 
 /// A race on a track the driver never saw.
-#[derive(Serialize)]
-pub(super) struct Transfer {
-    pub(super) trained_on: String,
-    pub(super) track: String,
-    pub(super) driver: &'static str,
-    pub(super) race: RaceReport,
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Transfer {
+    /// The track the driver was trained (or found) on.
+    pub trained_on: String,
+    /// The track raced.
+    pub track: String,
+    /// DRL, NDPS, or the paper's printed program.
+    pub driver: &'static str,
+    /// The race.
+    pub race: RaceReport,
     /// The paper: where DRL crashed (m), or NDPS's lap time (s) and reward.
-    pub(super) paper: (Option<f64>, Option<(f64, f64)>),
+    pub paper: (Option<f64>, Option<(f64, f64)>),
 }
 
 /// How much of the oracle's controls a program reproduces on the oracle's own race.
-#[derive(Serialize)]
-pub(super) struct Imitation {
-    pub(super) track: String,
-    pub(super) driver: &'static str,
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Imitation {
+    /// The training track.
+    pub track: String,
+    /// The search's variant.
+    pub driver: &'static str,
     /// R² of the steering.
-    pub(super) steer_r2: f64,
+    pub steer_r2: f64,
     /// R² of the throttle.
-    pub(super) accel_r2: f64,
+    pub accel_r2: f64,
 }
 
 /// What `racing.json` holds.
-#[derive(Serialize)]
-pub(super) struct Report {
-    pub(super) seed: u64,
-    pub(super) budget: &'static str,
-    pub(super) laps: usize,
-    pub(super) evaluation_seed: u64,
-    pub(super) table1: Vec<Entry>,
-    pub(super) imitation: Vec<Imitation>,
-    pub(super) table3: Vec<Blocked>,
-    pub(super) figure4: Vec<Blocked>,
-    pub(super) transfer: Vec<Transfer>,
-    pub(super) stages: Vec<Stage>,
-    pub(super) seconds: f64,
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct RacingReport {
+    /// The run's seed.
+    pub seed: u64,
+    /// `default` or `quick`.
+    pub budget: &'static str,
+    /// Laps of every race.
+    pub laps: usize,
+    /// The seed of the races (and the first fault seed).
+    pub evaluation_seed: u64,
+    /// Tables 1 and 2: every driver's race on its training track.
+    pub table1: Vec<Entry>,
+    /// How closely each program copies the oracle.
+    pub imitation: Vec<Imitation>,
+    /// Table 3: RPM and TrackPos blocked.
+    pub table3: Vec<Blocked>,
+    /// Figure 4: one sensor blocked, over a sweep of probabilities.
+    pub figure4: Vec<Blocked>,
+    /// Tables 4–5: the transfer tracks.
+    pub transfer: Vec<Transfer>,
+    /// How long each stage took.
+    pub stages: Vec<Stage>,
+    /// The run's seconds.
+    pub seconds: f64,
+    /// The report as it reads: the tables rendered to `racing.md`.
+    pub document: Document,
 }
 
 /// Figure 3: the steering of the oracle and of the NDPS program over their first lap.
-pub(super) fn figure3(out: &Path, track: &str, steering: &[(&str, Vec<(f64, f64)>)]) -> anyhow::Result<()> {
+pub(super) fn figure3(out: &Path, track: &str, steering: &[(&str, Vec<(f64, f64)>)]) -> Result<()> {
     let colors = [[214, 39, 40], [31, 119, 180]];
     let title = format!("Figure 3: steering on {track}, first lap");
     LineChart {
@@ -100,7 +128,7 @@ pub(super) fn figure3(out: &Path, track: &str, steering: &[(&str, Vec<(f64, f64)
 }
 
 /// Figure 4: metres before a crash against the probability that one sensor is blocked.
-pub(super) fn figure4(out: &Path, track: &str, sweep: &[Blocked]) -> anyhow::Result<()> {
+pub(super) fn figure4(out: &Path, track: &str, sweep: &[Blocked]) -> Result<()> {
     let colors = [[214, 39, 40], [255, 127, 14], [31, 119, 180], [44, 160, 44]];
     let mut labels = Vec::new();
     for driver in ["DRL", "NDPS"] {
@@ -150,38 +178,70 @@ fn race_cell(race: &RaceReport) -> String {
     }
 }
 
-pub(super) fn markdown(report: &Report) -> String {
-    let mut md = String::new();
-    let _ = writeln!(
-        md,
-        "# The racing experiment: Tables 1–5
-"
-    );
-    let _ = writeln!(
-        md,
-        "Ours, with the paper's figure in parentheses. Every race is {} laps from a standing start \
-         (seed {}); a lap time is the race's average lap. Seed {}, {} budgets; a variant whose \
-         program does not finish the race is reported as the paper reports a search that ran out \
-         of budget, TIMEOUT, with where it crashed.\n",
-        report.laps, report.evaluation_seed, report.seed, report.budget
-    );
-    let tracks: Vec<&str> = TRACKS
-        .iter()
-        .map(|t| t.name)
-        .filter(|t| report.table1.iter().any(|e| e.track == *t))
-        .collect();
-    let _ = writeln!(md, "## Table 1: lap time / reward per step\n");
-    let _ = writeln!(md, "| | {} |", tracks.join(" | "));
-    let _ = writeln!(md, "|---|{}", "---|".repeat(tracks.len()));
-    let drivers = ["DRL", "Naive", "NoAug", "NoSketch", "NoIF", "NDPS", PAPER_PROGRAM];
-    for driver in drivers {
-        let cells: Vec<String> = tracks
+impl RacingReport {
+    /// The training tracks this report has races on, in the paper's order.
+    fn tracks(&self) -> Vec<&'static str> {
+        TRACKS
             .iter()
-            .map(|track| {
-                let Some(entry) = report
+            .map(|t| t.name)
+            .filter(|t| self.table1.iter().any(|e| e.track == *t))
+            .collect()
+    }
+
+    /// The report as it reads: Tables 1–5 and the imitation table, the programs, the stages.
+    pub fn document(&self) -> Document {
+        Document {
+            title: "The racing experiment: Tables 1–5".into(),
+            intro: format!(
+                "Ours, with the paper's figure in parentheses. Every race is {} laps from a \
+                 standing start (seed {}); a lap time is the race's average lap. Seed {}, {} \
+                 budgets; a variant whose program does not finish the race is reported as the \
+                 paper reports a search that ran out of budget, TIMEOUT, with where it crashed.",
+                self.laps, self.evaluation_seed, self.seed, self.budget
+            ),
+            tables: vec![
+                self.table1(),
+                self.table2(),
+                self.imitation_table(),
+                self.table3(),
+                self.transfer_table(),
+            ],
+            programs: self
+                .table1
+                .iter()
+                .filter_map(|entry| {
+                    Some(Listing {
+                        caption: format!(
+                            "{} {} ({} `if`s):",
+                            entry.track,
+                            entry.driver,
+                            entry.ifs.unwrap_or(0)
+                        ),
+                        text: entry.program.clone()?,
+                    })
+                })
+                .collect(),
+            stages: Table::of_stages(&self.stages, self.seconds),
+        }
+    }
+
+    /// A header row: an empty corner, then the training tracks.
+    fn by_track(&self) -> Table {
+        let mut header = vec![String::new()];
+        header.extend(self.tracks().into_iter().map(String::from));
+        Table::new(header)
+    }
+
+    fn table1(&self) -> Table {
+        let mut table = self.by_track().titled("Table 1: lap time / reward per step");
+        let drivers = ["DRL", "Naive", "NoAug", "NoSketch", "NoIF", "NDPS", PAPER_PROGRAM];
+        for driver in drivers {
+            let mut row = vec![driver.to_string()];
+            row.extend(self.tracks().into_iter().map(|track| {
+                let Some(entry) = self
                     .table1
                     .iter()
-                    .find(|e| e.track == *track && e.driver == driver)
+                    .find(|e| e.track == track && e.driver == driver)
                 else {
                     return String::new();
                 };
@@ -195,130 +255,106 @@ pub(super) fn markdown(report: &Report) -> String {
                     None => "timeout".into(),
                 };
                 format!("{ours} ({paper})")
-            })
-            .collect();
-        let _ = writeln!(md, "| {driver} | {} |", cells.join(" | "));
+            }));
+            table.push(row);
+        }
+        table
     }
-    let _ = writeln!(
-        md,
-        "\n## Table 2: smoothness, steering standard deviation over the race\n"
-    );
-    let _ = writeln!(md, "| | {} |", tracks.join(" | "));
-    let _ = writeln!(md, "|---|{}", "---|".repeat(tracks.len()));
-    for (d, driver) in ["DRL", "NDPS"].into_iter().enumerate() {
-        let cells: Vec<String> = TRACKS
-            .iter()
-            .filter(|t| tracks.contains(&t.name))
-            .map(|t| {
-                let entry = report
+
+    fn table2(&self) -> Table {
+        let mut table = self
+            .by_track()
+            .titled("Table 2: smoothness, steering standard deviation over the race");
+        let tracks = self.tracks();
+        for (d, driver) in ["DRL", "NDPS"].into_iter().enumerate() {
+            let mut row = vec![driver.to_string()];
+            row.extend(TRACKS.iter().filter(|t| tracks.contains(&t.name)).map(|t| {
+                let entry = self
                     .table1
                     .iter()
                     .find(|e| e.track == t.name && e.driver == driver);
                 entry.map_or(String::new(), |e| {
                     format!("{:.4} ({:.4})", e.race.steer_std, t.table2[d])
                 })
-            })
-            .collect();
-        let _ = writeln!(md, "| {driver} | {} |", cells.join(" | "));
+            }));
+            table.push(row);
+        }
+        table
     }
-    let _ = writeln!(
-        md,
-        "\n## Imitation: R² of each program's steering / throttle against the oracle's\n\n\
-         Over every step of the oracle's race of Table 1, each program given the same histories: \
-         1 copies the oracle, 0 is no closer than the oracle's mean action.\n"
-    );
-    let _ = writeln!(md, "| | {} |", tracks.join(" | "));
-    let _ = writeln!(md, "|---|{}", "---|".repeat(tracks.len()));
-    for driver in &drivers[1..drivers.len() - 1] {
-        let cells: Vec<String> = tracks
-            .iter()
-            .map(|track| {
-                report
-                    .imitation
+
+    fn imitation_table(&self) -> Table {
+        let mut table = self
+            .by_track()
+            .titled("Imitation: R² of each program's steering / throttle against the oracle's")
+            .noted(
+                "Over every step of the oracle's race of Table 1, each program given the same \
+                 histories: 1 copies the oracle, 0 is no closer than the oracle's mean action.",
+            );
+        for driver in ["Naive", "NoAug", "NoSketch", "NoIF", "NDPS"] {
+            let mut row = vec![driver.to_string()];
+            row.extend(self.tracks().into_iter().map(|track| {
+                self.imitation
                     .iter()
-                    .find(|i| i.track == *track && i.driver == *driver)
+                    .find(|i| i.track == track && i.driver == driver)
                     .map_or(String::new(), |i| {
                         format!("{:.2} / {:.2}", i.steer_r2, i.accel_r2)
                     })
-            })
-            .collect();
-        let _ = writeln!(md, "| {driver} | {} |", cells.join(" | "));
+            }));
+            table.push(row);
+        }
+        table
     }
-    let _ = writeln!(
-        md,
-        "\n## Table 3: metres before a crash with RPM and TrackPos blocked\n\n\
-         The mean over {FAULT_SEEDS} races, each with its own faults; `k/{FAULT_SEEDS} ✓`: k \
-         of them finished (and count their whole distance).\n"
-    );
-    let _ = writeln!(
-        md,
-        "| | {} |",
-        tracks
-            .iter()
-            .flat_map(|t| [format!("{t} p=50%"), format!("{t} p=90%")])
-            .collect::<Vec<_>>()
-            .join(" | ")
-    );
-    let _ = writeln!(md, "|---|{}", "---|".repeat(2 * tracks.len()));
-    for driver in ["DRL", "NDPS"] {
-        let cells: Vec<String> = report
-            .table3
-            .iter()
-            .filter(|b| b.driver == driver)
-            .map(|b| {
+
+    fn table3(&self) -> Table {
+        let mut header = vec![String::new()];
+        header.extend(
+            self.tracks()
+                .into_iter()
+                .flat_map(|t| [format!("{t} p=50%"), format!("{t} p=90%")]),
+        );
+        let mut table = Table::new(header)
+            .titled("Table 3: metres before a crash with RPM and TrackPos blocked")
+            .noted(format!(
+                "The mean over {FAULT_SEEDS} races, each with its own faults; `k/{FAULT_SEEDS} ✓`: \
+                 k of them finished (and count their whole distance)."
+            ));
+        for driver in ["DRL", "NDPS"] {
+            let mut row = vec![driver.to_string()];
+            row.extend(self.table3.iter().filter(|b| b.driver == driver).map(|b| {
                 let finished = if b.finished > 0 {
                     format!(" {}/{FAULT_SEEDS} ✓", b.finished)
                 } else {
                     String::new()
                 };
                 format!("{:.0}{finished} ({:.0})", b.distance, b.paper.unwrap_or(f64::NAN))
-            })
-            .collect();
-        let _ = writeln!(md, "| {driver} | {} |", cells.join(" | "));
-    }
-    let _ = writeln!(md, "\n## Tables 4–5: transfer to tracks neither saw\n");
-    let _ = writeln!(md, "| trained on | track | DRL | NDPS | {PAPER_PROGRAM} |");
-    let _ = writeln!(md, "|---|---|---|---|---|");
-    for t in TRACKS.iter().filter(|t| tracks.contains(&t.name)) {
-        for (track, paper) in t.transfer.iter().zip(t.transfer_paper) {
-            let cell = |driver: &str| {
-                report
-                    .transfer
-                    .iter()
-                    .find(|x| x.trained_on == t.name && x.track == *track && x.driver == driver)
-                    .map_or(String::new(), |x| race_cell(&x.race))
-            };
-            let _ = writeln!(
-                md,
-                "| {} | {track} | {} (crash after {:.0} m) | {} ({} / {:.2}) | {} |",
-                t.name,
-                cell("DRL"),
-                paper.0,
-                cell("NDPS"),
-                lap(paper.1),
-                paper.2,
-                cell(PAPER_PROGRAM)
-            );
+            }));
+            table.push(row);
         }
+        table
     }
-    let _ = writeln!(md, "\n## The programs\n");
-    for entry in report.table1.iter().filter(|e| e.program.is_some()) {
-        let _ = writeln!(
-            md,
-            "{} {} ({} `if`s):\n```\n{}\n```\n",
-            entry.track,
-            entry.driver,
-            entry.ifs.unwrap_or(0),
-            entry.program.as_deref().unwrap_or_default()
-        );
+
+    fn transfer_table(&self) -> Table {
+        let header = ["trained on", "track", "DRL", "NDPS", PAPER_PROGRAM];
+        let mut table = Table::new(header.map(String::from).to_vec())
+            .titled("Tables 4–5: transfer to tracks neither saw");
+        let tracks = self.tracks();
+        for t in TRACKS.iter().filter(|t| tracks.contains(&t.name)) {
+            for (track, paper) in t.transfer.iter().zip(t.transfer_paper) {
+                let cell = |driver: &str| {
+                    self.transfer
+                        .iter()
+                        .find(|x| x.trained_on == t.name && x.track == *track && x.driver == driver)
+                        .map_or(String::new(), |x| race_cell(&x.race))
+                };
+                table.push(vec![
+                    t.name.to_string(),
+                    track.to_string(),
+                    format!("{} (crash after {:.0} m)", cell("DRL"), paper.0),
+                    format!("{} ({} / {:.2})", cell("NDPS"), lap(paper.1), paper.2),
+                    cell(PAPER_PROGRAM),
+                ]);
+            }
+        }
+        table
     }
-    let _ = writeln!(md, "## Time per stage\n");
-    let _ = writeln!(md, "| stage | seconds |");
-    let _ = writeln!(md, "|---|---|");
-    for stage in &report.stages {
-        let reused = if stage.reused { " (reused)" } else { "" };
-        let _ = writeln!(md, "| {}{reused} | {:.1} |", stage.stage, stage.seconds);
-    }
-    let _ = writeln!(md, "| total, this run | {:.1} |", report.seconds);
-    md
 }

@@ -1,0 +1,93 @@
+//! `pirl reproduce`: the paper's tables re-run here, our numbers printed beside the paper's.
+//! The tables and their pipeline are `pirl_experiments`'; this parses the arguments, shows
+//! progress and prints the tables.
+
+use crate::progress::Reporter;
+use crate::show::read_source;
+use pirl_experiments::pipeline::Pipeline;
+use pirl_experiments::racing::RacingTables;
+use pirl_experiments::table6::Table6;
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(subcommand)]
+    table: Table,
+}
+
+/// What every table's run takes.
+#[derive(clap::Args)]
+struct Common {
+    /// Where the oracles, searches, programs, figures and tables go.
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+    /// The seed of oracle training and of the searches.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Redo every stage instead of reusing what an earlier run finished.
+    #[arg(long)]
+    fresh: bool,
+    /// A smoke run on tiny budgets, to check the pipeline end to end; its numbers mean nothing.
+    #[arg(long)]
+    quick: bool,
+}
+
+#[derive(clap::Subcommand)]
+enum Table {
+    /// Table 6: NDPS-SMT and NDPS-BOPT against the DQN oracle on classic control.
+    Table6 {
+        #[command(flatten)]
+        common: Common,
+        /// Episodes each program and oracle is evaluated over.
+        #[arg(long, default_value_t = 100, value_parser = crate::args::episodes)]
+        episodes: usize,
+    },
+    /// The racing experiment: Tables 1–5 and Figures 3–4 on TORCS's tracks.
+    Racing {
+        #[command(flatten)]
+        common: Common,
+        /// Only this training track (`g-track-1` or `aalborg`), with its transfer tracks.
+        #[arg(long)]
+        track: Option<String>,
+        /// A sketch file for NDPS, NoAug, NoIF (without its conditionals) and Naive instead of
+        /// the built-in PID sketch.
+        #[arg(long)]
+        sketch: Option<PathBuf>,
+    },
+}
+
+pub fn run(args: &Args) -> anyhow::Result<()> {
+    let common = match &args.table {
+        Table::Table6 { common, .. } | Table::Racing { common, .. } => common,
+    };
+    let _out = crate::lock_out(&common.out)?;
+    let mut reporter = Reporter::default();
+    let mut pipeline = Pipeline::new(&common.out, common.fresh, &mut reporter);
+    let document = match &args.table {
+        Table::Table6 { episodes, .. } => {
+            let table = Table6 {
+                seed: common.seed,
+                episodes: *episodes,
+                quick: common.quick,
+            };
+            table
+                .run(&mut pipeline)
+                .map_err(crate::experiment_error)?
+                .document
+        }
+        Table::Racing { track, sketch, .. } => {
+            let tables = RacingTables {
+                seed: common.seed,
+                quick: common.quick,
+                track: track.clone(),
+                sketch: sketch.as_ref().map(read_source).transpose()?,
+            };
+            tables
+                .run(&mut pipeline)
+                .map_err(crate::experiment_error)?
+                .document
+        }
+    };
+    outln!("{}", document.to_markdown().trim_end());
+    Ok(())
+}

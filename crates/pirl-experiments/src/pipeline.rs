@@ -1,0 +1,332 @@
+//! One reproduction pipeline for every table: a run is a sequence of stages (train an oracle,
+//! run a search, evaluate), each keeping its results in its own folder with `stage.json`, the
+//! serialised configuration it ran with. A later run reuses a stage whose folder holds a
+//! finished result for the same key, unless it is run `fresh`; anything else (another seed,
+//! budget, sketch, or an oracle the stage depended on that changed) runs it again. So an
+//! interrupted run picks up where it stopped and a finished one re-prints at once.
+
+use crate::error::{ExperimentError, Result};
+use crate::record::train_fresh;
+use pirl_ndps::{Iteration, SearchConfig};
+use pirl_neural::{load_oracle, NeuralPolicy, OracleConfig, Progress};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// How long one stage took, and whether it was reused from an earlier run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Stage {
+    /// What the stage did, in words.
+    pub stage: String,
+    /// Its seconds (an earlier run's, if reused).
+    pub seconds: f64,
+    /// Whether an earlier run's result was reused.
+    pub reused: bool,
+}
+
+/// What a pipeline tells whoever watches it: every method does nothing unless overridden.
+/// Stop requests are not its to answer: the stages stop at `pirl_core::stop`.
+pub trait Observer {
+    /// A stage that has no result to reuse starts.
+    fn stage_started(&mut self, _stage: &str) {}
+    /// An oracle's training made progress.
+    fn training(&mut self, _env: &str, _progress: &Progress) {}
+    /// An oracle's training ended.
+    fn training_ended(&mut self) {}
+    /// A search finished a step.
+    fn iteration(&mut self, _stage: &str, _step: &Iteration) {}
+}
+
+/// Watches nothing.
+impl Observer for () {}
+
+/// The file in a stage's folder that holds its key.
+pub const STAGE_FILE: &str = "stage.json";
+
+/// What `stage.json` holds.
+#[derive(Serialize, Deserialize)]
+struct StageRecord {
+    key: serde_json::Value,
+    seconds: f64,
+}
+
+/// A run's stages, under one output directory.
+pub struct Pipeline<'o> {
+    out: PathBuf,
+    fresh: bool,
+    stages: Vec<Stage>,
+    observer: &'o mut dyn Observer,
+}
+
+impl<'o> Pipeline<'o> {
+    /// A pipeline writing under `out`; `fresh` reruns every stage.
+    pub fn new(out: impl Into<PathBuf>, fresh: bool, observer: &'o mut dyn Observer) -> Self {
+        Self {
+            out: out.into(),
+            fresh,
+            stages: Vec::new(),
+            observer,
+        }
+    }
+
+    /// The output directory.
+    pub fn out(&self) -> &Path {
+        &self.out
+    }
+
+    /// The stage `name`, keeping its results in `dir`: reused, with what `load` reads from
+    /// `dir`, if an earlier run finished it with the same `key` (and `load` can read it), else
+    /// run by `make` into `dir` and its key recorded. Also whether it was reused.
+    pub fn stage<T>(
+        &mut self,
+        name: String,
+        dir: &Path,
+        key: &impl Serialize,
+        load: impl FnOnce(&Path) -> Option<T>,
+        make: impl FnOnce(&Path, &mut dyn Observer) -> Result<T>,
+    ) -> Result<(T, bool)> {
+        let key = key_of(key)?;
+        let record_path = dir.join(STAGE_FILE);
+        if !self.fresh {
+            let earlier = std::fs::read(&record_path)
+                .ok()
+                .and_then(|bytes| serde_json::from_slice::<StageRecord>(&bytes).ok())
+                .filter(|record| record.key == key);
+            if let Some(record) = earlier {
+                if let Some(value) = load(dir) {
+                    self.stages.push(Stage {
+                        stage: name,
+                        seconds: record.seconds,
+                        reused: true,
+                    });
+                    return Ok((value, true));
+                }
+            }
+        }
+        self.observer.stage_started(&name);
+        let started = Instant::now();
+        std::fs::create_dir_all(dir).map_err(ExperimentError::io(dir))?;
+        // A stage's earlier key goes first: its results are about to change.
+        match std::fs::remove_file(&record_path) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                return Err(ExperimentError::io(&record_path)(e));
+            }
+            _ => {}
+        }
+        let value = make(dir, &mut *self.observer)?;
+        let seconds = started.elapsed().as_secs_f64();
+        let record = serde_json::to_vec_pretty(&StageRecord { key, seconds })?;
+        pirl_core::write_atomically(&record_path, &record).map_err(ExperimentError::io(&record_path))?;
+        self.stages.push(Stage {
+            stage: name,
+            seconds,
+            reused: false,
+        });
+        Ok((value, false))
+    }
+
+    /// A stage that is always run (an evaluation, which is cheap beside what it evaluates).
+    pub fn always<T>(&mut self, name: String, run: impl FnOnce(&mut dyn Observer) -> Result<T>) -> Result<T> {
+        self.observer.stage_started(&name);
+        let started = Instant::now();
+        let value = run(&mut *self.observer)?;
+        self.stages.push(Stage {
+            stage: name,
+            seconds: started.elapsed().as_secs_f64(),
+            reused: false,
+        });
+        Ok(value)
+    }
+
+    /// The stages so far, in order.
+    pub fn stages(&self) -> &[Stage] {
+        &self.stages
+    }
+
+    /// The observer, for work between stages.
+    pub fn observer(&mut self) -> &mut dyn Observer {
+        &mut *self.observer
+    }
+}
+
+/// `value` as a key, as `stage.json` holds it: through text, where an f32 is its shortest
+/// decimal (`serde_json::to_value` and `json!` widen it to an f64 other than the one the
+/// file reads back, and no key with one would ever match).
+pub fn key_of(value: &impl Serialize) -> Result<serde_json::Value> {
+    Ok(serde_json::from_str(&serde_json::to_string(value)?)?)
+}
+
+/// The key of an oracle's stage: its configuration and seed.
+#[derive(Serialize)]
+struct OracleKey<'a> {
+    config: &'a OracleConfig,
+    seed: u64,
+}
+
+/// The oracle trained per `config` and `seed` into `dir` as the stage `name` (or reused from
+/// an earlier run's), and the stage's key, which the searches that imitate it include in
+/// theirs.
+pub fn oracle_stage(
+    pipeline: &mut Pipeline,
+    name: String,
+    dir: &Path,
+    config: &OracleConfig,
+    seed: u64,
+) -> Result<(NeuralPolicy, serde_json::Value)> {
+    let key = key_of(&OracleKey { config, seed })?;
+    let (network, _) = pipeline.stage(
+        name,
+        dir,
+        &key,
+        |dir| load_oracle(dir).ok().map(|(_, network)| network),
+        |dir, observer| Ok(train_fresh(config, seed, dir, observer)?.network),
+    )?;
+    Ok((NeuralPolicy::new(network), key))
+}
+
+/// The key of a search stage: every choice of `config`, with its sketch as `sketch_text` (the
+/// text it was parsed from), and what the search imitates (`oracle`: the oracle stage's key,
+/// or null for a search without one).
+pub fn search_key(config: &SearchConfig, sketch_text: &str, oracle: &serde_json::Value) -> serde_json::Value {
+    // No f32 here: every number is an f64 or an integer, which `json!` keeps.
+    serde_json::json!({
+        "oracle": oracle,
+        "sketch": sketch_text,
+        "max_size": config.sketch.max_size(),
+        "max_ifs": config.sketch.max_ifs(),
+        "window": config.window,
+        "capacity": config.capacity,
+        "create_episodes": config.create_episodes,
+        "update_episodes": config.update_episodes,
+        "reward_episodes": config.reward_episodes,
+        "initial_templates": config.initial_templates,
+        "initial_simulated": config.initial_simulated,
+        "pool_size": config.pool_size,
+        "simulated_per_iteration": config.simulated_per_iteration,
+        "max_iterations": config.max_iterations,
+        "patience": config.patience,
+        "fitter": format!("{:?}", config.fitter),
+        "weighting": format!("{:?}", config.weighting),
+        "bound": config.bound,
+        "objective": format!("{:?}", config.objective),
+        "ridge": config.ridge,
+        "seed": config.seed,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A stage that writes `value` to `dir/value` and counts its runs.
+    fn counted(
+        pipeline: &mut Pipeline,
+        dir: &Path,
+        key: &str,
+        value: &str,
+        runs: &mut usize,
+    ) -> Result<(String, bool)> {
+        pipeline.stage(
+            "count".into(),
+            dir,
+            &key,
+            |dir| std::fs::read_to_string(dir.join("value")).ok(),
+            |dir, _| {
+                *runs += 1;
+                std::fs::write(dir.join("value"), value).map_err(ExperimentError::io(dir))?;
+                Ok(value.to_string())
+            },
+        )
+    }
+
+    fn scratch(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("pirl-pipeline-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        dir
+    }
+
+    #[test]
+    fn a_stage_is_reused_for_its_key_and_rerun_for_another_or_when_fresh() {
+        let out = scratch("keys");
+        let dir = out.join("stage");
+        let mut runs = 0;
+        let mut observer = ();
+        let mut pipeline = Pipeline::new(&out, false, &mut observer);
+        assert_eq!(
+            counted(&mut pipeline, &dir, "a", "1", &mut runs).unwrap(),
+            ("1".into(), false)
+        );
+        assert_eq!(
+            counted(&mut pipeline, &dir, "a", "2", &mut runs).unwrap(),
+            ("1".into(), true)
+        );
+        assert_eq!(
+            counted(&mut pipeline, &dir, "b", "3", &mut runs).unwrap(),
+            ("3".into(), false)
+        );
+        assert_eq!(runs, 2);
+        let reused: Vec<bool> = pipeline.stages().iter().map(|s| s.reused).collect();
+        assert_eq!(reused, [false, true, false]);
+        let mut fresh = Pipeline::new(&out, true, &mut observer);
+        assert_eq!(
+            counted(&mut fresh, &dir, "b", "4", &mut runs).unwrap(),
+            ("4".into(), false)
+        );
+        std::fs::remove_dir_all(&out).unwrap();
+    }
+
+    #[test]
+    fn a_key_with_single_precision_numbers_matches_itself_read_back() {
+        let out = scratch("floats");
+        let dir = out.join("stage");
+        let mut observer = ();
+        let mut pipeline = Pipeline::new(&out, false, &mut observer);
+        let key = (0.995_f32, 3e-4_f32, 0.1_f64);
+        let make = |_: &Path, _: &mut dyn Observer| Ok(());
+        assert!(
+            !pipeline
+                .stage("a".into(), &dir, &key, |_| Some(()), make)
+                .unwrap()
+                .1
+        );
+        assert!(
+            pipeline
+                .stage("a".into(), &dir, &key, |_| Some(()), make)
+                .unwrap()
+                .1
+        );
+        std::fs::remove_dir_all(&out).unwrap();
+    }
+
+    #[test]
+    fn a_stage_that_failed_or_whose_result_is_gone_runs_again() {
+        let out = scratch("failed");
+        let dir = out.join("stage");
+        let mut observer = ();
+        let mut pipeline = Pipeline::new(&out, false, &mut observer);
+        let mut runs = 0;
+        counted(&mut pipeline, &dir, "a", "1", &mut runs).unwrap();
+        // A failed rerun (another key) leaves no key behind: the next run starts over.
+        let failed: Result<((), bool)> = pipeline.stage(
+            "fail".into(),
+            &dir,
+            &"b",
+            |_| Some(()),
+            |_, _| Err(ExperimentError::Interrupted),
+        );
+        assert!(matches!(failed, Err(ExperimentError::Interrupted)));
+        assert!(!dir.join(STAGE_FILE).exists());
+        assert_eq!(
+            counted(&mut pipeline, &dir, "a", "2", &mut runs).unwrap(),
+            ("2".into(), false)
+        );
+        // A result that no longer reads is made again.
+        std::fs::remove_file(dir.join("value")).unwrap();
+        assert_eq!(
+            counted(&mut pipeline, &dir, "a", "3", &mut runs).unwrap(),
+            ("3".into(), false)
+        );
+        assert_eq!(runs, 3);
+        std::fs::remove_dir_all(&out).unwrap();
+    }
+}
