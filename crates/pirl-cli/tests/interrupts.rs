@@ -196,7 +196,9 @@ fn a_reproduction_stops_on_sigint_in_a_bayesian_search_after_an_smt_one() {
     assert_eq!(code, Some(130), "{log}");
     assert!(!log.contains("Segmentation"), "{log}");
     no_partial_files(&dir);
-    // The stages that finished are kept for the next run to reuse.
-    assert!(out.join("search/Acrobot-v1-smt/summary.json").exists(), "{log}");
+    // The stages that finished are kept for the next run to reuse, with their keys; the one
+    // interrupted has none, so the next run does it again.
+    assert!(out.join("search/Acrobot-v1-smt/stage.json").exists(), "{log}");
+    assert!(!out.join("search/Acrobot-v1-bayes/stage.json").exists(), "{log}");
     std::fs::remove_dir_all(dir).unwrap();
 }

@@ -142,11 +142,6 @@ impl<'o> Pipeline<'o> {
     pub fn stages(&self) -> &[Stage] {
         &self.stages
     }
-
-    /// The observer, for work between stages.
-    pub fn observer(&mut self) -> &mut dyn Observer {
-        &mut *self.observer
-    }
 }
 
 /// `value` as a key, as `stage.json` holds it: through text, where an f32 is its shortest

@@ -7,7 +7,7 @@ use crate::error::{ExperimentError, Result};
 use crate::pipeline::Observer;
 use crate::plot::{LineChart, Series};
 use pirl_lang::Style;
-use pirl_ndps::{Found, Iteration, Runner, SearchConfig, SearchError, StopReason};
+use pirl_ndps::{Found, Iteration, Runner, SearchError, StopReason};
 use pirl_neural::{OracleConfig, RunOptions, TrainError, TrainedOracle, TrainingOutcome};
 use serde::Serialize;
 use std::io::Write as _;
@@ -147,6 +147,14 @@ fn write_training_record(
     write(&dir.join("eval.json"), &serde_json::to_vec_pretty(&report)?)
 }
 
+/// Writes `program` to `path`, creating its folder.
+pub(crate) fn write_program(path: &Path, program: &pirl_lang::Program) -> Result<()> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(ExperimentError::io(dir))?;
+    }
+    write(path, program.to_text(Style::Paper).as_bytes())
+}
+
 /// Writes `bytes` to `path` whole or not at all.
 pub(crate) fn write(path: &Path, bytes: &[u8]) -> Result<()> {
     pirl_core::write_atomically(path, bytes).map_err(ExperimentError::io(path))
@@ -169,7 +177,7 @@ pub fn search_into(
     let log_path = out.join("search.jsonl");
     let mut log = std::fs::File::create(&log_path).map_err(ExperimentError::io(&log_path))?;
     let mut failure = None;
-    let config: SearchConfig = runner.config().clone();
+    let seed = runner.config().seed;
     let found = run(runner.with_hook(|step: &Iteration| {
         observer.iteration(stage, step);
         let line = serde_json::to_string(step).expect("plain data serialises");
@@ -201,7 +209,7 @@ pub fn search_into(
         ),
         ("distance.png", "imitation distance", |s: &Iteration| s.distance),
     ] {
-        let title = format!("NDPS on {env} ({label} seed {})", config.seed);
+        let title = format!("NDPS on {env} ({label} seed {seed})");
         LineChart {
             title: &title,
             x_label: "iteration",

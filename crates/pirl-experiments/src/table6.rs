@@ -11,7 +11,7 @@
 
 use crate::error::{ExperimentError, Result};
 use crate::pipeline::{oracle_stage, search_key, Pipeline, Stage};
-use crate::record::{finished_program, search_into, write};
+use crate::record::{finished_program, search_into, write, write_program};
 use crate::table::{Document, Listing, Table};
 use crate::{budget_name, read_program, shipped_oracle_config, EVALUATION_SEED};
 use pirl_core::{rollout, EnvFactory, Policy, ReturnStats};
@@ -292,14 +292,6 @@ impl Table6 {
 fn program_path(out: &Path, env: &str, fitter: ClassicFitter) -> PathBuf {
     out.join("programs")
         .join(format!("{env}-{}.pirl", fitter_name(fitter)))
-}
-
-/// Writes `program` to `path`, creating its folder.
-pub(crate) fn write_program(path: &Path, program: &Program) -> Result<()> {
-    if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).map_err(ExperimentError::io(dir))?;
-    }
-    write(path, program.to_text(Style::Paper).as_bytes())
 }
 
 /// Mean return over the evaluation episodes.

@@ -27,7 +27,7 @@ pub use interrupt::interrupt;
 pub use maxsmt::{fit_maxsmt, MaxSmtError, MaxSmtFit, MaxSmtOptions, Target};
 pub use optimum::{supremum, Extremum};
 pub use property::{Formula, Index, Property, Relation, Statement, Term};
-pub use symbolic::{symbolic, Reals, Terms};
+pub use symbolic::{symbolic, Reals, SolverReadings};
 pub use verify::{
     bounds, contradictory, prove, smoothness, Counterexample, Outcome, Range, Subject, Verdict, VerifyError,
 };

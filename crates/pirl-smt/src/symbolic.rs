@@ -1,6 +1,6 @@
 //! Symbolic execution: the interpreter of `pirl-lang` run over Z3 real terms.
 //!
-//! [`Reals`] is the interpreter's [`Arithmetic`] in Z3 reals and [`Terms`] its [`ReadingSource`], so a
+//! [`Reals`] is the interpreter's [`Arithmetic`] in Z3 reals and [`SolverReadings`] its [`ReadingSource`], so a
 //! program or template means here exactly what it means when it runs, `peek`, `tl` and the
 //! folds included. Readings and
 //! parameters are whatever terms the caller supplies: constants of a concrete history with θ
@@ -71,7 +71,7 @@ impl Arithmetic for Reals {
 }
 
 /// Z3 terms for a program's readings and parameters.
-pub struct Terms<'a> {
+pub struct SolverReadings<'a> {
     /// The names of the sensors, in channel order, for `h_Name` references.
     pub sensor_names: &'a [String],
     /// How many channels there are (`h3` reads channel 3).
@@ -84,7 +84,7 @@ pub struct Terms<'a> {
     pub params: &'a [Real],
 }
 
-impl ReadingSource<Real> for Terms<'_> {
+impl ReadingSource<Real> for SolverReadings<'_> {
     fn window(&self) -> usize {
         self.window
     }
@@ -121,7 +121,7 @@ pub(crate) fn on_history(
     margin: Option<f64>,
 ) -> Result<Real, EvalError> {
     let reading = |channel: usize, lag: usize| real(history.get(channel, lag));
-    let terms = Terms {
+    let terms = SolverReadings {
         sensor_names,
         channels: history.sensors(),
         window: history.window(),

@@ -11,7 +11,7 @@
 use crate::closure::Closure;
 use crate::optimum::{supremum, Extremum};
 use crate::property::{Formula, Index, Property, Relation, Statement, Term};
-use crate::symbolic::{Reals, Terms};
+use crate::symbolic::{Reals, SolverReadings};
 use pirl_core::History;
 use pirl_lang::{
     resolve_sensor, Arithmetic, BinOp, CmpOp, EvalError, Float64, ParseError, Pos, Program, Scope, SensorRef,
@@ -134,7 +134,7 @@ impl Encoding {
             .collect();
         let at_step = |shift: usize| -> Result<Vec<Real>, EvalError> {
             let reading = |channel: usize, lag: usize| readings[channel][w - 1 - lag + shift].clone();
-            let terms = Terms {
+            let terms = SolverReadings {
                 sensor_names: subject.sensors,
                 channels: subject.sensors.len(),
                 window: w,

@@ -21,8 +21,7 @@ mod report;
 
 use crate::error::{ExperimentError, Result};
 use crate::pipeline::{oracle_stage, search_key, Pipeline};
-use crate::record::{finished_program, search_into, write};
-use crate::table6::write_program;
+use crate::record::{finished_program, search_into, write, write_program};
 use crate::{budget_name, read_program, shipped_oracle_config, EVALUATION_SEED};
 use evaluate::evaluate_track;
 use pirl_core::EnvFactory;
@@ -242,7 +241,7 @@ impl RacingTables {
         if let Some(only) = &self.track {
             if !TRACKS.iter().any(|t| t.name == only) {
                 return Err(ExperimentError::Input(format!(
-                    "--track {only}: the paper trains on g-track-1 and aalborg"
+                    "training track {only}: the paper trains on g-track-1 and aalborg"
                 )));
             }
         }
