@@ -1,6 +1,7 @@
 //! `pirl search`: NDPS from a trained oracle, writing the program and the search's record.
 //!
-//! DIR receives `program.pirl` (with its `#!` header) and `program.json`, `search.jsonl` (one
+//! DIR receives `program.pirl` (with its `#!` header), `program.json` and `program-rounded.pirl`
+//! (its constants rounded for a reader), `search.jsonl` (one
 //! JSON line per iteration, written as it happens), and `reward.png` and `distance.png` (per
 //! iteration).
 
@@ -150,5 +151,21 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         found.stop,
         found.program.to_text(Style::Paper).trim_end()
     );
+    for line in &found.simplified {
+        outln!("# removed: {line}");
+    }
+    outln!(
+        "# with its constants rounded ({}; in program-rounded.pirl):",
+        config.objective.describe(found.rounded.score)
+    );
+    for line in found
+        .rounded
+        .program
+        .to_text(Style::Paper)
+        .lines()
+        .filter(|l| !l.starts_with("#!"))
+    {
+        outln!("# {line}");
+    }
     Ok(())
 }

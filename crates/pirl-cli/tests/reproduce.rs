@@ -139,10 +139,11 @@ fn racing_runs_end_to_end_and_its_ablations_search_differently() {
         assert!(search_log(&dir, &format!("{track}-naive"))
             .iter()
             .all(|s| s["histories"] == 0));
-        // NoSketch searches the unrestricted grammar, which has no PID terms `peek((?t - h), -1)`.
+        // NoSketch searches the unrestricted grammar, which has no PID terms (`?t - peek(h, -1)`,
+        // `peek(h, -2) - peek(h, -1)`): no subtraction at all.
         let nosketch =
             std::fs::read_to_string(dir.join("programs").join(format!("{track}-nosketch.pirl"))).unwrap();
-        assert!(!nosketch.contains("peek(("), "{nosketch}");
+        assert!(!nosketch.contains(" - "), "{nosketch}");
     }
     let report: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("racing.json")).unwrap()).unwrap();

@@ -51,7 +51,21 @@ fn shipped_oracle_config(env: &str, quick: bool) -> Result<OracleConfig> {
     Ok(config)
 }
 
-/// The program a search stage left in `dir`, if it is there and parses.
-fn read_program(dir: &Path) -> Option<Program> {
-    parse_program(&std::fs::read_to_string(dir.join("program.pirl")).ok()?).ok()
+/// A search stage's programs: the search's answer, and the same with its constants rounded
+/// for a reader.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Programs {
+    /// The answer (`program.pirl`).
+    pub program: Program,
+    /// Its constants rounded (`program-rounded.pirl`).
+    pub rounded: Program,
+}
+
+/// The programs a search stage left in `dir`, if they are there and parse.
+fn read_programs(dir: &Path) -> Option<Programs> {
+    let read = |file: &str| parse_program(&std::fs::read_to_string(dir.join(file)).ok()?).ok();
+    Some(Programs {
+        program: read("program.pirl")?,
+        rounded: read("program-rounded.pirl")?,
+    })
 }

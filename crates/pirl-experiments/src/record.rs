@@ -162,7 +162,8 @@ pub(crate) fn write(path: &Path, bytes: &[u8]) -> Result<()> {
 
 /// Runs `runner` (with NDPS, or the Naive ablation) into `out`, as `pirl search` does: each
 /// step to `observer` as `stage` and to `out/search.jsonl` as it happens, then the program
-/// (`program.pirl`, `program.json`) and its charts (`reward.png`, `distance.png`). A stop
+/// (`program.pirl`, `program.json`, and `program-rounded.pirl` with its constants rounded) and
+/// its charts (`reward.png`, `distance.png`). A stop
 /// request ends it within the step under way; the best program so far is written all the same
 /// (and the answer says `StopReason::Interrupted`; before the search had a program, it is the
 /// search's `SearchError::Stopped`).
@@ -194,6 +195,8 @@ pub fn search_into(
     let _landing = pirl_core::stop::hold();
     let text = found.program.to_text(Style::Paper);
     write(&out.join("program.pirl"), text.as_bytes())?;
+    let rounded = found.rounded.program.to_text(Style::Paper);
+    write(&out.join("program-rounded.pirl"), rounded.as_bytes())?;
     write(
         &out.join("program.json"),
         &serde_json::to_vec_pretty(&found.program)?,
@@ -225,11 +228,14 @@ pub fn search_into(
     Ok(found)
 }
 
-/// The program of a search that ran to its end; an interrupted one is
+/// The programs of a search that ran to its end; an interrupted one is
 /// [`ExperimentError::Interrupted`], for a stage that must not be taken as finished.
-pub fn finished_program(found: Found) -> Result<pirl_lang::Program> {
+pub fn finished_programs(found: Found) -> Result<crate::Programs> {
     match found.stop {
         StopReason::Interrupted => Err(ExperimentError::Interrupted),
-        _ => Ok(found.program),
+        _ => Ok(crate::Programs {
+            program: found.program,
+            rounded: found.rounded.program,
+        }),
     }
 }

@@ -4,16 +4,17 @@
 //! The pipeline's directory receives:
 //! - `oracles/<ENV>/`: each oracle, as `pirl train-oracle` writes it;
 //! - `search/<ENV>-<smt|bayes>/`: each search's record, as `pirl search` writes it;
-//! - `programs/<ENV>-<smt|bayes>.pirl`: the programs found, each with its `#!` header;
+//! - `programs/<ENV>-<smt|bayes>.pirl`: the programs found, each with its `#!` header, and
+//!   `programs/<ENV>-<smt|bayes>-rounded.pirl`, the same with its constants rounded;
 //! - `table6.md` and `table6.json`: every program and oracle evaluated over the same seeded
 //!   episodes, which neither training nor the searches saw, beside the paper's figures, and the
 //!   time each stage took.
 
 use crate::error::{ExperimentError, Result};
 use crate::pipeline::{oracle_stage, search_key, Pipeline, Stage};
-use crate::record::{finished_program, search_into, write, write_program};
+use crate::record::{finished_programs, search_into, write, write_program};
 use crate::table::{Document, Listing, Table};
-use crate::{budget_name, read_program, shipped_oracle_config, EVALUATION_SEED};
+use crate::{budget_name, read_programs, shipped_oracle_config, Programs, EVALUATION_SEED};
 use pirl_core::{rollout, EnvFactory, Policy, ReturnStats};
 use pirl_envs::EnvSpec;
 use pirl_lang::{Program, ProgramPolicy, Sketch, Style, CLASSIC_SKETCH};
@@ -68,12 +69,17 @@ pub struct Cell {
     pub mean: f64,
     /// Its standard deviation.
     pub std: f64,
+    /// For programs: the mean return of the program with its constants rounded, over the same
+    /// episodes.
+    pub rounded_mean: Option<f64>,
     /// The paper's figure.
     pub paper: f64,
     /// For programs: how many `if`s.
     pub ifs: Option<usize>,
-    /// For programs: the program.
+    /// For programs: the program, with its constants rounded (as the table prints it).
     pub program: Option<String>,
+    /// For programs: the program as the search answered it.
+    pub unrounded: Option<String>,
 }
 
 /// What `table6.json` holds.
@@ -162,8 +168,8 @@ impl Table6 {
         Ok((env_spec(&config)?, oracle, key))
     }
 
-    /// The program NDPS finds with `fitter` imitating `oracle` (reused if an earlier run with
-    /// the same oracle and search finished it), also written to `programs/`.
+    /// The programs NDPS finds with `fitter` imitating `oracle` (reused if an earlier run
+    /// with the same oracle and search finished it), also written to `programs/`.
     fn program(
         &self,
         pipeline: &mut Pipeline,
@@ -171,7 +177,7 @@ impl Table6 {
         oracle: &NeuralPolicy,
         oracle_key: &serde_json::Value,
         fitter: ClassicFitter,
-    ) -> Result<Program> {
+    ) -> Result<Programs> {
         let env = spec.id();
         let config = self.search_config(fitter);
         let key = search_key(&config, CLASSIC_SKETCH, oracle_key);
@@ -184,17 +190,20 @@ impl Table6 {
             stage.clone(),
             &dir,
             &key,
-            |dir| read_program(dir).filter(|p| p.header.env.as_deref() == Some(env)),
+            |dir| read_programs(dir).filter(|p| p.program.header.env.as_deref() == Some(env)),
             |dir, observer| {
                 let runner = Runner::new(config);
                 let found = search_into(&stage, dir, runner, observer, |runner| {
                     runner.run(spec, &mut oracle.clone())
                 })?;
-                finished_program(found)
+                finished_programs(found)
             },
         )?;
-        let path = program_path(pipeline.out(), env, fitter);
-        write_program(&path, &program)?;
+        write_program(&program_path(pipeline.out(), env, fitter, ""), &program.program)?;
+        write_program(
+            &program_path(pipeline.out(), env, fitter, "-rounded"),
+            &program.rounded,
+        )?;
         Ok(program)
     }
 
@@ -203,7 +212,7 @@ impl Table6 {
         &self,
         out: &Path,
         oracles: &[(EnvSpec, NeuralPolicy, serde_json::Value)],
-        programs: Vec<Program>,
+        programs: Vec<Programs>,
     ) -> Result<Vec<Cell>> {
         let mut cells = Vec::new();
         let mut programs = programs.into_iter();
@@ -214,27 +223,35 @@ impl Table6 {
                 env,
                 mean: stats.mean,
                 std: stats.std,
+                rounded_mean: None,
                 paper: paper[0],
                 ifs: None,
                 program: None,
+                unrounded: None,
             });
             for ((fitter, method), paper) in METHODS.into_iter().zip(&paper[1..]) {
-                let program = programs.next().expect("one program per task and method");
+                let found = programs.next().expect("one program per task and method");
                 let probe = spec.make();
-                let policy = ProgramPolicy::new(&program, probe.observation_space(), probe.action_space())
-                    .map_err(|e| {
-                        let path = program_path(out, env, fitter);
-                        ExperimentError::Input(format!("{}: {e}", path.display()))
-                    })?;
-                let stats = evaluate(spec, &policy, self.episodes)?;
+                let bind = |program: &Program, suffix: &str| {
+                    ProgramPolicy::new(program, probe.observation_space(), probe.action_space()).map_err(
+                        |e| {
+                            let path = program_path(out, env, fitter, suffix);
+                            ExperimentError::Input(format!("{}: {e}", path.display()))
+                        },
+                    )
+                };
+                let stats = evaluate(spec, &bind(&found.program, "")?, self.episodes)?;
+                let rounded = evaluate(spec, &bind(&found.rounded, "-rounded")?, self.episodes)?;
                 cells.push(Cell {
                     method,
                     env,
                     mean: stats.mean,
                     std: stats.std,
+                    rounded_mean: Some(rounded.mean),
                     paper: *paper,
-                    ifs: Some(program.outputs.iter().map(|o| o.body.if_count()).sum()),
-                    program: Some(program.to_text(Style::Paper)),
+                    ifs: Some(found.rounded.outputs.iter().map(|o| o.body.if_count()).sum()),
+                    program: Some(found.rounded.to_text(Style::Paper)),
+                    unrounded: Some(found.program.to_text(Style::Paper)),
                 });
             }
         }
@@ -258,10 +275,10 @@ impl Table6 {
         let programs = cells
             .iter()
             .filter_map(|cell| {
-                let (program, ifs) = (cell.program.as_ref()?, cell.ifs?);
+                let (program, ifs, rounded) = (cell.program.as_ref()?, cell.ifs?, cell.rounded_mean?);
                 Some(Listing {
                     caption: format!(
-                        "{} {}: {:.2} ± {:.2}, {ifs} `if`{}",
+                        "{} {}: {:.2} ± {:.2} (constants rounded as printed: {rounded:.2}), {ifs} `if`{}",
                         cell.env,
                         cell.method,
                         cell.mean,
@@ -289,9 +306,10 @@ impl Table6 {
     }
 }
 
-fn program_path(out: &Path, env: &str, fitter: ClassicFitter) -> PathBuf {
+/// Where a program goes: `suffix` is empty for the search's answer, `-rounded` for it rounded.
+fn program_path(out: &Path, env: &str, fitter: ClassicFitter, suffix: &str) -> PathBuf {
     out.join("programs")
-        .join(format!("{env}-{}.pirl", fitter_name(fitter)))
+        .join(format!("{env}-{}{suffix}.pirl", fitter_name(fitter)))
 }
 
 /// Mean return over the evaluation episodes.

@@ -48,6 +48,15 @@ impl Expr {
     }
 }
 
+impl Cond {
+    /// The condition as text in `style`.
+    pub fn to_text(&self, style: Style) -> String {
+        let mut out = String::new();
+        Printer { out: &mut out, style }.cond(self, CondContext::Top);
+        out
+    }
+}
+
 impl fmt::Display for Program {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.to_text(Style::Paper))

@@ -127,30 +127,58 @@ impl Expr {
     /// # Panics
     /// If `theta` is shorter than [`Expr::param_count`].
     pub fn instantiate(&self, theta: &[f64]) -> Expr {
-        let boxed = |e: &Expr| Box::new(e.instantiate(theta));
+        self.map_leaves(&mut |leaf| match leaf {
+            Expr::Param(i) => Some(Expr::Const(theta[*i])),
+            _ => None,
+        })
+    }
+
+    /// The expression with each constant replaced by a parameter, numbered on from
+    /// `values.len()` in the order [`Expr::visit`] meets them, its value pushed onto `values`:
+    /// [`Expr::instantiate`] with `values` gives the expression back, and with other values
+    /// the same expression with other constants (rounded ones, say).
+    pub fn abstract_constants(&self, values: &mut Vec<f64>) -> Expr {
+        self.map_leaves(&mut |leaf| match leaf {
+            Expr::Const(c) => {
+                values.push(*c);
+                Some(Expr::Param(values.len() - 1))
+            }
+            _ => None,
+        })
+    }
+
+    /// The expression with each leaf (constant, parameter, action) that `f` replaces
+    /// replaced, conditions and sequences included, left to right.
+    fn map_leaves(&self, f: &mut dyn FnMut(&Expr) -> Option<Expr>) -> Expr {
         match self {
-            Expr::Param(i) => Expr::Const(theta[*i]),
-            Expr::Const(_) | Expr::Action(_) => self.clone(),
+            Expr::Param(_) | Expr::Const(_) | Expr::Action(_) => f(self).unwrap_or_else(|| self.clone()),
             Expr::Peek { seq, index } => Expr::Peek {
-                seq: seq.instantiate(theta),
+                seq: seq.map_leaves(f),
                 index: *index,
             },
-            Expr::Fold(seq) => Expr::Fold(seq.instantiate(theta)),
-            Expr::Binary { op, lhs, rhs } => Expr::Binary {
-                op: *op,
-                lhs: boxed(lhs),
-                rhs: boxed(rhs),
-            },
-            Expr::Neg(inner) => Expr::Neg(boxed(inner)),
+            Expr::Fold(seq) => Expr::Fold(seq.map_leaves(f)),
+            Expr::Binary { op, lhs, rhs } => {
+                let lhs = Box::new(lhs.map_leaves(f));
+                Expr::Binary {
+                    op: *op,
+                    lhs,
+                    rhs: Box::new(rhs.map_leaves(f)),
+                }
+            }
+            Expr::Neg(inner) => Expr::Neg(Box::new(inner.map_leaves(f))),
             Expr::If {
                 cond,
                 then,
                 otherwise,
-            } => Expr::If {
-                cond: Box::new(cond.instantiate(theta)),
-                then: boxed(then),
-                otherwise: boxed(otherwise),
-            },
+            } => {
+                let cond = Box::new(cond.map_leaves(f));
+                let then = Box::new(then.map_leaves(f));
+                Expr::If {
+                    cond,
+                    then,
+                    otherwise: Box::new(otherwise.map_leaves(f)),
+                }
+            }
         }
     }
 }
@@ -172,16 +200,25 @@ impl Cond {
         }
     }
 
-    fn instantiate(&self, theta: &[f64]) -> Cond {
+    fn map_leaves(&self, f: &mut dyn FnMut(&Expr) -> Option<Expr>) -> Cond {
         match self {
-            Cond::Cmp { op, lhs, rhs } => Cond::Cmp {
-                op: *op,
-                lhs: lhs.instantiate(theta),
-                rhs: rhs.instantiate(theta),
-            },
-            Cond::And(a, b) => Cond::And(Box::new(a.instantiate(theta)), Box::new(b.instantiate(theta))),
-            Cond::Or(a, b) => Cond::Or(Box::new(a.instantiate(theta)), Box::new(b.instantiate(theta))),
-            Cond::Not(c) => Cond::Not(Box::new(c.instantiate(theta))),
+            Cond::Cmp { op, lhs, rhs } => {
+                let lhs = lhs.map_leaves(f);
+                Cond::Cmp {
+                    op: *op,
+                    lhs,
+                    rhs: rhs.map_leaves(f),
+                }
+            }
+            Cond::And(a, b) => {
+                let a = Box::new(a.map_leaves(f));
+                Cond::And(a, Box::new(b.map_leaves(f)))
+            }
+            Cond::Or(a, b) => {
+                let a = Box::new(a.map_leaves(f));
+                Cond::Or(a, Box::new(b.map_leaves(f)))
+            }
+            Cond::Not(c) => Cond::Not(Box::new(c.map_leaves(f))),
         }
     }
 }
@@ -209,21 +246,24 @@ impl Seq {
         }
     }
 
-    fn instantiate(&self, theta: &[f64]) -> Seq {
+    fn map_leaves(&self, f: &mut dyn FnMut(&Expr) -> Option<Expr>) -> Seq {
         match self {
             Seq::Sensor(_) => self.clone(),
-            Seq::Tail(inner) => Seq::Tail(Box::new(inner.instantiate(theta))),
+            Seq::Tail(inner) => Seq::Tail(Box::new(inner.map_leaves(f))),
             Seq::Map {
                 op,
                 scalar,
                 seq,
                 scalar_left,
-            } => Seq::Map {
-                op: *op,
-                scalar: Box::new(scalar.instantiate(theta)),
-                seq: Box::new(seq.instantiate(theta)),
-                scalar_left: *scalar_left,
-            },
+            } => {
+                let scalar = Box::new(scalar.map_leaves(f));
+                Seq::Map {
+                    op: *op,
+                    scalar,
+                    seq: Box::new(seq.map_leaves(f)),
+                    scalar_left: *scalar_left,
+                }
+            }
         }
     }
 }

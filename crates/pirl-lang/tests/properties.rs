@@ -1,12 +1,13 @@
 //! Properties over random programs and histories: printing round-trips, the batch evaluator
-//! agrees with the interpreter, and no input makes the parsers panic.
+//! agrees with the interpreter, simplification keeps every value, and no input makes the
+//! parsers panic.
 
 mod common;
 
 use pirl_core::History;
 use pirl_lang::{
-    parse_program, BinOp, CmpOp, CompiledExpr, Cond, Expr, HistoryBatch, Program, Scope, SensorRef, Seq,
-    Sketch, Style, Workspace,
+    parse_program, simplify, BinOp, CmpOp, CompiledExpr, Cond, Expr, Fate, HistoryBatch, Program, Scope,
+    SensorRef, Seq, Sketch, Style, Workspace,
 };
 use proptest::prelude::*;
 
@@ -158,6 +159,28 @@ proptest! {
         for (got, want) in out.iter().zip(&interpreted) {
             let want = want.clone().map_err(|e| TestCaseError::fail(format!("{e} in {body}")))?;
             prop_assert!(same(*got, want), "batch {} vs interpreter {} for {}", got, want, body);
+        }
+    }
+
+    #[test]
+    fn simplification_keeps_every_value_and_never_grows(
+        body in prop_oneof![expr(), action_tree()],
+        histories in histories(),
+        params in prop::collection::vec(dyadic(), 3),
+    ) {
+        let names: Vec<String> = SENSORS.iter().map(|s| s.to_string()).collect();
+        let program = Program::single(body.clone());
+        let simplified = simplify(&program, &mut |_| Fate::Depends).program;
+        let short = &simplified.outputs[0].body;
+        prop_assert!(short.size() <= body.size(), "{} grew into {}", body, short);
+        for history in &histories {
+            let scope = Scope { history, sensor_names: &names, params: &params };
+            // Simplification may drop a term that cannot run (an index outside the window
+            // under a zero factor); wherever the original runs, the simplified gives its value.
+            if let Ok(want) = body.eval(&scope) {
+                let got = short.eval(&scope).map_err(|e| TestCaseError::fail(format!("{e} in {short}")))?;
+                prop_assert!(same(got, want), "{} gives {} where {} gives {}", short, got, body, want);
+            }
         }
     }
 

@@ -7,12 +7,15 @@
 //! `initial_simulated` combinations.
 
 use crate::bayes::minimize;
+use crate::histories::LabelledHistories;
+use crate::round::{round_program, Rounding};
 use crate::search::{
-    better, first_choices, program_of, score, templates_for, Candidate, Found, Iteration, Part, SearchConfig,
-    SearchError, StopReason,
+    answer_of, better, first_choices, program_of, score, templates_for, Candidate, Found, Iteration, Part,
+    SearchConfig, SearchError, StopReason,
 };
 use crate::BayesConfig;
-use pirl_core::{episode_seed, EnvFactory};
+use pirl_core::{episode_seed, Env, EnvFactory, History, Policy};
+use pirl_lang::ProgramPolicy;
 use std::ops::ControlFlow;
 
 /// Runs the Naive search on `spec`, each combination optimised with `optimiser`'s budget
@@ -23,9 +26,10 @@ pub(crate) fn naive_search(
     spec: &dyn EnvFactory,
     config: &SearchConfig,
     optimiser: &BayesConfig,
+    rounding: &Rounding,
     report: &mut dyn FnMut(&Iteration) -> ControlFlow<()>,
 ) -> Result<Found, SearchError> {
-    let (_, outputs, templates) = templates_for(spec, config)?;
+    let (sensors, outputs, templates) = templates_for(spec, config)?;
     let combinations = config.initial_simulated.max(1);
     let mut combos = first_choices(outputs, combinations, templates.len());
     combos.sort_by_key(|c| c.iter().map(|&t| templates[t].expr.size()).sum::<usize>());
@@ -111,8 +115,29 @@ pub(crate) fn naive_search(
     let Some((candidate, reward)) = best else {
         return Err(SearchError::Stopped { iteration: 0 });
     };
+    let (program, simplified) = answer_of(spec, &candidate, config);
+    // No oracle, so no histories: the program is rounded against its own, from its races.
+    let env = spec.make();
+    let mut own = ProgramPolicy::new(&program, env.observation_space(), env.action_space())?;
+    let mut histories = LabelledHistories::new(spec, config.window, config.capacity);
+    histories.create(
+        spec,
+        &mut |h: &History| own.act(h),
+        config.reward_episodes.max(1),
+        config.seed,
+    )?;
+    let rounded = round_program(
+        spec,
+        (&program, reward),
+        (&sensors, &histories.batch),
+        config,
+        rounding,
+        outputs == 1 && matches!(env.action_space(), pirl_core::ActionSpace::Discrete { .. }),
+    )?;
     Ok(Found {
-        program: program_of(spec, &candidate, config),
+        program,
+        simplified,
+        rounded,
         reward,
         log,
         stop,

@@ -22,6 +22,7 @@
 use crate::bayes::BayesConfig;
 use crate::fit::Fitter;
 use crate::naive::naive_search;
+use crate::round::Rounding;
 use crate::search::{search, Found, Iteration, SearchConfig, SearchError};
 use pirl_core::{EnvFactory, Objective, Oracle};
 use std::ops::ControlFlow;
@@ -35,6 +36,7 @@ pub type Hook<'h> = Box<dyn FnMut(&Iteration) -> ControlFlow<()> + 'h>;
 /// NDPS, configured and ready to run. See the module's documentation.
 pub struct Runner<'h> {
     config: SearchConfig,
+    rounding: Rounding,
     hooks: Vec<Hook<'h>>,
 }
 
@@ -43,6 +45,7 @@ impl<'h> Runner<'h> {
     pub fn new(config: SearchConfig) -> Self {
         Self {
             config,
+            rounding: Rounding::default(),
             hooks: Vec::new(),
         }
     }
@@ -77,6 +80,13 @@ impl<'h> Runner<'h> {
         self
     }
 
+    /// Rounds the answer's constants within `rounding` instead of the default (outputs within
+    /// 0.01, the score within 1%).
+    pub fn with_rounding(mut self, rounding: Rounding) -> Self {
+        self.rounding = rounding;
+        self
+    }
+
     /// Adds a hook, called after initialisation and after every iteration, after the hooks
     /// added before it. Any hook that breaks ends the search (the others still see the step).
     pub fn with_hook(mut self, hook: impl FnMut(&Iteration) -> ControlFlow<()> + 'h) -> Self {
@@ -89,7 +99,8 @@ impl<'h> Runner<'h> {
     /// the best program so far; before that it is [`SearchError::Stopped`].
     pub fn run(mut self, env: &dyn EnvFactory, oracle: &mut dyn Oracle) -> Result<Found, SearchError> {
         let config = self.config.clone();
-        search(env, oracle, &config, &mut |step| self.call_hooks(step))
+        let rounding = self.rounding;
+        search(env, oracle, &config, &rounding, &mut |step| self.call_hooks(step))
     }
 
     /// Runs the paper's Naive ablation instead: no oracle, each combination of the sketch's
@@ -98,7 +109,10 @@ impl<'h> Runner<'h> {
     /// the hooks see.
     pub fn run_naive(mut self, env: &dyn EnvFactory, optimiser: &BayesConfig) -> Result<Found, SearchError> {
         let config = self.config.clone();
-        naive_search(env, &config, optimiser, &mut |step| self.call_hooks(step))
+        let rounding = self.rounding;
+        naive_search(env, &config, optimiser, &rounding, &mut |step| {
+            self.call_hooks(step)
+        })
     }
 
     fn call_hooks(&mut self, step: &Iteration) -> ControlFlow<()> {

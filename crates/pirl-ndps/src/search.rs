@@ -31,11 +31,13 @@
 use crate::distance::Weighting;
 use crate::fit::{FitError, FitProblem, Fitter};
 use crate::histories::{HistoryError, LabelledHistories};
+use crate::round::{round_program, Rounded, Rounding};
 use crate::scale::parameter_scales;
 use pirl_core::{episode_seed, rollout, ActionSpace, Env, EnvError, EnvFactory, Objective, Oracle};
 use pirl_lang::{
     BindError, Expr, Header, Output, Program, ProgramPolicy, Shape, Sketch, Template, TemplateError,
 };
+use pirl_smt::{simplify_in_ranges, ReadingRanges};
 use rayon::prelude::*;
 use std::ops::ControlFlow;
 use std::sync::Arc;
@@ -208,8 +210,14 @@ impl std::fmt::Display for StopReason {
 /// The search's answer.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Found {
-    /// The best program seen, with its header.
+    /// The best program seen, with its header, simplified (`pirl_lang::simplify`, conditions
+    /// decided over the environment's sensor ranges): the same actions at every reading the
+    /// environment can give, without the terms and branches that do nothing.
     pub program: Program,
+    /// What simplification removed from it, one line each.
+    pub simplified: Vec<String>,
+    /// The program with its constants rounded for a reader (`Rounding`), and its score.
+    pub rounded: Rounded,
     /// Its mean reward on the reward episodes.
     pub reward: f64,
     /// Every step.
@@ -230,6 +238,7 @@ pub(crate) fn search(
     spec: &dyn EnvFactory,
     oracle: &mut dyn Oracle,
     config: &SearchConfig,
+    rounding: &Rounding,
     report: &mut dyn FnMut(&Iteration) -> ControlFlow<()>,
 ) -> Result<Found, SearchError> {
     let (sensors, outputs, templates) = templates_for(spec, config)?;
@@ -296,8 +305,20 @@ pub(crate) fn search(
         }
     }
     let stop = stop.expect("the loop ends with a reason");
+    let (program, simplified) = answer_of(spec, &best, config);
+    let discrete = outputs == 1 && matches!(spec.make().action_space(), ActionSpace::Discrete { .. });
+    let rounded = round_program(
+        spec,
+        (&program, best_reward),
+        (&sensors, &set.batch),
+        config,
+        rounding,
+        discrete,
+    )?;
     Ok(Found {
-        program: program_of(spec, &best, config),
+        program,
+        simplified,
+        rounded,
         reward: best_reward,
         log,
         stop,
@@ -576,6 +597,29 @@ pub(crate) fn program_of(spec: &dyn EnvFactory, candidate: &Candidate, config: &
     }
 }
 
+/// The candidate as the search answers it: its program simplified over the environment's
+/// sensor ranges, and what that removed.
+pub(crate) fn answer_of(
+    spec: &dyn EnvFactory,
+    candidate: &Candidate,
+    config: &SearchConfig,
+) -> (Program, Vec<String>) {
+    let env = spec.make();
+    let space = env.observation_space();
+    let ranges = ReadingRanges {
+        sensors: space.names(),
+        low: space.low(),
+        high: space.high(),
+        window: config.window,
+    };
+    let done = simplify_in_ranges(&program_of(spec, candidate, config), &ranges, DECIDE_TIMEOUT_MS);
+    (done.program, done.removed)
+}
+
+/// How long the solver may take to decide one condition of an answer (ms); one it cannot
+/// decide in time is kept.
+const DECIDE_TIMEOUT_MS: u32 = 10_000;
+
 fn policy_of(
     spec: &dyn EnvFactory,
     candidate: &Candidate,
@@ -595,7 +639,17 @@ pub(crate) fn score(
     candidate: &Candidate,
     config: &SearchConfig,
 ) -> Result<f64, SearchError> {
-    let policy = policy_of(spec, candidate, config)?;
+    score_program(spec, &program_of(spec, candidate, config), config)
+}
+
+/// A program's score over the search's reward episodes, by the search's objective.
+pub(crate) fn score_program(
+    spec: &dyn EnvFactory,
+    program: &Program,
+    config: &SearchConfig,
+) -> Result<f64, SearchError> {
+    let env = spec.make();
+    let policy = ProgramPolicy::new(program, env.observation_space(), env.action_space())?;
     let episodes = rollout(
         || spec.make(),
         &policy,

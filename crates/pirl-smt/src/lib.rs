@@ -1,5 +1,6 @@
 //! Symbolic execution of pirl programs into Z3 terms, MaxSMT fitting of template parameters,
-//! and verification of programs against property files.
+//! verification of programs against property files, and conditions decided over the readings
+//! an environment can give ([`decide`]).
 //!
 //! A template evaluated on a concrete history is a term over its parameters θ alone:
 //! [`symbolic`] builds it, with every reading a constant. [`fit_maxsmt`] asks Z3's `Optimize`
@@ -15,6 +16,7 @@
 #![warn(missing_docs)]
 
 mod closure;
+mod decide;
 mod interrupt;
 mod maxsmt;
 mod number;
@@ -23,6 +25,7 @@ mod property;
 mod symbolic;
 mod verify;
 
+pub use decide::{decide, simplify_in_ranges, Decision, ReadingRanges, DECISION_MARGIN};
 pub use interrupt::interrupt;
 pub use maxsmt::{fit_maxsmt, MaxSmtError, MaxSmtFit, MaxSmtOptions, Target};
 pub use optimum::{supremum, Extremum};

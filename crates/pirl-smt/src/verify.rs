@@ -229,7 +229,7 @@ fn margin(m: f64) -> Reals {
 }
 
 /// A model of `region` where `extra` holds, `None` if there is none, or why the solver gave up.
-fn find(region: &[Bool], extra: &Bool, timeout_ms: u32) -> Result<Option<z3::Model>, String> {
+pub(crate) fn find(region: &[Bool], extra: &Bool, timeout_ms: u32) -> Result<Option<z3::Model>, String> {
     let solver = Solver::new();
     let mut params = crate::interrupt::no_ctrl_c();
     params.set_u32("timeout", timeout_ms);

@@ -13,7 +13,9 @@
 //! reading (0) at a step, as for the paper's Table 3.
 
 use super::car::{CarSpec, CarState, Controls, Ground};
-use super::sensors::{channel_names, sensor, Readings, Units, DEFAULT_TRACK_ANGLES, PAPER_SENSORS, RANGE};
+use super::sensors::{
+    bounds, channel_names, sensor, Readings, Units, DEFAULT_TRACK_ANGLES, PAPER_SENSORS, RANGE,
+};
 use super::track::{Location, Track};
 use pirl_core::{Action, ActionSpace, BoxSpace, Env, EnvError, SplitMix64, Step};
 use std::f64::consts::PI;
@@ -194,13 +196,15 @@ impl Racing {
             .map(|n| options.faults.0.iter().any(|f| f.eq_ignore_ascii_case(n)))
             .collect();
         let channels = channel_names(&names);
-        let count = channels.len();
-        let observation_space = BoxSpace::new(
-            channels,
-            vec![f64::NEG_INFINITY; count],
-            vec![f64::INFINITY; count],
-        )
-        .expect("SCR channel names are distinct identifiers");
+        let (mut low, mut high) = (Vec::new(), Vec::new());
+        for name in &names {
+            let (_, count) = sensor(name).expect("checked above");
+            let (lo, hi) = bounds(name, options.units);
+            low.extend(std::iter::repeat_n(lo, count));
+            high.extend(std::iter::repeat_n(hi, count));
+        }
+        let observation_space =
+            BoxSpace::new(channels, low, high).expect("SCR channel names are distinct identifiers");
         let actions = if options.brake { 3 } else { 2 };
         let action_space = ActionSpace::Continuous(
             BoxSpace::new(

@@ -149,6 +149,25 @@ impl Readings {
     }
 }
 
+/// The range every channel of sensor `name` (an SCR name, without regard to case) reads in
+/// `units`, a blocked reading's 0 included: what the physics guarantees (an angle within a half
+/// turn, a range finder at most `RANGE` away or -1 off the track, an engine that never runs
+/// backwards), unbounded where nothing does (trackPos off the track, velocities).
+pub fn bounds(name: &str, units: Units) -> (f64, f64) {
+    let gym = units == Units::GymTorcs;
+    let scaled = |low: f64, high: f64, by: f64| if gym { (low / by, high / by) } else { (low, high) };
+    let unbounded = (f64::NEG_INFINITY, f64::INFINITY);
+    let at_least_zero = (0.0, f64::INFINITY);
+    match name.to_ascii_lowercase().as_str() {
+        "angle" => scaled(-PI, PI, PI),
+        "focus" | "track" => scaled(-1.0, RANGE, RANGE),
+        "opponents" => scaled(0.0, RANGE, RANGE),
+        "gear" => (-1.0, 6.0),
+        "damage" | "distfromstart" | "fuel" | "lastlaptime" | "racepos" | "rpm" => at_least_zero,
+        _ => unbounded,
+    }
+}
+
 /// The SCR sensor called `name` (without regard to case), with its channel count.
 pub fn sensor(name: &str) -> Option<(&'static str, usize)> {
     SCR_SENSORS

@@ -4,7 +4,7 @@
 use super::report::{figure3, figure4, Blocked, Entry, Imitation, RacingReport, Transfer};
 use super::{Trained, Variant, BLOCKED, FAULT_SEEDS, LAPS, MAX_SECONDS};
 use crate::error::{ExperimentError, Result};
-use crate::EVALUATION_SEED;
+use crate::{Programs, EVALUATION_SEED};
 use pirl_core::{Env, History};
 use pirl_envs::racing::env::{Racing, RacingOptions};
 use pirl_envs::racing::race::{self, Driver, PolicyDriver, RaceReport};
@@ -60,7 +60,7 @@ fn driver_of(who: Who, race: &Racing) -> Result<Box<dyn Driver>> {
 /// How much of the oracle's steering and throttle each of `programs` reproduces: R² of the
 /// program's controls against the oracle's over every step of the oracle's race (1 is a
 /// perfect copy, 0 no better than the oracle's mean, below 0 worse).
-fn imitation(track: &str, oracle: &NeuralPolicy, programs: &[(Variant, Program)]) -> Result<Vec<[f64; 2]>> {
+fn imitation(track: &str, oracle: &NeuralPolicy, programs: &[(Variant, Programs)]) -> Result<Vec<[f64; 2]>> {
     let options = RacingOptions {
         laps: LAPS,
         ..RacingOptions::default()
@@ -68,7 +68,7 @@ fn imitation(track: &str, oracle: &NeuralPolicy, programs: &[(Variant, Program)]
     let mut race = race_on(track, options)?;
     let mut copies = programs
         .iter()
-        .map(|(_, p)| driver_of(Who::Program(p), &race))
+        .map(|(_, p)| driver_of(Who::Program(&p.program), &race))
         .collect::<Result<Vec<_>>>()?;
     let mut teacher = PolicyDriver(oracle.clone());
     // Per step: the oracle's steering and throttle, then each program's.
@@ -112,7 +112,8 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
         .iter()
         .find(|(v, _)| *v == Variant::Ndps)
         .expect("NDPS ran")
-        .1;
+        .1
+        .program;
     let printed = parse_program(track.paper_program).unwrap_or_else(|e| {
         panic!(
             "the paper's program for {} is shipped and parses: {e}",
@@ -122,20 +123,17 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
     // Table 1 (and 2): every driver on its training track, the paper's printed program after
     // ours (with the paper's NDPS figure); Figure 3 from the same races.
     let mut steering: Vec<(&str, Vec<(f64, f64)>)> = Vec::new();
-    let drivers: Vec<(&'static str, Who, Option<&Program>)> =
+    // Each search's program is raced as it answered and with its constants rounded.
+    let drivers: Vec<(&'static str, Who, Option<&Programs>)> =
         std::iter::once(("DRL", Who::Oracle(&t.oracle), None))
             .chain(
                 t.programs
                     .iter()
-                    .map(|(v, p)| (v.label(), Who::Program(p), Some(p))),
+                    .map(|(v, p)| (v.label(), Who::Program(&p.program), Some(p))),
             )
-            .chain(std::iter::once((
-                PAPER_PROGRAM,
-                Who::Program(&printed),
-                Some(&printed),
-            )))
+            .chain(std::iter::once((PAPER_PROGRAM, Who::Program(&printed), None)))
             .collect();
-    for (k, (label, who, program)) in drivers.into_iter().enumerate() {
+    for (k, (label, who, programs)) in drivers.into_iter().enumerate() {
         let mut trace = Vec::new();
         let result = race_of(track.name, who, &[], 0.0, EVALUATION_SEED, &mut |r| {
             if r.record().laps.is_empty() {
@@ -145,12 +143,28 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
         if label == "DRL" || label == "NDPS" {
             steering.push((label, trace));
         }
+        let rounded_race = match programs {
+            Some(p) => Some(race_of(
+                track.name,
+                Who::Program(&p.rounded),
+                &[],
+                0.0,
+                EVALUATION_SEED,
+                &mut |_| {},
+            )?),
+            None => None,
+        };
+        let printed_program = programs
+            .map(|p| &p.rounded)
+            .or((label == PAPER_PROGRAM).then_some(&printed));
         report.table1.push(Entry {
             track: track.name.to_string(),
             driver: label,
-            program: program.map(|p| p.to_text(Style::Paper).trim_end().to_string()),
-            ifs: program.map(|p| p.outputs.iter().map(|o| o.body.if_count()).sum()),
+            program: printed_program.map(|p| p.to_text(Style::Paper).trim_end().to_string()),
+            unrounded: programs.map(|p| p.program.to_text(Style::Paper).trim_end().to_string()),
+            ifs: printed_program.map(|p| p.outputs.iter().map(|o| o.body.if_count()).sum()),
             race: result,
+            rounded_race,
             paper: track.table1[k.min(track.table1.len() - 1)],
         });
     }

@@ -11,7 +11,8 @@
 //! The pipeline's directory receives:
 //! - `oracles/Racing-<track>/`: each oracle, as `pirl train-oracle` writes it;
 //! - `search/<track>-<variant>/`: each search's record, as `pirl search` writes it;
-//! - `programs/<track>-<variant>.pirl`: the programs found;
+//! - `programs/<track>-<variant>.pirl`: the programs found, and `<track>-<variant>-rounded.pirl`
+//!   the same with their constants rounded;
 //! - `figure3-<track>.png`, `figure4-<track>.png`: steering against distance, oracle and program;
 //!   metres before a crash against the blocking probability;
 //! - `racing.md` and `racing.json`: the tables with the paper's figures, and the time per stage.
@@ -21,13 +22,13 @@ mod report;
 
 use crate::error::{ExperimentError, Result};
 use crate::pipeline::{oracle_stage, search_key, Pipeline};
-use crate::record::{finished_program, search_into, write, write_program};
-use crate::{budget_name, read_program, shipped_oracle_config, EVALUATION_SEED};
+use crate::record::{finished_programs, search_into, write, write_program};
+use crate::{budget_name, read_programs, shipped_oracle_config, Programs, EVALUATION_SEED};
 use evaluate::evaluate_track;
 use pirl_core::EnvFactory;
 use pirl_envs::racing::race::LapTime;
 use pirl_envs::{EnvOptions, EnvSpec};
-use pirl_lang::{Program, Sketch, PID_SKETCH, UNRESTRICTED_SKETCH};
+use pirl_lang::{Sketch, PID_SKETCH, UNRESTRICTED_SKETCH};
 use pirl_ndps::{paper, Runner, SearchConfig};
 use pirl_neural::{NeuralPolicy, OracleConfig};
 pub use report::{Blocked, Entry, Imitation, RacingReport, Transfer};
@@ -220,7 +221,7 @@ impl Guide {
 struct Trained {
     track: &'static TrainingTrack,
     oracle: NeuralPolicy,
-    programs: Vec<(Variant, Program)>,
+    programs: Vec<(Variant, Programs)>,
 }
 
 impl RacingTables {
@@ -310,9 +311,10 @@ impl RacingTables {
     }
 }
 
-fn program_path(out: &Path, track: &str, variant: Variant) -> PathBuf {
+/// Where a program goes: `suffix` is empty for the search's answer, `-rounded` for it rounded.
+fn program_path(out: &Path, track: &str, variant: Variant, suffix: &str) -> PathBuf {
     out.join("programs")
-        .join(format!("{track}-{}.pirl", variant.name()))
+        .join(format!("{track}-{}{suffix}.pirl", variant.name()))
 }
 
 /// One training track's searches: what every variant's search shares.
@@ -330,7 +332,7 @@ struct Searches<'a> {
 impl Searches<'_> {
     /// The program `variant` finds (reused if an earlier run with the same oracle and search
     /// finished it), also written to `programs/`.
-    fn program(&self, pipeline: &mut Pipeline, variant: Variant) -> Result<Program> {
+    fn program(&self, pipeline: &mut Pipeline, variant: Variant) -> Result<Programs> {
         let track = self.track;
         let dir = pipeline
             .out()
@@ -350,15 +352,22 @@ impl Searches<'_> {
         } else {
             paper::RACING_BAYES
         };
-        let (program, _) = pipeline.stage(stage.clone(), &dir, &key, read_program, |dir, observer| {
+        let (program, _) = pipeline.stage(stage.clone(), &dir, &key, read_programs, |dir, observer| {
             let runner = Runner::new(config);
             let found = search_into(&stage, dir, runner, observer, |runner| match variant {
                 Variant::Naive => runner.run_naive(spec, &optimiser),
                 _ => runner.run(spec, &mut self.oracle.clone()),
             })?;
-            finished_program(found)
+            finished_programs(found)
         })?;
-        write_program(&program_path(pipeline.out(), track, variant), &program)?;
+        write_program(
+            &program_path(pipeline.out(), track, variant, ""),
+            &program.program,
+        )?;
+        write_program(
+            &program_path(pipeline.out(), track, variant, "-rounded"),
+            &program.rounded,
+        )?;
         Ok(program)
     }
 }

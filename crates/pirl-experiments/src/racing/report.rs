@@ -18,12 +18,16 @@ pub struct Entry {
     pub track: String,
     /// DRL, a search's variant, or the paper's printed program.
     pub driver: &'static str,
-    /// The program, for the searches.
+    /// The program, for the searches: with its constants rounded, as the tables print it.
     pub program: Option<String>,
+    /// The search's answer, unrounded.
+    pub unrounded: Option<String>,
     /// How many `if`s it has.
     pub ifs: Option<usize>,
-    /// The 3-lap race from a standing start.
+    /// The 3-lap race from a standing start (of the unrounded program, for the searches).
     pub race: RaceReport,
+    /// The same race of the rounded program.
+    pub rounded_race: Option<RaceReport>,
     /// The paper's lap time and reward per step, if it gives them (absent: its timeout).
     pub paper: Option<(f64, f64)>,
 }
@@ -210,12 +214,15 @@ impl RacingReport {
                 .table1
                 .iter()
                 .filter_map(|entry| {
+                    let rounded = entry.rounded_race.as_ref()?;
                     Some(Listing {
                         caption: format!(
-                            "{} {} ({} `if`s):",
+                            "{} {} ({} `if`s; constants rounded as printed: {}, unrounded {}):",
                             entry.track,
                             entry.driver,
-                            entry.ifs.unwrap_or(0)
+                            entry.ifs.unwrap_or(0),
+                            race_cell(rounded),
+                            race_cell(&entry.race)
                         ),
                         text: entry.program.clone()?,
                     })
