@@ -34,6 +34,9 @@ pub enum ExperimentError {
     /// An environment refused a step.
     #[error(transparent)]
     Env(#[from] pirl_core::EnvError),
+    /// A chart could not be drawn.
+    #[error("drawing a chart: {0}")]
+    Chart(String),
     /// A chart could not be encoded.
     #[error("encoding a chart: {0}")]
     Png(#[from] png::EncodingError),

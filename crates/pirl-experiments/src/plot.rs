@@ -1,17 +1,22 @@
-//! Line charts as PNG images: axes with numeric ticks, one polyline per series, a legend.
+//! Line charts as PNG images, drawn by plotters: a title, axes with their labels and ticks
+//! (whole numbers only where every x is one, as iterations and steps are), one line per
+//! series with markers where it has few points (a series of one point is a marker, not
+//! nothing), and a legend.
 //!
-//! Self-contained on purpose: a 5×7 bitmap font covers the few characters charts need, so no
-//! font file or system library is involved.
+//! Text is set in DejaVu Sans (`fonts/`, its licence beside it), built into the binary, so no
+//! font file or system library is needed at run time.
 
-use crate::error::Result;
+use crate::error::{ExperimentError, Result};
+use plotters::prelude::*;
 use std::path::Path;
+use std::sync::Once;
 
-const WIDTH: usize = 800;
-const HEIGHT: usize = 480;
-const LEFT: usize = 80;
-const RIGHT: usize = 20;
-const TOP: usize = 40;
-const BOTTOM: usize = 60;
+const WIDTH: u32 = 800;
+const HEIGHT: u32 = 480;
+/// The font family charts ask for, registered from the built-in font.
+const FAMILY: &str = "sans-serif";
+/// Series with at most this many points get a marker at each.
+const MARKED: usize = 30;
 
 /// An RGB colour.
 pub type Rgb = [u8; 3];
@@ -41,103 +46,115 @@ pub struct LineChart<'a> {
 impl LineChart<'_> {
     /// Renders the chart and writes it to `path` as a PNG (atomically).
     pub fn write_png(&self, path: &Path) -> Result<()> {
-        let mut canvas = Canvas::new();
-        self.draw(&mut canvas);
+        let pixels = self.render()?;
         let mut bytes = Vec::new();
         {
-            let mut encoder = png::Encoder::new(&mut bytes, WIDTH as u32, HEIGHT as u32);
+            let mut encoder = png::Encoder::new(&mut bytes, WIDTH, HEIGHT);
             encoder.set_color(png::ColorType::Rgb);
             encoder.set_depth(png::BitDepth::Eight);
             let mut writer = encoder.write_header()?;
-            writer.write_image_data(&canvas.pixels)?;
+            writer.write_image_data(&pixels)?;
         }
         crate::record::write(path, &bytes)
     }
 
-    fn draw(&self, canvas: &mut Canvas) {
+    /// The chart as `WIDTH × HEIGHT` RGB pixels, row by row.
+    pub fn render(&self) -> Result<Vec<u8>> {
+        register_font();
+        let mut pixels = vec![0u8; (WIDTH * HEIGHT * 3) as usize];
+        self.draw(&mut pixels)
+            .map_err(|e| ExperimentError::Chart(e.to_string()))?;
+        Ok(pixels)
+    }
+
+    fn draw(&self, pixels: &mut [u8]) -> std::result::Result<(), Box<dyn std::error::Error + '_>> {
+        let root = BitMapBackend::with_buffer(pixels, (WIDTH, HEIGHT)).into_drawing_area();
+        root.fill(&WHITE)?;
         let finite = |v: &f64| v.is_finite();
-        let xs = self
-            .series
-            .iter()
-            .flat_map(|s| s.points.iter().map(|p| p.0))
-            .filter(finite);
-        let ys = self
-            .series
-            .iter()
-            .flat_map(|s| s.points.iter().map(|p| p.1))
-            .filter(finite);
-        let (x0, x1) = padded_range(xs, 0.0);
-        let (y0, y1) = padded_range(ys, 0.05);
-        let (plot_w, plot_h) = ((WIDTH - LEFT - RIGHT) as f64, (HEIGHT - TOP - BOTTOM) as f64);
-        let to_px = |x: f64, y: f64| {
-            (
-                LEFT as f64 + (x - x0) / (x1 - x0) * plot_w,
-                TOP as f64 + (1.0 - (y - y0) / (y1 - y0)) * plot_h,
-            )
+        let all = || self.series.iter().flat_map(|s| s.points.iter());
+        let (x0, x1) = padded_range(all().map(|p| p.0).filter(finite), 0.0);
+        let (y0, y1) = padded_range(all().map(|p| p.1).filter(finite), 0.05);
+        let whole_x = all().map(|p| p.0).filter(finite).all(|x| x.fract() == 0.0);
+        let mut chart = ChartBuilder::on(&root)
+            .caption(self.title, (FAMILY, 20))
+            .margin(12)
+            .x_label_area_size(44)
+            .y_label_area_size(70)
+            .build_cartesian_2d(x0..x1, y0..y1)?;
+        let x_ticks = if whole_x {
+            ((x1 - x0).floor() as usize + 1).clamp(2, 11)
+        } else {
+            10
         };
-        let grey = [200, 200, 200];
-        for tick in ticks(y0, y1) {
-            let (_, py) = to_px(x0, tick);
-            canvas.line(LEFT as f64, py, (WIDTH - RIGHT) as f64, py, grey);
-            let label = format_tick(tick);
-            canvas.text(
-                LEFT.saturating_sub(8 + 6 * label.len()),
-                py as usize - 3,
-                &label,
-                [0, 0, 0],
-            );
-        }
-        for tick in ticks(x0, x1) {
-            let (px, _) = to_px(tick, y0);
-            canvas.line(px, TOP as f64, px, (HEIGHT - BOTTOM) as f64, grey);
-            let label = format_tick(tick);
-            canvas.text(
-                (px as usize).saturating_sub(3 * label.len()),
-                HEIGHT - BOTTOM + 8,
-                &label,
-                [0, 0, 0],
-            );
-        }
-        let black = [0, 0, 0];
-        canvas.line(
-            LEFT as f64,
-            TOP as f64,
-            LEFT as f64,
-            (HEIGHT - BOTTOM) as f64,
-            black,
-        );
-        canvas.line(
-            LEFT as f64,
-            (HEIGHT - BOTTOM) as f64,
-            (WIDTH - RIGHT) as f64,
-            (HEIGHT - BOTTOM) as f64,
-            black,
-        );
+        chart
+            .configure_mesh()
+            .x_desc(self.x_label)
+            .y_desc(self.y_label)
+            .label_style((FAMILY, 13))
+            .axis_desc_style((FAMILY, 15))
+            .x_labels(x_ticks)
+            .x_label_formatter(&|x| tick_label(*x, whole_x))
+            .y_label_formatter(&|y| tick_label(*y, false))
+            .light_line_style(WHITE.mix(0.0))
+            .draw()?;
         for series in &self.series {
-            for pair in series.points.windows(2) {
-                let (a, b) = (pair[0], pair[1]);
-                if [a.0, a.1, b.0, b.1].iter().all(|v| v.is_finite()) {
-                    let (ax, ay) = to_px(a.0, a.1);
-                    let (bx, by) = to_px(b.0, b.1);
-                    canvas.thick_line(ax, ay, bx, by, series.color);
+            let color = RGBColor(series.color[0], series.color[1], series.color[2]);
+            let segments = finite_segments(&series.points);
+            let mut labelled = false;
+            for segment in &segments {
+                let drawn =
+                    chart.draw_series(LineSeries::new(segment.iter().copied(), color.stroke_width(2)))?;
+                if !labelled {
+                    drawn.label(series.label).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                    });
+                    labelled = true;
                 }
             }
+            let count: usize = segments.iter().map(Vec::len).sum();
+            if count <= MARKED || segments.iter().any(|s| s.len() == 1) {
+                chart.draw_series(
+                    segments
+                        .iter()
+                        .flatten()
+                        .map(|&point| Circle::new(point, 3, color.filled())),
+                )?;
+            }
         }
-        canvas.text(LEFT, 14, self.title, black);
-        canvas.text(
-            LEFT + (WIDTH - LEFT - RIGHT) / 2 - 3 * self.x_label.len(),
-            HEIGHT - 24,
-            self.x_label,
-            black,
-        );
-        canvas.text(8, TOP - 16, self.y_label, black);
-        let mut legend_x = WIDTH - RIGHT - 10;
-        for series in self.series.iter().rev() {
-            legend_x -= 6 * series.label.len() + 30;
-            canvas.fill(legend_x, 14, 14, 7, series.color);
-            canvas.text(legend_x + 18, 14, series.label, black);
+        chart
+            .configure_series_labels()
+            .label_font((FAMILY, 13))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()?;
+        root.present()?;
+        Ok(())
+    }
+}
+
+/// Registers the built-in font under [`FAMILY`], once per process.
+fn register_font() {
+    static REGISTER: Once = Once::new();
+    REGISTER.call_once(|| {
+        let font: &'static [u8] = include_bytes!("../fonts/DejaVuSans.ttf");
+        plotters::style::register_font(FAMILY, FontStyle::Normal, font)
+            .unwrap_or_else(|_| panic!("the built-in font is a valid TrueType file"));
+    });
+}
+
+/// The runs of finite points of `points`, split where a value is not finite.
+fn finite_segments(points: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
+    let mut segments = vec![Vec::new()];
+    for &(x, y) in points {
+        if x.is_finite() && y.is_finite() {
+            segments.last_mut().expect("never empty").push((x, y));
+        } else if !segments.last().expect("never empty").is_empty() {
+            segments.push(Vec::new());
         }
     }
+    segments.retain(|s| !s.is_empty());
+    segments
 }
 
 /// The range of `values`, widened by `pad` of its span (and to a unit span if flat).
@@ -155,155 +172,87 @@ fn padded_range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
     (lo - margin, hi + margin)
 }
 
-/// Round tick positions, about five across the range.
-fn ticks(lo: f64, hi: f64) -> Vec<f64> {
-    let raw = (hi - lo) / 5.0;
-    let magnitude = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 5.0, 10.0]
-        .iter()
-        .map(|m| m * magnitude)
-        .find(|s| *s >= raw)
-        .unwrap_or(magnitude * 10.0);
-    let mut tick = (lo / step).ceil() * step;
-    let mut out = Vec::new();
-    while tick <= hi + step * 1e-9 && out.len() < 20 {
-        out.push(if tick.abs() < step * 1e-9 { 0.0 } else { tick });
-        tick += step;
+/// A tick's text: `whole` axes label only whole numbers (the others' ticks are left bare);
+/// thousands read `25k`; others with at most three decimals, trailing zeros dropped.
+fn tick_label(v: f64, whole: bool) -> String {
+    if whole {
+        return if (v - v.round()).abs() < 1e-9 {
+            format!("{}", v.round())
+        } else {
+            String::new()
+        };
     }
-    out
-}
-
-fn format_tick(v: f64) -> String {
     if v.abs() >= 10_000.0 && (v / 1000.0).fract() == 0.0 {
-        format!("{}k", v / 1000.0)
-    } else if v.fract() == 0.0 {
-        format!("{v}")
+        return format!("{}k", v / 1000.0);
+    }
+    let text = format!("{v:.3}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    if text == "-0" {
+        "0".into()
     } else {
-        format!("{v:.2}").trim_end_matches('0').to_string()
+        text.to_string()
     }
-}
-
-struct Canvas {
-    pixels: Vec<u8>,
-}
-
-impl Canvas {
-    fn new() -> Self {
-        Self {
-            pixels: vec![255; WIDTH * HEIGHT * 3],
-        }
-    }
-
-    fn set(&mut self, x: i64, y: i64, color: Rgb) {
-        if (0..WIDTH as i64).contains(&x) && (0..HEIGHT as i64).contains(&y) {
-            let at = (y as usize * WIDTH + x as usize) * 3;
-            self.pixels[at..at + 3].copy_from_slice(&color);
-        }
-    }
-
-    fn fill(&mut self, x: usize, y: usize, w: usize, h: usize, color: Rgb) {
-        for dy in 0..h {
-            for dx in 0..w {
-                self.set((x + dx) as i64, (y + dy) as i64, color);
-            }
-        }
-    }
-
-    fn line(&mut self, x0: f64, y0: f64, x1: f64, y1: f64, color: Rgb) {
-        let steps = (x1 - x0).abs().max((y1 - y0).abs()).ceil().max(1.0) as usize;
-        for i in 0..=steps {
-            let t = i as f64 / steps as f64;
-            self.set(
-                (x0 + t * (x1 - x0)).round() as i64,
-                (y0 + t * (y1 - y0)).round() as i64,
-                color,
-            );
-        }
-    }
-
-    fn thick_line(&mut self, x0: f64, y0: f64, x1: f64, y1: f64, color: Rgb) {
-        for (dx, dy) in [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)] {
-            self.line(x0 + dx, y0 + dy, x1 + dx, y1 + dy, color);
-        }
-    }
-
-    /// Draws `text` with its top-left corner at (x, y); characters without a glyph are skipped.
-    fn text(&mut self, x: usize, y: usize, text: &str, color: Rgb) {
-        for (i, c) in text.chars().enumerate() {
-            if let Some(rows) = glyph(c) {
-                for (row, bits) in rows.iter().enumerate() {
-                    for col in 0..5 {
-                        if bits & (0b10000 >> col) != 0 {
-                            self.set((x + 6 * i + col) as i64, (y + row) as i64, color);
-                        }
-                    }
-                }
-            }
-        }
-    }
-}
-
-/// A 5×7 glyph, one row per byte, leftmost pixel in bit 4.
-fn glyph(c: char) -> Option<[u8; 7]> {
-    Some(match c.to_ascii_lowercase() {
-        '0' => [0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E],
-        '1' => [0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E],
-        '2' => [0x0E, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1F],
-        '3' => [0x1F, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0E],
-        '4' => [0x02, 0x06, 0x0A, 0x12, 0x1F, 0x02, 0x02],
-        '5' => [0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E],
-        '6' => [0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E],
-        '7' => [0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08],
-        '8' => [0x0E, 0x11, 0x11, 0x0E, 0x11, 0x11, 0x0E],
-        '9' => [0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C],
-        '-' => [0x00, 0x00, 0x00, 0x1F, 0x00, 0x00, 0x00],
-        '.' => [0x00, 0x00, 0x00, 0x00, 0x00, 0x0C, 0x0C],
-        ',' => [0x00, 0x00, 0x00, 0x00, 0x0C, 0x04, 0x08],
-        ':' => [0x00, 0x0C, 0x0C, 0x00, 0x0C, 0x0C, 0x00],
-        '(' => [0x02, 0x04, 0x08, 0x08, 0x08, 0x04, 0x02],
-        ')' => [0x08, 0x04, 0x02, 0x02, 0x02, 0x04, 0x08],
-        '/' => [0x01, 0x01, 0x02, 0x04, 0x08, 0x10, 0x10],
-        '=' => [0x00, 0x00, 0x1F, 0x00, 0x1F, 0x00, 0x00],
-        'a' => [0x0E, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11],
-        'b' => [0x1E, 0x11, 0x11, 0x1E, 0x11, 0x11, 0x1E],
-        'c' => [0x0E, 0x11, 0x10, 0x10, 0x10, 0x11, 0x0E],
-        'd' => [0x1E, 0x11, 0x11, 0x11, 0x11, 0x11, 0x1E],
-        'e' => [0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x1F],
-        'f' => [0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x10],
-        'g' => [0x0E, 0x11, 0x10, 0x17, 0x11, 0x11, 0x0F],
-        'h' => [0x11, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11],
-        'i' => [0x0E, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E],
-        'j' => [0x07, 0x02, 0x02, 0x02, 0x02, 0x12, 0x0C],
-        'k' => [0x11, 0x12, 0x14, 0x18, 0x14, 0x12, 0x11],
-        'l' => [0x10, 0x10, 0x10, 0x10, 0x10, 0x10, 0x1F],
-        'm' => [0x11, 0x1B, 0x15, 0x15, 0x11, 0x11, 0x11],
-        'n' => [0x11, 0x11, 0x19, 0x15, 0x13, 0x11, 0x11],
-        'o' => [0x0E, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E],
-        'p' => [0x1E, 0x11, 0x11, 0x1E, 0x10, 0x10, 0x10],
-        'q' => [0x0E, 0x11, 0x11, 0x11, 0x15, 0x12, 0x0D],
-        'r' => [0x1E, 0x11, 0x11, 0x1E, 0x14, 0x12, 0x11],
-        's' => [0x0F, 0x10, 0x10, 0x0E, 0x01, 0x01, 0x1E],
-        't' => [0x1F, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04],
-        'u' => [0x11, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E],
-        'v' => [0x11, 0x11, 0x11, 0x11, 0x11, 0x0A, 0x04],
-        'w' => [0x11, 0x11, 0x11, 0x15, 0x15, 0x15, 0x0A],
-        'x' => [0x11, 0x11, 0x0A, 0x04, 0x0A, 0x11, 0x11],
-        'y' => [0x11, 0x11, 0x11, 0x0A, 0x04, 0x04, 0x04],
-        'z' => [0x1F, 0x01, 0x02, 0x04, 0x08, 0x10, 0x1F],
-        _ => return None,
-    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    /// Whether `pixels` hold `color` anywhere.
+    fn has(pixels: &[u8], color: Rgb) -> bool {
+        pixels.chunks_exact(3).any(|p| p == color)
+    }
+
     #[test]
-    fn ticks_are_round_and_cover_the_range() {
-        assert_eq!(ticks(0.0, 100.0), vec![0.0, 20.0, 40.0, 60.0, 80.0, 100.0]);
-        // A span of 140 wants steps of about 28: the round step is 50.
-        assert_eq!(ticks(-200.0, -60.0), vec![-200.0, -150.0, -100.0]);
-        assert_eq!(format_tick(50_000.0), "50k");
-        assert_eq!(format_tick(0.25), "0.25");
+    fn every_series_is_drawn_even_of_one_point() {
+        let (red, blue) = ([214, 39, 40], [31, 119, 180]);
+        let chart = LineChart {
+            title: "reward per iteration",
+            x_label: "iteration",
+            y_label: "reward",
+            series: vec![
+                Series {
+                    label: "one point",
+                    color: red,
+                    points: vec![(0.0, 200.0)],
+                },
+                Series {
+                    label: "a line with a gap",
+                    color: blue,
+                    points: vec![(0.0, 1.0), (1.0, f64::NAN), (2.0, 3.0), (3.0, 2.0)],
+                },
+            ],
+        };
+        let pixels = chart.render().unwrap();
+        assert!(has(&pixels, red), "the one-point series has no pixel");
+        assert!(has(&pixels, blue));
+        // Text is drawn: some dark pixels beside the axes' black.
+        assert!(pixels
+            .chunks_exact(3)
+            .any(|p| p[0] < 100 && p == [p[0]; 3] && p[0] > 0));
+    }
+
+    #[test]
+    fn whole_axes_label_only_whole_numbers() {
+        assert_eq!(tick_label(3.0, true), "3");
+        assert_eq!(tick_label(2.5, true), "");
+        assert_eq!(tick_label(0.125, false), "0.125");
+        assert_eq!(tick_label(25_000.0, false), "25k");
+        assert_eq!(tick_label(-0.0001, false), "0");
+    }
+
+    #[test]
+    fn gaps_split_a_series() {
+        let points = [
+            (0.0, 1.0),
+            (1.0, f64::NAN),
+            (2.0, 3.0),
+            (3.0, 2.0),
+            (4.0, f64::INFINITY),
+        ];
+        assert_eq!(
+            finite_segments(&points),
+            vec![vec![(0.0, 1.0)], vec![(2.0, 3.0), (3.0, 2.0)]]
+        );
     }
 }
