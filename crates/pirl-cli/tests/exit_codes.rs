@@ -206,7 +206,7 @@ fn failures_of_the_system_say_their_cause_once() {
 #[test]
 fn a_second_run_into_an_output_directory_in_use_is_refused() {
     let dir = scratch("locked");
-    let _held = pirl_core::lock_dir(&dir).unwrap();
+    let held = pirl_core::lock_dir(&dir).unwrap();
     let out = dir.display().to_string();
     expect(
         &[
@@ -222,4 +222,6 @@ fn a_second_run_into_an_output_directory_in_use_is_refused() {
         2,
         "another run is writing into",
     );
+    drop(held);
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -685,9 +685,13 @@ impl Compiler<'_> {
                         self.apply_map(*op, *scalar, inner, *scalar_left)
                     }
                     (BinOp::Div, true) => {
+                        // Oldest first from 0.0, as the interpreter sums: starting from the
+                        // oldest lane instead would keep a sum of -0.0s at -0.0, where the
+                        // interpreter's 0.0 + -0.0 is 0.0 (and `c / fold(…)` an infinity of
+                        // the other sign).
                         let lanes = self.window - code.skip();
-                        let mut sum = self.lane(code, lanes - 1);
-                        for k in (0..lanes - 1).rev() {
+                        let mut sum = Src::Const(0.0);
+                        for k in (0..lanes).rev() {
                             let element = self.lane(code, k);
                             sum = self.emit2(Kind::Bin(BinOp::Add), sum, element);
                         }

@@ -123,7 +123,9 @@ fn same(a: f64, b: f64) -> bool {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(512))]
+    // A fixed seed under the test command, as the fuzz targets have: the suite passes or fails
+    // the same way every run (`PROPTEST_CASES` draws fresh cases).
+    #![proptest_config(pirl_fuzz::budget(512, 1))]
 
     #[test]
     fn printing_round_trips(body in prop_oneof![expr(), action_tree()], appendix in any::<bool>()) {

@@ -56,6 +56,8 @@ prop_compose! {
 }
 
 proptest! {
+    #![proptest_config(pirl_fuzz::budget(256, 1))]
+
     #[test]
     fn sensor_messages_round_trip_exactly_or_to_nine_digits(r in readings()) {
         let text = encode_server(&ServerMessage::Sensors(Box::new(r.clone())));

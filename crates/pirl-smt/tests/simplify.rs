@@ -90,7 +90,7 @@ fn histories() -> impl Strategy<Value = Vec<History>> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(96))]
+    #![proptest_config(pirl_fuzz::budget(96, 20))]
 
     #[test]
     fn decided_simplification_keeps_every_action_within_the_ranges(
