@@ -17,6 +17,11 @@ const HEIGHT: u32 = 480;
 const FAMILY: &str = "sans-serif";
 /// Series with at most this many points get a marker at each.
 const MARKED: usize = 30;
+/// Series with more points than the plot has pixel columns are drawn as their envelope, one
+/// vertical stroke per column from the column's lowest to its highest value: what a line
+/// through them shows, without the near-vertical strokes that plotters' rasteriser draws past
+/// the plot's edges (an oracle's zig-zagging steering).
+const COLUMNS: usize = 700;
 
 /// An RGB colour.
 pub type Rgb = [u8; 3];
@@ -100,14 +105,21 @@ impl LineChart<'_> {
         for series in &self.series {
             let color = RGBColor(series.color[0], series.color[1], series.color[2]);
             let segments = finite_segments(&series.points);
+            let style = color.stroke_width(2);
+            let legend = move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style);
+            if series.points.len() > COLUMNS {
+                let strokes = segments
+                    .iter()
+                    .flat_map(|segment| envelope(segment, (x0, x1), COLUMNS))
+                    .map(|(x, low, high)| PathElement::new(vec![(x, low), (x, high)], color.stroke_width(1)));
+                chart.draw_series(strokes)?.label(series.label).legend(legend);
+                continue;
+            }
             let mut labelled = false;
             for segment in &segments {
-                let drawn =
-                    chart.draw_series(LineSeries::new(segment.iter().copied(), color.stroke_width(2)))?;
+                let drawn = chart.draw_series(LineSeries::new(segment.iter().copied(), style))?;
                 if !labelled {
-                    drawn.label(series.label).legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                    });
+                    drawn.label(series.label).legend(legend);
                     labelled = true;
                 }
             }
@@ -155,6 +167,34 @@ fn finite_segments(points: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
     }
     segments.retain(|s| !s.is_empty());
     segments
+}
+
+/// Each of `columns` columns across `range` that `points` (a finite run, in x order) fall in:
+/// its middle, and the lowest and highest value there, the run's value in the column before
+/// included so that the strokes join.
+fn envelope(points: &[(f64, f64)], (x0, x1): (f64, f64), columns: usize) -> Vec<(f64, f64, f64)> {
+    let width = (x1 - x0) / columns as f64;
+    let column_of = |x: f64| (((x - x0) / width) as usize).min(columns - 1);
+    let mut strokes: Vec<(usize, f64, f64)> = Vec::new();
+    let mut previous: Option<f64> = None;
+    for &(x, y) in points {
+        let column = column_of(x);
+        match strokes.last_mut() {
+            Some((c, low, high)) if *c == column => {
+                *low = low.min(y);
+                *high = high.max(y);
+            }
+            _ => {
+                let from = previous.unwrap_or(y);
+                strokes.push((column, from.min(y), from.max(y)));
+            }
+        }
+        previous = Some(y);
+    }
+    strokes
+        .into_iter()
+        .map(|(c, low, high)| (x0 + (c as f64 + 0.5) * width, low, high))
+        .collect()
 }
 
 /// The range of `values`, widened by `pad` of its span (and to a unit span if flat).
@@ -239,6 +279,34 @@ mod tests {
         assert_eq!(tick_label(0.125, false), "0.125");
         assert_eq!(tick_label(25_000.0, false), "25k");
         assert_eq!(tick_label(-0.0001, false), "0");
+    }
+
+    #[test]
+    fn a_dense_series_is_its_envelope_one_stroke_a_column() {
+        let zigzag: Vec<(f64, f64)> = (0..2_000)
+            .map(|i| (f64::from(i), if i % 2 == 0 { 1.0 } else { -1.0 }))
+            .collect();
+        let strokes = envelope(&zigzag, (0.0, 1_999.0), 100);
+        assert_eq!(strokes.len(), 100);
+        assert!(strokes.iter().all(|&(_, low, high)| low == -1.0 && high == 1.0));
+        // Drawn, it stays inside the plot: no pixel of its colour below the x axis' labels.
+        let red = [214, 39, 40];
+        let chart = LineChart {
+            title: "steering",
+            x_label: "distance",
+            y_label: "steer",
+            series: vec![Series {
+                label: "DRL",
+                color: red,
+                points: zigzag,
+            }],
+        };
+        let pixels = chart.render().unwrap();
+        let row = |y: u32| &pixels[(y * WIDTH * 3) as usize..((y + 1) * WIDTH * 3) as usize];
+        assert!(
+            (HEIGHT - 40..HEIGHT).all(|y| !has(row(y), red)),
+            "strokes past the plot"
+        );
     }
 
     #[test]
