@@ -320,13 +320,7 @@ fn range_report(range: &Range) -> RangeReport {
 /// A value to the precision that tells it apart, without float noise (`101.08`, not
 /// `101.07999999999998`).
 fn decimal(v: f64) -> String {
-    let text = format!("{v:.10}");
-    let text = text.trim_end_matches('0').trim_end_matches('.');
-    if text == "-0" {
-        "0".into()
-    } else {
-        text.into()
-    }
+    pirl_core::trimmed_decimal(v, 10)
 }
 
 fn print_text(report: &Report) -> anyhow::Result<()> {

@@ -13,6 +13,7 @@
 #![warn(missing_docs)]
 
 mod action;
+mod decimal;
 mod env;
 mod factory;
 mod files;
@@ -26,6 +27,7 @@ mod space;
 pub mod stop;
 
 pub use action::Action;
+pub use decimal::trimmed_decimal;
 pub use env::{Env, EnvError, Step, TimeLimit};
 pub use factory::{env_factory, EnvFactory, FnFactory};
 pub use files::{lock_dir, write_atomically, DirLock, LOCK_FILE};

@@ -126,10 +126,10 @@ impl<'o> Pipeline<'o> {
     }
 
     /// A stage that is always run (an evaluation, which is cheap beside what it evaluates).
-    pub fn always<T>(&mut self, name: String, run: impl FnOnce(&mut dyn Observer) -> Result<T>) -> Result<T> {
+    pub fn always<T>(&mut self, name: String, run: impl FnOnce() -> Result<T>) -> Result<T> {
         self.observer.stage_started(&name);
         let started = Instant::now();
-        let value = run(&mut *self.observer)?;
+        let value = run()?;
         self.stages.push(Stage {
             stage: name,
             seconds: started.elapsed().as_secs_f64(),

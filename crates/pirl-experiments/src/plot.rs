@@ -225,13 +225,7 @@ fn tick_label(v: f64, whole: bool) -> String {
     if v.abs() >= 10_000.0 && (v / 1000.0).fract() == 0.0 {
         return format!("{}k", v / 1000.0);
     }
-    let text = format!("{v:.3}");
-    let text = text.trim_end_matches('0').trim_end_matches('.');
-    if text == "-0" {
-        "0".into()
-    } else {
-        text.to_string()
-    }
+    pirl_core::trimmed_decimal(v, 3)
 }
 
 #[cfg(test)]

@@ -134,7 +134,7 @@ impl Table6 {
             self.episodes
         );
         let out = pipeline.out().to_path_buf();
-        let cells = pipeline.always(name, |_| self.evaluate_all(&out, &oracles, programs))?;
+        let cells = pipeline.always(name, || self.evaluate_all(&out, &oracles, programs))?;
         let stages = pipeline.stages().to_vec();
         let seconds = started.elapsed().as_secs_f64();
         let document = self.document(&cells, &stages, seconds);

@@ -132,7 +132,6 @@ pub(crate) fn naive_search(
         (&sensors, &histories.batch),
         config,
         rounding,
-        outputs == 1 && matches!(env.action_space(), pirl_core::ActionSpace::Discrete { .. }),
     )?;
     Ok(Found {
         program,

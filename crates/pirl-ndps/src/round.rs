@@ -5,7 +5,7 @@
 //! printed beside it.
 
 use crate::search::{score_program, SearchConfig, SearchError};
-use pirl_core::EnvFactory;
+use pirl_core::{ActionSpace, Env, EnvFactory};
 use pirl_lang::{CompiledExpr, HistoryBatch, Output, Program, Workspace};
 
 /// How close a rounded program must stay to the unrounded one.
@@ -38,7 +38,7 @@ pub struct Rounded {
 }
 
 /// Rounds `program` (whose score is `score`) against its own outputs on `histories`, whose
-/// sensors are `sensors`: outputs within `rounding`'s tolerance (for `discrete` actions,
+/// sensors are `sensors`: outputs within `rounding`'s tolerance (for discrete actions,
 /// identical), then tighter, down to exact, until the score stays within the margin; the
 /// unrounded program if none does.
 pub(crate) fn round_program(
@@ -47,8 +47,8 @@ pub(crate) fn round_program(
     (sensors, histories): (&[String], &HistoryBatch),
     config: &SearchConfig,
     rounding: &Rounding,
-    discrete: bool,
 ) -> Result<Rounded, SearchError> {
+    let discrete = matches!(spec.make().action_space(), ActionSpace::Discrete { .. });
     let outputs: Vec<(pirl_lang::Expr, Vec<f64>)> = program
         .outputs
         .iter()

@@ -306,14 +306,12 @@ pub(crate) fn search(
     }
     let stop = stop.expect("the loop ends with a reason");
     let (program, simplified) = answer_of(spec, &best, config);
-    let discrete = outputs == 1 && matches!(spec.make().action_space(), ActionSpace::Discrete { .. });
     let rounded = round_program(
         spec,
         (&program, best_reward),
         (&sensors, &set.batch),
         config,
         rounding,
-        discrete,
     )?;
     Ok(Found {
         program,

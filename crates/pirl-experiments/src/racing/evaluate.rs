@@ -143,20 +143,24 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
         if label == "DRL" || label == "NDPS" {
             steering.push((label, trace));
         }
-        let rounded_race = match programs {
-            Some(p) => Some(race_of(
-                track.name,
-                Who::Program(&p.rounded),
-                &[],
-                0.0,
-                EVALUATION_SEED,
-                &mut |_| {},
-            )?),
-            None => None,
+        let rounded_race = programs
+            .map(|p| {
+                race_of(
+                    track.name,
+                    Who::Program(&p.rounded),
+                    &[],
+                    0.0,
+                    EVALUATION_SEED,
+                    &mut |_| {},
+                )
+            })
+            .transpose()?;
+        // A search's program is printed rounded; the paper's as the paper prints it.
+        let printed_program = match (programs, who) {
+            (Some(p), _) => Some(&p.rounded),
+            (None, Who::Program(program)) => Some(program),
+            (None, Who::Oracle(_)) => None,
         };
-        let printed_program = programs
-            .map(|p| &p.rounded)
-            .or((label == PAPER_PROGRAM).then_some(&printed));
         report.table1.push(Entry {
             track: track.name.to_string(),
             driver: label,

@@ -281,7 +281,7 @@ impl RacingTables {
         };
         pipeline.always(
             "evaluate: every race, blocked sensors and transfer".into(),
-            |_| {
+            || {
                 trained
                     .iter()
                     .try_for_each(|t| evaluate_track(&out, self.quick, t, &mut report))
