@@ -18,6 +18,72 @@ pub struct Args {
     /// Also train every default oracle (seed 0) on one core and report the wall-clock time.
     #[arg(long)]
     oracles: bool,
+    /// Print the measurements as JSON: `{"groups": [{"title", "measurements": [{"name",
+    /// "value", "unit"}]}]}`.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Where the measurements go: lines of text as they are made, or one JSON document at the end.
+struct Report {
+    json: bool,
+    groups: Vec<Group>,
+}
+
+/// Measurements of one hot path.
+#[derive(serde::Serialize)]
+struct Group {
+    title: String,
+    measurements: Vec<Measurement>,
+}
+
+/// One number measured.
+#[derive(serde::Serialize)]
+struct Measurement {
+    name: String,
+    value: f64,
+    unit: &'static str,
+}
+
+impl Report {
+    /// Starts the measurements of one hot path.
+    fn group(&mut self, title: &str) -> anyhow::Result<()> {
+        if !self.json {
+            outln!("{title}:");
+        }
+        self.groups.push(Group {
+            title: title.to_string(),
+            measurements: Vec::new(),
+        });
+        Ok(())
+    }
+
+    /// A line of the text report (not in JSON, which has the [`Report::value`]s).
+    fn line(&self, text: &str) -> anyhow::Result<()> {
+        if !self.json {
+            outln!("  {text}");
+        }
+        Ok(())
+    }
+
+    /// A number of the current group, for JSON (its text is in a [`Report::line`]).
+    fn value(&mut self, name: impl Into<String>, value: f64, unit: &'static str) {
+        let group = self.groups.last_mut().expect("a group is started first");
+        group.measurements.push(Measurement {
+            name: name.into(),
+            // Four significant digits: what a timing on a shared machine can claim.
+            value: format!("{value:.3e}").parse().unwrap_or(value),
+            unit,
+        });
+    }
+
+    /// Prints the JSON document, when that is what was asked for.
+    fn finish(&self) -> anyhow::Result<()> {
+        if self.json {
+            outln!("{}", serde_json::json!({ "groups": self.groups }));
+        }
+        Ok(())
+    }
 }
 
 /// The PID template of the paper's sketch, on TrackPos.
@@ -31,22 +97,26 @@ const PID_IF_TEMPLATE: &str = "if (?0 + ?1 * peek(h_TrackPos, -1) > 0) and (?2 +
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let budget = Duration::from_secs_f64(args.seconds.max(0.01));
-    environments(budget)?;
-    program_episodes(budget)?;
-    evaluator(args, budget)?;
-    verification(budget)?;
-    racing(budget)?;
-    scr_loopback()?;
+    let mut report = Report {
+        json: args.json,
+        groups: Vec::new(),
+    };
+    environments(&mut report, budget)?;
+    program_episodes(&mut report, budget)?;
+    evaluator(&mut report, args, budget)?;
+    verification(&mut report, budget)?;
+    racing(&mut report, budget)?;
+    scr_loopback(&mut report)?;
     if args.oracles {
-        oracles()?;
+        oracles(&mut report)?;
     }
-    Ok(())
+    report.finish()
 }
 
 /// Wall-clock time to train each default oracle configuration from seed 0, on one core.
-fn oracles() -> anyhow::Result<()> {
+fn oracles(report: &mut Report) -> anyhow::Result<()> {
     let one_core = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
-    outln!("oracle training, default configurations, seed 0, one core:");
+    report.group("oracle training, default configurations, seed 0, one core")?;
     for env in ["CartPole-v0", "Acrobot-v1", "MountainCar-v0", "Pendulum-v1"] {
         let config = OracleConfig::default_for(env)?;
         let dir = std::env::temp_dir().join(format!("pirl-bench-oracle-{}-{env}", std::process::id()));
@@ -64,13 +134,15 @@ fn oracles() -> anyhow::Result<()> {
         let seconds = started.elapsed().as_secs_f64();
         std::fs::remove_dir_all(&dir).ok();
         if let TrainingOutcome::Trained(trained) = outcome {
-            outln!(
-                "  {env:<16} {} {:>7} steps {seconds:>7.1} s  greedy 100 episodes {:.2} ± {:.2}",
+            report.line(&format!(
+                "{env:<16} {} {:>7} steps {seconds:>7.1} s  greedy 100 episodes {:.2} ± {:.2}",
                 config.algo.name(),
                 trained.steps,
                 trained.evaluation.mean,
                 trained.evaluation.std
-            );
+            ))?;
+            report.value(format!("{env} training"), seconds, "s");
+            report.value(format!("{env} greedy return"), trained.evaluation.mean, "return");
         }
     }
     Ok(())
@@ -80,7 +152,7 @@ fn oracles() -> anyhow::Result<()> {
 const CARTPOLE_PROGRAM: &str = "if (fold(+, h0) - hd(h3)) > 0 then 0 else 1";
 
 /// Episodes per second of a program policy, as `pirl eval` plays them, on one thread.
-fn program_episodes(budget: Duration) -> anyhow::Result<()> {
+fn program_episodes(report: &mut Report, budget: Duration) -> anyhow::Result<()> {
     let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default())?;
     let probe = spec.make();
     let program = parse_program(CARTPOLE_PROGRAM).context("parsing the benchmark program")?;
@@ -94,19 +166,21 @@ fn program_episodes(budget: Duration) -> anyhow::Result<()> {
             .expect("valid program");
         steps = played.iter().map(|e| e.length).sum::<usize>();
     });
-    outln!("pirl eval, appendix CartPole program on CartPole-v0, one core:");
-    outln!(
-        "  {:>12.3e} episodes/s  {:>12.3e} steps/s  (100 episodes in {:.3} ms)",
+    report.group("pirl eval, appendix CartPole program on CartPole-v0, one core")?;
+    report.line(&format!(
+        "{:>12.3e} episodes/s  {:>12.3e} steps/s  (100 episodes in {:.3} ms)",
         episodes as f64 / per_batch,
         steps as f64 / per_batch,
         per_batch * 100.0 / episodes as f64 * 1e3
-    );
+    ))?;
+    report.value("episodes", episodes as f64 / per_batch, "per s");
+    report.value("steps", steps as f64 / per_batch, "per s");
     Ok(())
 }
 
 /// Steps per second of each registered environment with uniformly random actions.
-fn environments(budget: Duration) -> anyhow::Result<()> {
-    outln!("environments, random actions, one core:");
+fn environments(report: &mut Report, budget: Duration) -> anyhow::Result<()> {
+    report.group("environments, random actions, one core")?;
     for (id, _) in ENV_IDS {
         let mut env = make(id, &EnvOptions::default())?;
         let mut observation = vec![0.0; env.observation_space().dim()];
@@ -137,18 +211,22 @@ fn environments(budget: Duration) -> anyhow::Result<()> {
             steps += 4096;
         }
         let rate = steps as f64 / started.elapsed().as_secs_f64();
-        outln!("  {id:<16} {rate:>12.3e} steps/s");
+        report.line(&format!("{id:<16} {rate:>12.3e} steps/s"))?;
+        report.value(*id, rate, "steps per s");
     }
     Ok(())
 }
 
 /// Node-evaluations per second of the batch evaluator and of the interpreter.
-fn evaluator(args: &Args, budget: Duration) -> anyhow::Result<()> {
+fn evaluator(report: &mut Report, args: &Args, budget: Duration) -> anyhow::Result<()> {
     let sensors = vec!["TrackPos".to_string(), "RPM".to_string()];
     let window = 5;
     let histories = random_histories(args.histories, sensors.len(), window);
     let batch = HistoryBatch::from_histories(sensors.len(), window, &histories);
-    outln!("batch evaluator, {} histories, one core:", args.histories);
+    report.group(&format!(
+        "batch evaluator, {} histories, one core",
+        args.histories
+    ))?;
     for (name, text) in [
         ("PID template", PID_TEMPLATE),
         ("PID template with if", PID_IF_TEMPLATE),
@@ -164,12 +242,13 @@ fn evaluator(args: &Args, budget: Duration) -> anyhow::Result<()> {
             compiled.eval(&batch, &theta, &mut workspace, &mut out);
         });
         let rate = (compiled.nodes() * batch.len()) as f64 / per_call;
-        outln!(
-            "  {name:<22} {:>3} nodes  {:>8.3} ms/call  {:>8.2e} node-evaluations/s",
+        report.line(&format!(
+            "{name:<22} {:>3} nodes  {:>8.3} ms/call  {:>8.2e} node-evaluations/s",
             compiled.nodes(),
             per_call * 1e3,
             rate
-        );
+        ))?;
+        report.value(format!("{name}, batch evaluator"), rate, "node-evaluations per s");
         let sample = &histories[..histories.len().min(10_000)];
         let per_history = best_time(budget, || {
             for history in sample {
@@ -181,11 +260,16 @@ fn evaluator(args: &Args, budget: Duration) -> anyhow::Result<()> {
                 std::hint::black_box(expr.eval(&scope).ok());
             }
         }) / sample.len() as f64;
-        outln!(
-            "  {:<22}            {:>8.3} ms/call  {:>8.2e} node-evaluations/s (reference interpreter)",
+        report.line(&format!(
+            "{:<22}            {:>8.3} ms/call  {:>8.2e} node-evaluations/s (reference interpreter)",
             "",
             per_history * batch.len() as f64 * 1e3,
             compiled.nodes() as f64 / per_history
+        ))?;
+        report.value(
+            format!("{name}, interpreter"),
+            compiled.nodes() as f64 / per_history,
+            "node-evaluations per s",
         );
     }
     Ok(())
@@ -193,7 +277,7 @@ fn evaluator(args: &Args, budget: Duration) -> anyhow::Result<()> {
 
 /// Control steps per second of `Racing-v0` on CG Speedway number 1 with the 29 paper sensors,
 /// replaying the reference driver's actions over its first lap (the driver's own time apart).
-fn racing(budget: Duration) -> anyhow::Result<()> {
+fn racing(report: &mut Report, budget: Duration) -> anyhow::Result<()> {
     use pirl_envs::racing::{driver::ReferenceDriver, env, find_track, scr_car_spec};
     let track = std::sync::Arc::new(
         find_track("g-track-1")
@@ -225,19 +309,20 @@ fn racing(budget: Duration) -> anyhow::Result<()> {
         }
     });
     let rate = actions.len() as f64 / per_lap;
-    outln!("racing, Racing-v0 on CG Speedway number 1, 29 sensors, one core:");
-    outln!(
-        "  {rate:>12.3e} control steps/s  ({:.0}x real time; a lap of {} steps in {:.1} ms)",
+    report.group("racing, Racing-v0 on CG Speedway number 1, 29 sensors, one core")?;
+    report.line(&format!(
+        "{rate:>12.3e} control steps/s  ({:.0}x real time; a lap of {} steps in {:.1} ms)",
         rate / env::CONTROL_HZ,
         actions.len(),
         per_lap * 1e3
-    );
+    ))?;
+    report.value("control steps", rate, "per s");
     Ok(())
 }
 
 /// Steps per second through the SCR protocol on the loopback: a server thread serving a lap of
 /// CG Speedway number 1 to a client driving it with the reference driver, both in this process.
-fn scr_loopback() -> anyhow::Result<()> {
+fn scr_loopback(report: &mut Report) -> anyhow::Result<()> {
     use pirl_envs::racing::{driver::ReferenceDriver, env::RacingOptions, race_on};
     use pirl_scr::{client::Client, codec, server};
     let options = RacingOptions {
@@ -266,14 +351,15 @@ fn scr_loopback() -> anyhow::Result<()> {
         .join()
         .map_err(|_| anyhow::anyhow!("the server thread panicked"))??;
     let rate = served.steps as f64 / seconds;
-    outln!("SCR protocol on the loopback, a lap of CG Speedway number 1, reference driver:");
-    outln!(
-        "  {rate:>12.3e} steps/s  ({:.0}x real time; {} steps in {:.1} ms, {} on the last action)",
+    report.group("SCR protocol on the loopback, a lap of CG Speedway number 1, reference driver")?;
+    report.line(&format!(
+        "{rate:>12.3e} steps/s  ({:.0}x real time; {} steps in {:.1} ms, {} on the last action)",
         rate / pirl_envs::racing::env::CONTROL_HZ,
         served.steps,
         seconds * 1e3,
         served.timeouts
-    );
+    ))?;
+    report.value("steps", rate, "per s");
     Ok(())
 }
 
@@ -293,7 +379,7 @@ const PROPERTIES: [(&str, &str); 3] = [
 
 /// Seconds per `pirl verify` question on the paper's Aalborg program: each property's goals,
 /// and the tightest bounds or changes under its assumptions.
-fn verification(budget: Duration) -> anyhow::Result<()> {
+fn verification(report: &mut Report, budget: Duration) -> anyhow::Result<()> {
     let program = parse_program(AALBORG).context("parsing the shipped Aalborg program")?;
     let sensors = vec!["TrackPos".to_string(), "RPM".to_string()];
     let subject = pirl_smt::Subject {
@@ -301,7 +387,7 @@ fn verification(budget: Duration) -> anyhow::Result<()> {
         sensors: &sensors,
         window: 5,
     };
-    outln!("verification, the paper's Aalborg program (steer and accel), one core:");
+    report.group("verification, the paper's Aalborg program (steer and accel), one core")?;
     for (name, text) in PROPERTIES {
         let property = pirl_smt::Property::parse(text).context("parsing a shipped property")?;
         let goals = best_time(budget, || {
@@ -315,16 +401,14 @@ fn verification(budget: Duration) -> anyhow::Result<()> {
             };
             std::hint::black_box(ranges.ok());
         });
-        outln!(
-            "  {name:<18} goals {:>8.1} ms   tightest {} {:>8.1} ms",
+        let tightest = if name == "bounds" { "bounds" } else { "changes" };
+        report.line(&format!(
+            "{name:<18} goals {:>8.1} ms   tightest {tightest:<10} {:>8.1} ms",
             goals * 1e3,
-            if name == "bounds" {
-                "bounds    "
-            } else {
-                "changes   "
-            },
             ranges * 1e3
-        );
+        ))?;
+        report.value(format!("{name} goals"), goals * 1e3, "ms");
+        report.value(format!("{name} tightest {tightest}"), ranges * 1e3, "ms");
     }
     Ok(())
 }

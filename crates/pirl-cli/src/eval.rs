@@ -45,10 +45,15 @@ pub struct Args {
 struct Report<'a> {
     env: &'a str,
     episodes: usize,
+    #[serde(serialize_with = "pirl_core::round_to::one::<4, _>")]
     mean: f64,
+    #[serde(serialize_with = "pirl_core::round_to::one::<4, _>")]
     std: f64,
+    #[serde(serialize_with = "pirl_core::round_to::one::<4, _>")]
     min: f64,
+    #[serde(serialize_with = "pirl_core::round_to::one::<4, _>")]
     max: f64,
+    #[serde(serialize_with = "pirl_core::round_to::list::<4, _>")]
     returns: Vec<f64>,
 }
 

@@ -14,6 +14,7 @@ mod bench;
 mod eval;
 mod fidelity;
 mod interrupt;
+mod list;
 mod progress;
 mod race;
 mod render;
@@ -64,6 +65,12 @@ enum Command {
     Bench(bench::Args),
     /// Compare the racing simulator with recordings of real TORCS, recording by recording.
     Fidelity(fidelity::Args),
+    /// List the environments pirl makes.
+    Envs(list::EnvsArgs),
+    /// List an environment's observation channels, with their ranges and meanings.
+    Sensors(list::SensorsArgs),
+    /// List the tracks pirl ships.
+    Tracks(list::TracksArgs),
 }
 
 /// An error the user caused with their input: reported as is, with exit code 2.
@@ -139,6 +146,9 @@ fn main() -> ExitCode {
         Command::Verify(args) => verify::run(&args),
         Command::Bench(args) => bench::run(&args),
         Command::Fidelity(args) => fidelity::run(&args),
+        Command::Envs(args) => list::envs(&args),
+        Command::Sensors(args) => list::sensors(&args),
+        Command::Tracks(args) => list::tracks(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

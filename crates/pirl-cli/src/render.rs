@@ -1,10 +1,9 @@
-//! `pirl render`: an SVG of a track, and of a race driven on it coloured by speed.
+//! `pirl render`: a map of a track (PNG or SVG), with a race driven on it coloured by speed.
 
 use crate::race::{driver, race_on};
-use crate::InputError;
-use anyhow::Context;
+use crate::{experiment_error, InputError};
 use pirl_envs::racing::race;
-use std::fmt::Write as _;
+use pirl_experiments::track_map::{Sample, TrackMap};
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
@@ -19,103 +18,66 @@ pub struct Args {
     /// Laps to drive.
     #[arg(long, default_value_t = 1, value_parser = crate::args::laps)]
     laps: usize,
-    /// The SVG file to write.
+    /// The image to write: `*.png` or `*.svg`.
     #[arg(long)]
     out: PathBuf,
+    /// Print what was drawn as JSON.
+    #[arg(long)]
+    json: bool,
 }
 
-/// Metres between the points that draw the track's edges.
-const EDGE_STEP: f64 = 2.0;
+/// What `--json` prints.
+#[derive(serde::Serialize)]
+struct Rendered<'a> {
+    track: &'a str,
+    length_m: f64,
+    file: String,
+    width: u32,
+    height: u32,
+    /// Control steps drawn (0 for the track alone).
+    steps: usize,
+    /// The scale's top, the fastest speed driven.
+    top_speed_kmh: Option<f64>,
+}
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    if args.out.extension().and_then(|e| e.to_str()) != Some("svg") {
+    if !matches!(args.out.extension().and_then(|e| e.to_str()), Some("png" | "svg")) {
         return Err(InputError(format!(
-            "{}: pirl render writes SVG; name the file *.svg",
+            "{}: pirl render writes PNG or SVG; name the file *.png or *.svg",
             args.out.display()
         ))
         .into());
     }
     let mut race = race_on(&args.track, args.laps)?;
-    let mut path: Vec<([f64; 2], f64)> = Vec::new();
+    let mut path = Vec::new();
     if args.driver != "none" {
         let mut who = driver(&args.driver, &race)?;
         race::run(&mut race, &mut *who, 0, 900.0, &mut |race| {
-            path.push((race.car().position, race.car().speed() * 3.6));
+            path.push(Sample {
+                position: race.car().position,
+                speed_kmh: race.car().speed() * 3.6,
+            });
         });
     }
     let track = race.track();
-    let half = track.width / 2.0;
-    let edge = |across: f64| -> Vec<[f64; 2]> {
-        let steps = (track.length / EDGE_STEP).ceil() as usize;
-        (0..=steps)
-            .map(|k| {
-                let (i, along) = track.segment_at(k as f64 * EDGE_STEP);
-                track.point(i, along, across)
-            })
-            .collect()
-    };
-    let (left, right) = (edge(half), edge(-half));
-    let all = left.iter().chain(&right).chain(path.iter().map(|(p, _)| p));
-    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    for p in all {
-        for d in 0..2 {
-            lo[d] = lo[d].min(p[d]);
-            hi[d] = hi[d].max(p[d]);
-        }
+    let steps = path.len();
+    let top_speed_kmh = path.iter().map(|s| s.speed_kmh).reduce(f64::max);
+    let map = TrackMap::of(track).with_path(path);
+    map.write(&args.out).map_err(experiment_error)?;
+    if args.json {
+        let (width, height) = map.size();
+        let rendered = Rendered {
+            track: &track.name,
+            length_m: pirl_core::rounded(track.length, 2),
+            file: args.out.display().to_string(),
+            width,
+            height,
+            steps,
+            top_speed_kmh: top_speed_kmh.map(|v| pirl_core::rounded(v, 2)),
+        };
+        outln!("{}", serde_json::to_string(&rendered)?);
+    } else {
+        outln!("{}: wrote {}", track.name, args.out.display());
     }
-    let margin = 20.0;
-    let (width, height) = (hi[0] - lo[0] + 2.0 * margin, hi[1] - lo[1] + 2.0 * margin);
-    // SVG's y grows downwards; the track's grows upwards.
-    let at = |p: &[f64; 2]| (p[0] - lo[0] + margin, hi[1] - p[1] + margin);
-    let mut svg = String::new();
-    let _ = writeln!(
-        svg,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {width:.0} {height:.0}" width="{:.0}" height="{:.0}">"#,
-        width.min(1600.0),
-        height * width.min(1600.0) / width
-    );
-    let _ = writeln!(svg, r#"<rect width="100%" height="100%" fill="white"/>"#);
-    let _ = writeln!(svg, "<title>{}</title>", escape(&track.name));
-    for edge in [&left, &right] {
-        let points: Vec<String> = edge
-            .iter()
-            .map(|p| {
-                let (x, y) = at(p);
-                format!("{x:.1},{y:.1}")
-            })
-            .collect();
-        let _ = writeln!(
-            svg,
-            r#"<polyline fill="none" stroke="rgb(85,85,85)" stroke-width="1" points="{}"/>"#,
-            points.join(" ")
-        );
-    }
-    let top = path.iter().map(|(_, v)| *v).fold(1.0, f64::max);
-    for pair in path.windows(2).step_by(2) {
-        let ((a, v), (b, _)) = (pair[0], pair[1]);
-        let u = (v / top).clamp(0.0, 1.0);
-        let colour = format!("rgb({:.0},{:.0},{:.0})", 255.0 * u, 60.0, 255.0 * (1.0 - u));
-        let ((x1, y1), (x2, y2)) = (at(&a), at(&b));
-        let _ = writeln!(
-            svg,
-            r#"<line x1="{x1:.1}" y1="{y1:.1}" x2="{x2:.1}" y2="{y2:.1}" stroke="{colour}" stroke-width="1.5"/>"#
-        );
-    }
-    let _ = writeln!(
-        svg,
-        r#"<text x="10" y="20" font-family="sans-serif" font-size="14">{} — {:.0} m; speed from blue (0) to red ({top:.0} km/h)</text>"#,
-        escape(&track.name),
-        track.length
-    );
-    svg.push_str("</svg>\n");
-    pirl_core::write_atomically(&args.out, svg.as_bytes())
-        .with_context(|| format!("writing {}", args.out.display()))?;
-    outln!("{}: wrote {}", track.name, args.out.display());
     Ok(())
-}
-
-fn escape(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
 }

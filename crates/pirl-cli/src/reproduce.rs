@@ -30,6 +30,10 @@ struct Common {
     /// A smoke run on tiny budgets, to check the pipeline end to end; its numbers mean nothing.
     #[arg(long)]
     quick: bool,
+    /// Print the report as JSON (what `table6.json` or `racing.json` holds) instead of the
+    /// tables.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(clap::Subcommand)]
@@ -63,17 +67,16 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let _out = crate::lock_out(&common.out)?;
     let mut reporter = Reporter::default();
     let mut pipeline = Pipeline::new(&common.out, common.fresh, &mut reporter);
-    let document = match &args.table {
+    let (document, json) = match &args.table {
         Table::Table6 { episodes, .. } => {
             let table = Table6 {
                 seed: common.seed,
                 episodes: *episodes,
                 quick: common.quick,
             };
-            table
-                .run(&mut pipeline)
-                .map_err(crate::experiment_error)?
-                .document
+            let report = table.run(&mut pipeline).map_err(crate::experiment_error)?;
+            let json = serde_json::to_string(&report)?;
+            (report.document, json)
         }
         Table::Racing { track, sketch, .. } => {
             let tables = RacingTables {
@@ -82,12 +85,15 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
                 track: track.clone(),
                 sketch: sketch.as_ref().map(read_source).transpose()?,
             };
-            tables
-                .run(&mut pipeline)
-                .map_err(crate::experiment_error)?
-                .document
+            let report = tables.run(&mut pipeline).map_err(crate::experiment_error)?;
+            let json = serde_json::to_string(&report)?;
+            (report.document, json)
         }
     };
-    outln!("{}", document.to_markdown().trim_end());
+    if common.json {
+        outln!("{json}");
+    } else {
+        outln!("{}", document.to_markdown().trim_end());
+    }
     Ok(())
 }

@@ -44,6 +44,9 @@ pub struct ServerArgs {
     /// The race's seed.
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// Print JSON lines: `{"listening", "track", "laps"}` at start, the race's summary at the end.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(clap::Args)]
@@ -87,17 +90,41 @@ pub fn run_server(args: &ServerArgs) -> anyhow::Result<()> {
     };
     let address = format!("{}:{}", args.host, args.port);
     let mut server = Server::bind(&address, race, options)?;
-    outln!(
-        "listening on {} ({track}, laps: {})",
-        server.local_addr()?,
-        args.laps
-    );
+    let listening = server.local_addr()?;
+    if args.json {
+        let start =
+            serde_json::json!({ "listening": listening.to_string(), "track": track, "laps": args.laps });
+        outln!("{start}");
+    } else {
+        outln!("listening on {listening} ({track}, laps: {})", args.laps);
+    }
     std::io::stdout().flush()?;
     let started = Instant::now();
     let served = server
         .serve(&requested, &mut |warning| eprintln!("warning: {warning}"))
         .map_err(interrupted)?;
     let seconds = started.elapsed().as_secs_f64();
+    let ignored = served.ignored;
+    if args.json {
+        let summary = serde_json::json!({
+            "steps": served.steps,
+            "client": served.client.to_string(),
+            "seconds": pirl_core::rounded(seconds, 3),
+            "laps": served.record.laps.iter().map(|&t| pirl_core::rounded(t, 3)).collect::<Vec<_>>(),
+            "distance_m": pirl_core::rounded(served.record.distance, 2),
+            "crashed_at_m": served.record.crashed_at.map(|at| pirl_core::rounded(at, 2)),
+            "timeouts": served.timeouts,
+            "restarts": served.restarts,
+            "ignored": {
+                "malformed": ignored.malformed,
+                "oversized": ignored.oversized,
+                "foreign": ignored.foreign,
+                "out_of_turn": ignored.unexpected,
+            },
+        });
+        outln!("{summary}");
+        return Ok(());
+    }
     let laps: Vec<String> = served.record.laps.iter().map(|t| format!("{t:.2}")).collect();
     outln!(
         "served {} steps to {} in {seconds:.2} s; laps {} s; {:.0} m raced{}",
@@ -109,7 +136,6 @@ pub fn run_server(args: &ServerArgs) -> anyhow::Result<()> {
             "; crashed {at:.0} m from the start line"
         ))
     );
-    let ignored = served.ignored;
     outln!(
         "  {} steps on the last action after a silence, {} restarts; packets ignored: {} malformed, {} oversized, {} from other addresses, {} out of turn",
         served.timeouts,

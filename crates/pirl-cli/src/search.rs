@@ -49,6 +49,10 @@ pub struct Args {
     /// Every template parameter is searched within ±this (default: 2).
     #[arg(long, value_parser = crate::args::positive)]
     bound: Option<f64>,
+    /// Print the result as JSON: `{"env", "objective", "score", "episodes", "iterations",
+    /// "stop", "program", "removed", "rounded": {"program", "score"}, "out"}`.
+    #[arg(long)]
+    json: bool,
 }
 
 /// The fitter, as the command line names it.
@@ -139,6 +143,25 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             args.out.join("program.pirl").display()
         );
         return Err(Interrupted.into());
+    }
+    if args.json {
+        let report = serde_json::json!({
+            "env": spec.id(),
+            "objective": config.objective.describe(found.reward),
+            "score": pirl_core::rounded(found.reward, 4),
+            "episodes": config.reward_episodes,
+            "iterations": found.log.last().map_or(0, |step| step.iteration),
+            "stop": found.stop.to_string(),
+            "program": found.program.to_text(Style::Paper),
+            "removed": found.simplified,
+            "rounded": {
+                "program": found.rounded.program.to_text(Style::Paper),
+                "score": pirl_core::rounded(found.rounded.score, 4),
+            },
+            "out": args.out.display().to_string(),
+        });
+        outln!("{report}");
+        return Ok(());
     }
     let episodes = match config.reward_episodes {
         1 => "1 episode".to_string(),

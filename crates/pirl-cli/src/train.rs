@@ -41,6 +41,10 @@ pub struct Args {
     /// Steps between checkpoints.
     #[arg(long, default_value_t = 10_000, value_parser = crate::args::count)]
     checkpoint_every: usize,
+    /// Print the result as JSON: `{"env", "algo", "seed", "steps", "seconds", "out",
+    /// "evaluation": {"episodes", "mean", "std", "min", "max"}}`.
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -84,6 +88,26 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     };
     let seconds = started.elapsed().as_secs_f64();
     let e = &trained.evaluation;
+    if args.json {
+        let r = |v: f64| pirl_core::rounded(v, 4);
+        let report = serde_json::json!({
+            "env": config.env,
+            "algo": config.algo.name(),
+            "seed": args.seed,
+            "steps": trained.steps,
+            "seconds": pirl_core::rounded(seconds, 2),
+            "out": args.out.display().to_string(),
+            "evaluation": {
+                "episodes": trained.returns.len(),
+                "mean": r(e.mean),
+                "std": r(e.std),
+                "min": r(e.min),
+                "max": r(e.max),
+            },
+        });
+        outln!("{report}");
+        return Ok(());
+    }
     outln!(
         "{} {} seed {}: {} steps in {seconds:.1} s; greedy over 100 episodes: {:.2} ± {:.2} (min {:.2}, max {:.2})",
         config.env,

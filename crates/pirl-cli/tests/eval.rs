@@ -36,7 +36,8 @@ fn reports_statistics_of_the_returns() {
         .collect();
     assert_eq!(returns.len(), 30);
     let mean = returns.iter().sum::<f64>() / 30.0;
-    assert!((json["mean"].as_f64().unwrap() - mean).abs() < 1e-9);
+    // Reported to 4 decimals.
+    assert!((json["mean"].as_f64().unwrap() - mean).abs() <= 5e-5);
     let max = returns.iter().cloned().fold(f64::MIN, f64::max);
     assert_eq!(json["max"].as_f64().unwrap(), max);
     assert!(returns.iter().all(|&r| (1.0..=200.0).contains(&r)));

@@ -157,8 +157,9 @@ fn unknown_tracks_and_wrong_outputs_are_refused() {
     let out = pirl(&["race", "--track", "monza"], "");
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).starts_with("no track `monza`"));
-    let out = pirl(&["render", "--track", "aalborg", "--out", "aalborg.png"], "");
+    let out = pirl(&["render", "--track", "aalborg", "--out", "aalborg.jpg"], "");
     assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("name the file *.png or *.svg"));
     let out = pirl(&["race", "--laps", "0"], "");
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("`0` is not a whole number from 1 to 1000"));
@@ -166,17 +167,46 @@ fn unknown_tracks_and_wrong_outputs_are_refused() {
 
 #[test]
 fn render_draws_the_edges_and_the_trajectory() {
-    let file = std::env::temp_dir().join(format!("pirl-render-{}.svg", std::process::id()));
+    let base = std::env::temp_dir().join(format!("pirl-render-{}", std::process::id()));
+    let (png, svg) = (base.with_extension("png"), base.with_extension("svg"));
     let out = pirl(
-        &["render", "--track", "g-track-1", "--out", file.to_str().unwrap()],
+        &[
+            "render",
+            "--track",
+            "g-track-1",
+            "--out",
+            png.to_str().unwrap(),
+            "--json",
+        ],
         "",
     );
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let svg = std::fs::read_to_string(&file).unwrap();
-    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
-    assert_eq!(svg.matches("<polyline").count(), 2, "two edges");
-    assert!(svg.matches("<line").count() > 500, "a lap of trajectory");
-    std::fs::remove_file(&file).unwrap();
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(report["track"], "CG Speedway number 1");
+    assert!(
+        report["steps"].as_u64().unwrap() > 2_000,
+        "a lap of trajectory: {report}"
+    );
+    assert!(report["top_speed_kmh"].as_f64().unwrap() > 150.0);
+    assert!(std::fs::read(&png).unwrap().starts_with(b"\x89PNG"));
+    let out = pirl(
+        &[
+            "render",
+            "--track",
+            "g-track-1",
+            "--driver",
+            "none",
+            "--out",
+            svg.to_str().unwrap(),
+        ],
+        "",
+    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg") && text.trim_end().ends_with("</svg>"));
+    assert!(text.contains("CG Speedway number 1"));
+    std::fs::remove_file(&png).unwrap();
+    std::fs::remove_file(&svg).unwrap();
 }
 
 #[test]

@@ -56,17 +56,26 @@ fn table6_runs_end_to_end_and_a_second_run_reuses_the_first() {
         printed.trim_end()
     );
 
-    let second = pirl(&args, "");
+    // The second run prints its report as JSON: what table6.json holds.
+    let second = pirl(&[&args[..], &["--json"]].concat(), "");
     assert!(
         second.status.success(),
         "{}",
         String::from_utf8_lossy(&second.stderr)
     );
+    let printed: serde_json::Value = serde_json::from_slice(&second.stdout).unwrap();
     let again: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("table6.json")).unwrap()).unwrap();
+    assert_eq!(printed, again);
     assert_eq!(
         again["cells"], report["cells"],
         "the same programs and oracles, evaluated alike"
+    );
+    let progress = String::from_utf8_lossy(&second.stderr);
+    assert!(
+        progress.contains("stage 1 of 10: oracle Acrobot-v1 (dqn) (reused from the earlier run)")
+            && progress.contains("stage 10 of 10: evaluate"),
+        "{progress}"
     );
     let stages = again["stages"].as_array().unwrap();
     let reused = stages.iter().filter(|s| s["reused"] == true).count();

@@ -27,7 +27,7 @@ mod space;
 pub mod stop;
 
 pub use action::Action;
-pub use decimal::trimmed_decimal;
+pub use decimal::{round_to, rounded, trimmed_decimal};
 pub use env::{Env, EnvError, Step, TimeLimit};
 pub use factory::{env_factory, EnvFactory, FnFactory};
 pub use files::{lock_dir, write_atomically, DirLock, LOCK_FILE};

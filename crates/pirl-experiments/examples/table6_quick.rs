@@ -7,7 +7,7 @@
 //! cargo run --release -p pirl-experiments --example table6_quick [DIR]
 //! ```
 
-use pirl_experiments::pipeline::{Observer, Pipeline};
+use pirl_experiments::pipeline::{Observer, Pipeline, Place};
 use pirl_experiments::table6::Table6;
 use pirl_ndps::Iteration;
 
@@ -15,8 +15,8 @@ use pirl_ndps::Iteration;
 struct Printer;
 
 impl Observer for Printer {
-    fn stage_started(&mut self, stage: &str) {
-        eprintln!("{stage}");
+    fn stage_started(&mut self, stage: &str, place: Place) {
+        eprintln!("{place}: {stage}");
     }
 
     fn iteration(&mut self, stage: &str, step: &Iteration) {

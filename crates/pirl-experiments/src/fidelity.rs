@@ -25,6 +25,7 @@ pub struct Comparison {
     pub verdict: Verdict,
     /// Seconds after the green light for which the replayed actions keep our speed within 5%
     /// (and 1 km/h) of TORCS's.
+    #[serde(serialize_with = "pirl_core::round_to::one::<3, _>")]
     pub replay_agrees_for: f64,
 }
 

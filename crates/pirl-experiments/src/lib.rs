@@ -8,6 +8,7 @@
 //! - [`record`]: the folders of single runs (an oracle's training, a search), which the
 //!   tables' stages are made of.
 //! - [`plot`]: the charts of those records and of the paper's figures.
+//! - [`track_map`]: a track from above with a race's trajectory coloured by speed.
 //! - [`fidelity`]: the racing simulator against the recordings of real TORCS.
 //!
 //! `examples/table6_quick.rs` runs Table 6 on its smoke budget from code.
@@ -22,6 +23,7 @@ pub mod racing;
 pub mod record;
 pub mod table;
 pub mod table6;
+pub mod track_map;
 
 pub use error::{ExperimentError, Result};
 

@@ -7,7 +7,7 @@
 
 use crate::error::{ExperimentError, Result};
 use crate::record::train_fresh;
-use pirl_ndps::{Iteration, SearchConfig};
+use pirl_ndps::{Iteration, SearchConfig, Watcher};
 use pirl_neural::{load_oracle, NeuralPolicy, OracleConfig, Progress};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -19,6 +19,7 @@ pub struct Stage {
     /// What the stage did, in words.
     pub stage: String,
     /// Its seconds (an earlier run's, if reused).
+    #[serde(serialize_with = "pirl_core::round_to::one::<1, _>")]
     pub seconds: f64,
     /// Whether an earlier run's result was reused.
     pub reused: bool,
@@ -28,13 +29,38 @@ pub struct Stage {
 /// Stop requests are not its to answer: the stages stop at `pirl_core::stop`.
 pub trait Observer {
     /// A stage that has no result to reuse starts.
-    fn stage_started(&mut self, _stage: &str) {}
+    fn stage_started(&mut self, _stage: &str, _place: Place) {}
+    /// A stage is reused from an earlier run's results.
+    fn stage_reused(&mut self, _stage: &str, _place: Place) {}
     /// An oracle's training made progress.
     fn training(&mut self, _env: &str, _progress: &Progress) {}
     /// An oracle's training ended.
     fn training_ended(&mut self) {}
     /// A search finished a step.
     fn iteration(&mut self, _stage: &str, _step: &Iteration) {}
+    /// Something to tell of a search's work within its steps, from the worker threads that do
+    /// it (templates fitted, candidates simulated), or nothing.
+    fn watcher(&mut self, _stage: &str) -> Option<Watcher<'static>> {
+        None
+    }
+}
+
+/// Where a stage stands in its run: its number, and how many the run plans if it said.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Place {
+    /// The stage's number, from 1.
+    pub number: usize,
+    /// The stages the run plans ([`Pipeline::plan`]).
+    pub planned: Option<usize>,
+}
+
+impl std::fmt::Display for Place {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.planned {
+            Some(planned) => write!(f, "stage {} of {planned}", self.number),
+            None => write!(f, "stage {}", self.number),
+        }
+    }
 }
 
 /// Watches nothing.
@@ -55,6 +81,7 @@ pub struct Pipeline<'o> {
     out: PathBuf,
     fresh: bool,
     stages: Vec<Stage>,
+    planned: Option<usize>,
     observer: &'o mut dyn Observer,
 }
 
@@ -65,7 +92,21 @@ impl<'o> Pipeline<'o> {
             out: out.into(),
             fresh,
             stages: Vec::new(),
+            planned: None,
             observer,
+        }
+    }
+
+    /// Says how many stages the run will have, so that each is shown as `stage k of n`.
+    pub fn plan(&mut self, stages: usize) {
+        self.planned = Some(stages);
+    }
+
+    /// The place of the stage about to start.
+    fn next_place(&self) -> Place {
+        Place {
+            number: self.stages.len() + 1,
+            planned: self.planned,
         }
     }
 
@@ -94,6 +135,7 @@ impl<'o> Pipeline<'o> {
                 .filter(|record| record.key == key);
             if let Some(record) = earlier {
                 if let Some(value) = load(dir) {
+                    self.observer.stage_reused(&name, self.next_place());
                     self.stages.push(Stage {
                         stage: name,
                         seconds: record.seconds,
@@ -103,7 +145,7 @@ impl<'o> Pipeline<'o> {
                 }
             }
         }
-        self.observer.stage_started(&name);
+        self.observer.stage_started(&name, self.next_place());
         let started = Instant::now();
         std::fs::create_dir_all(dir).map_err(ExperimentError::io(dir))?;
         // A stage's earlier key goes first: its results are about to change.
@@ -127,7 +169,7 @@ impl<'o> Pipeline<'o> {
 
     /// A stage that is always run (an evaluation, which is cheap beside what it evaluates).
     pub fn always<T>(&mut self, name: String, run: impl FnOnce() -> Result<T>) -> Result<T> {
-        self.observer.stage_started(&name);
+        self.observer.stage_started(&name, self.next_place());
         let started = Instant::now();
         let value = run()?;
         self.stages.push(Stage {

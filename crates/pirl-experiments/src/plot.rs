@@ -14,7 +14,7 @@ use std::sync::Once;
 const WIDTH: u32 = 800;
 const HEIGHT: u32 = 480;
 /// The font family charts ask for, registered from the built-in font.
-const FAMILY: &str = "sans-serif";
+pub(crate) const FAMILY: &str = "sans-serif";
 /// Series with at most this many points get a marker at each.
 const MARKED: usize = 30;
 /// Series with more points than the plot has pixel columns are drawn as their envelope, one
@@ -51,16 +51,7 @@ pub struct LineChart<'a> {
 impl LineChart<'_> {
     /// Renders the chart and writes it to `path` as a PNG (atomically).
     pub fn write_png(&self, path: &Path) -> Result<()> {
-        let pixels = self.render()?;
-        let mut bytes = Vec::new();
-        {
-            let mut encoder = png::Encoder::new(&mut bytes, WIDTH, HEIGHT);
-            encoder.set_color(png::ColorType::Rgb);
-            encoder.set_depth(png::BitDepth::Eight);
-            let mut writer = encoder.write_header()?;
-            writer.write_image_data(&pixels)?;
-        }
-        crate::record::write(path, &bytes)
+        crate::record::write(path, &encode_png(&self.render()?, WIDTH, HEIGHT)?)
     }
 
     /// The chart as `WIDTH × HEIGHT` RGB pixels, row by row.
@@ -145,8 +136,20 @@ impl LineChart<'_> {
     }
 }
 
+/// `pixels` (RGB, row by row) as a PNG file's bytes.
+pub(crate) fn encode_png(pixels: &[u8], width: u32, height: u32) -> Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    {
+        let mut encoder = png::Encoder::new(&mut bytes, width, height);
+        encoder.set_color(png::ColorType::Rgb);
+        encoder.set_depth(png::BitDepth::Eight);
+        encoder.write_header()?.write_image_data(pixels)?;
+    }
+    Ok(bytes)
+}
+
 /// Registers the built-in font under [`FAMILY`], once per process.
-fn register_font() {
+pub(crate) fn register_font() {
     static REGISTER: Once = Once::new();
     REGISTER.call_once(|| {
         let font: &'static [u8] = include_bytes!("../fonts/DejaVuSans.ttf");

@@ -179,6 +179,10 @@ pub fn search_into(
     let mut log = std::fs::File::create(&log_path).map_err(ExperimentError::io(&log_path))?;
     let mut failure = None;
     let seed = runner.config().seed;
+    let runner = match observer.watcher(stage) {
+        Some(watcher) => runner.with_watcher(watcher),
+        None => runner,
+    };
     let found = run(runner.with_hook(|step: &Iteration| {
         observer.iteration(stage, step);
         let line = serde_json::to_string(step).expect("plain data serialises");

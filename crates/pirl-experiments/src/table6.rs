@@ -66,11 +66,14 @@ pub struct Cell {
     /// The column: the environment.
     pub env: &'static str,
     /// The mean return over the evaluation episodes.
+    #[serde(serialize_with = "pirl_core::round_to::one::<4, _>")]
     pub mean: f64,
     /// Its standard deviation.
+    #[serde(serialize_with = "pirl_core::round_to::one::<4, _>")]
     pub std: f64,
     /// For programs: the mean return of the program with its constants rounded, over the same
     /// episodes.
+    #[serde(serialize_with = "pirl_core::round_to::option::<4, _>")]
     pub rounded_mean: Option<f64>,
     /// The paper's figure.
     pub paper: f64,
@@ -100,6 +103,7 @@ pub struct Table6Report {
     /// How long each stage took.
     pub stages: Vec<Stage>,
     /// The run's seconds.
+    #[serde(serialize_with = "pirl_core::round_to::one::<1, _>")]
     pub seconds: f64,
     /// The report as it reads: the tables rendered to `table6.md`.
     pub document: Document,
@@ -119,6 +123,8 @@ impl Table6 {
     /// every row, and writes `table6.md` and `table6.json` into its directory.
     pub fn run(&self, pipeline: &mut Pipeline) -> Result<Table6Report> {
         let started = Instant::now();
+        // An oracle and a search per method for each task, then the evaluation.
+        pipeline.plan(TASKS.len() * (1 + METHODS.len()) + 1);
         let mut oracles = Vec::new();
         for (env, _) in TASKS {
             oracles.push(self.oracle(pipeline, env)?);

@@ -133,15 +133,23 @@ impl Expr {
         })
     }
 
-    /// The expression with each constant replaced by a parameter, numbered on from
-    /// `values.len()` in the order [`Expr::visit`] meets them, its value pushed onto `values`:
-    /// [`Expr::instantiate`] with `values` gives the expression back, and with other values
-    /// the same expression with other constants (rounded ones, say).
+    /// The expression with each constant replaced by a parameter, its value in `values`: a
+    /// value already there (the same float) is that parameter again, a new one is pushed, in
+    /// the order [`Expr::visit`] meets them. [`Expr::instantiate`] with `values` gives the
+    /// expression back, and with other values the same expression with other constants
+    /// (rounded ones, say), a constant that appeared twice (a PID's set point in its
+    /// proportional and integral terms) changed alike in both places.
     pub fn abstract_constants(&self, values: &mut Vec<f64>) -> Expr {
         self.map_leaves(&mut |leaf| match leaf {
             Expr::Const(c) => {
-                values.push(*c);
-                Some(Expr::Param(values.len() - 1))
+                let index = match values.iter().position(|v| v.to_bits() == c.to_bits()) {
+                    Some(index) => index,
+                    None => {
+                        values.push(*c);
+                        values.len() - 1
+                    }
+                };
+                Some(Expr::Param(index))
             }
             _ => None,
         })
@@ -274,6 +282,20 @@ mod tests {
 
     fn expr(text: &str) -> crate::Expr {
         parse_program(text).unwrap().outputs.remove(0).body
+    }
+
+    #[test]
+    fn a_constant_met_twice_is_one_parameter() {
+        let pid = expr("0.5 * peek((0.3258 - h_RPM), -1) + 0.01 * fold(+, (0.3258 - h_RPM))");
+        let mut values = Vec::new();
+        let template = pid.abstract_constants(&mut values);
+        assert_eq!(values, vec![0.5, 0.3258, 0.01]);
+        assert_eq!(template.instantiate(&values), pid);
+        // Changed once, the set point changes in both terms.
+        assert_eq!(
+            template.instantiate(&[0.5, 0.33, 0.01]),
+            expr("0.5 * peek((0.33 - h_RPM), -1) + 0.01 * fold(+, (0.33 - h_RPM))")
+        );
     }
 
     #[test]

@@ -10,8 +10,8 @@ use crate::bayes::minimize;
 use crate::histories::LabelledHistories;
 use crate::round::{round_program, Rounding};
 use crate::search::{
-    answer_of, better, first_choices, program_of, score, templates_for, Candidate, Found, Iteration, Part,
-    SearchConfig, SearchError, StopReason,
+    answer_of, better, first_choices, score, templates_for, Candidate, Found, Iteration, Part, SearchConfig,
+    SearchError, StopReason,
 };
 use crate::BayesConfig;
 use pirl_core::{episode_seed, Env, EnvFactory, History, Policy};
@@ -95,7 +95,7 @@ pub(crate) fn naive_search(
             histories: 0,
             candidates: found.evaluations,
             distance: f64::NAN,
-            program: program_of(spec, &candidate, config).to_text(pirl_lang::Style::Paper),
+            program: candidate.log_text(),
             reward: value,
         };
         let interrupted = report(&entry).is_break();

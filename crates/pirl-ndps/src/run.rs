@@ -22,6 +22,7 @@
 use crate::bayes::BayesConfig;
 use crate::fit::Fitter;
 use crate::naive::naive_search;
+use crate::progress::{Watcher, Work};
 use crate::round::Rounding;
 use crate::search::{search, Found, Iteration, SearchConfig, SearchError};
 use pirl_core::{EnvFactory, Objective, Oracle};
@@ -38,6 +39,7 @@ pub struct Runner<'h> {
     config: SearchConfig,
     rounding: Rounding,
     hooks: Vec<Hook<'h>>,
+    watchers: Vec<Watcher<'h>>,
 }
 
 impl<'h> Runner<'h> {
@@ -47,6 +49,7 @@ impl<'h> Runner<'h> {
             config,
             rounding: Rounding::default(),
             hooks: Vec::new(),
+            watchers: Vec::new(),
         }
     }
 
@@ -94,13 +97,30 @@ impl<'h> Runner<'h> {
         self
     }
 
+    /// Adds a watcher, told of the work within each step as it is done (histories collected,
+    /// templates fitted, candidates simulated: [`Work`]), from the worker thread that did it:
+    /// for progress bars and estimates of the time left. Watchers cannot stop the search.
+    pub fn with_watcher(mut self, watcher: impl Fn(&Work) + Sync + 'h) -> Self {
+        self.watchers.push(Box::new(watcher));
+        self
+    }
+
     /// Runs NDPS (the paper's Algorithm 1) on `env`, imitating `oracle`. A stop once
     /// initialisation has a program (a hook's, or the process's: `pirl_core::stop`) returns
     /// the best program so far; before that it is [`SearchError::Stopped`].
     pub fn run(mut self, env: &dyn EnvFactory, oracle: &mut dyn Oracle) -> Result<Found, SearchError> {
         let config = self.config.clone();
         let rounding = self.rounding;
-        search(env, oracle, &config, &rounding, &mut |step| self.call_hooks(step))
+        let watchers = std::mem::take(&mut self.watchers);
+        let watch = |work: &Work| watchers.iter().for_each(|w| w(work));
+        search(
+            env,
+            oracle,
+            &config,
+            &rounding,
+            &mut |step| self.call_hooks(step),
+            &watch,
+        )
     }
 
     /// Runs the paper's Naive ablation instead: no oracle, each combination of the sketch's

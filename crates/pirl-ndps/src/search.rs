@@ -31,6 +31,7 @@
 use crate::distance::Weighting;
 use crate::fit::{FitError, FitProblem, Fitter};
 use crate::histories::{HistoryError, LabelledHistories};
+use crate::progress::{Phase, Tally, Work};
 use crate::round::{round_program, Rounded, Rounding};
 use crate::scale::parameter_scales;
 use pirl_core::{episode_seed, rollout, ActionSpace, Env, EnvError, EnvFactory, Objective, Oracle};
@@ -157,6 +158,16 @@ impl Candidate {
     }
 
     /// The candidate with part `j` replaced.
+    /// The candidate as a search log names it: each output's fitted template in the paper's
+    /// notation, `; ` between outputs, on one line.
+    pub(crate) fn log_text(&self) -> String {
+        self.parts
+            .iter()
+            .map(|p| p.expr().to_text(pirl_lang::Style::Paper))
+            .collect::<Vec<_>>()
+            .join("; ")
+    }
+
     fn with(&self, j: usize, part: Part) -> Self {
         let mut parts = self.parts.clone();
         parts[j] = part;
@@ -226,6 +237,9 @@ pub struct Found {
     pub stop: StopReason,
 }
 
+/// Who watches the search's work, and in which step it is.
+type Watching<'w> = (&'w (dyn Fn(&Work) + Sync), usize);
+
 /// Seeds of reward episodes are drawn apart from those of history collection.
 const REWARD_SALT: u64 = 0x5eed_0000_4e3d_0001;
 
@@ -240,11 +254,14 @@ pub(crate) fn search(
     config: &SearchConfig,
     rounding: &Rounding,
     report: &mut dyn FnMut(&Iteration) -> ControlFlow<()>,
+    watch: &(dyn Fn(&Work) + Sync),
 ) -> Result<Found, SearchError> {
     let (sensors, outputs, templates) = templates_for(spec, config)?;
     let shapes: Vec<Shape> = templates.iter().map(|t| t.expr.shape()).collect();
     let mut set = LabelledHistories::new(spec, config.window, config.capacity);
+    let collecting = Tally::start(watch, 0, Phase::Histories, 1);
     set.create(spec, oracle, config.create_episodes, config.seed)?;
+    collecting.tick();
 
     let stopped_in = |iteration| {
         move |e: SearchError| {
@@ -255,9 +272,10 @@ pub(crate) fn search(
             }
         }
     };
-    let initial = initial_candidates(&templates, outputs, &sensors, &set, config).map_err(stopped_in(0))?;
+    let initial =
+        initial_candidates(&templates, outputs, &sensors, &set, config, watch).map_err(stopped_in(0))?;
     let (mut best, mut best_reward) =
-        best_by_score(spec, initial, config.initial_simulated, config).map_err(stopped_in(0))?;
+        best_by_score(spec, initial, config.initial_simulated, config, (watch, 0)).map_err(stopped_in(0))?;
     let mut log = vec![step_log(
         0,
         &set,
@@ -281,7 +299,7 @@ pub(crate) fn search(
             break;
         }
         let step = next_choice(
-            spec, oracle, &best, iteration, &templates, &shapes, &sensors, &mut set, config,
+            spec, oracle, &best, iteration, &templates, &shapes, &sensors, &mut set, config, watch,
         );
         let (chosen, chosen_reward, entry) = match step {
             Ok(step) => step,
@@ -337,8 +355,10 @@ fn next_choice(
     sensors: &[String],
     set: &mut LabelledHistories,
     config: &SearchConfig,
+    watch: &(dyn Fn(&Work) + Sync),
 ) -> Result<(Candidate, f64, Iteration), SearchError> {
     let mut policy = policy_of(spec, best, config)?;
+    let collecting = Tally::start(watch, iteration, Phase::Histories, 1);
     set.update(
         spec,
         &mut policy,
@@ -346,8 +366,16 @@ fn next_choice(
         config.update_episodes,
         episode_seed(config.seed, iteration as u64),
     )?;
-    let (pool, fitted) = neighbourhood_pool(best, templates, shapes, sensors, set, config)?;
-    let (chosen, reward) = best_by_score(spec, fitted, config.simulated_per_iteration, config)?;
+    collecting.tick();
+    let (pool, fitted) =
+        neighbourhood_pool(best, templates, shapes, sensors, set, config, (watch, iteration))?;
+    let (chosen, reward) = best_by_score(
+        spec,
+        fitted,
+        config.simulated_per_iteration,
+        config,
+        (watch, iteration),
+    )?;
     let entry = step_log(iteration, set, pool, &chosen, reward);
     Ok((chosen, reward, entry))
 }
@@ -380,19 +408,21 @@ fn initial_candidates(
     sensors: &[String],
     set: &LabelledHistories,
     config: &SearchConfig,
+    watch: &(dyn Fn(&Work) + Sync),
 ) -> Result<Vec<Candidate>, SearchError> {
     let initial: Vec<(Template, Vec<f64>)> = templates
         .iter()
         .take(config.initial_templates.max(1))
         .map(|t| (t.clone(), vec![0.0; t.params]))
         .collect();
+    let fitting = Tally::start(watch, 0, Phase::Fitting, initial.len() * outputs);
     let mut per_output = Vec::with_capacity(outputs);
     for j in 0..outputs {
         let entries: Vec<(usize, Template, Vec<f64>)> = initial
             .iter()
             .map(|(t, start)| (j, t.clone(), start.clone()))
             .collect();
-        let mut parts = fit_parts(&entries, sensors, set, config)?;
+        let mut parts = fit_parts(&entries, sensors, set, config, &fitting)?;
         parts.sort_by(|a, b| a.distance.total_cmp(&b.distance));
         per_output.push(parts);
     }
@@ -455,11 +485,19 @@ fn best_by_score(
     fitted: Vec<Candidate>,
     count: usize,
     config: &SearchConfig,
+    (watch, iteration): Watching,
 ) -> Result<(Candidate, f64), SearchError> {
     let mut best: Option<(Candidate, f64)> = None;
+    let tally = Tally::start(
+        watch,
+        iteration,
+        Phase::Simulating,
+        count.max(1).min(fitted.len()),
+    );
     for candidate in fitted.into_iter().take(count.max(1)) {
         stop_point()?;
         let reward = score(spec, &candidate, config)?;
+        tally.tick();
         let wins = match &best {
             None => true,
             Some((top, top_reward)) => better(&*config.objective, (&candidate, reward), (top, *top_reward)),
@@ -482,6 +520,7 @@ fn neighbourhood_pool(
     sensors: &[String],
     set: &LabelledHistories,
     config: &SearchConfig,
+    watching: Watching,
 ) -> Result<(usize, Vec<Candidate>), SearchError> {
     let outputs = current.parts.len();
     let per_output = (config.pool_size / outputs).max(1);
@@ -508,7 +547,8 @@ fn neighbourhood_pool(
             (j, t.clone(), theta)
         }));
     }
-    let fitted = fit_parts(&entries, sensors, set, config)?;
+    let fitting = Tally::start(watching.0, watching.1, Phase::Fitting, entries.len());
+    let fitted = fit_parts(&entries, sensors, set, config, &fitting)?;
     let refit = Candidate {
         parts: fitted[..outputs].to_vec(),
     };
@@ -529,6 +569,7 @@ fn fit_parts(
     sensors: &[String],
     set: &LabelledHistories,
     config: &SearchConfig,
+    fitting: &Tally,
 ) -> Result<Vec<Part>, SearchError> {
     entries
         .par_iter()
@@ -551,6 +592,7 @@ fn fit_parts(
                 ridge: config.ridge,
                 seed: episode_seed(config.seed, i as u64),
             })?;
+            fitting.tick();
             Ok(Part {
                 template: template.clone(),
                 theta: found.theta,
@@ -669,12 +711,7 @@ fn step_log(
         histories: set.len(),
         candidates,
         distance: chosen.distance(),
-        program: chosen
-            .parts
-            .iter()
-            .map(|p| p.expr().to_text(pirl_lang::Style::Paper))
-            .collect::<Vec<_>>()
-            .join("; "),
+        program: chosen.log_text(),
         reward,
     }
 }

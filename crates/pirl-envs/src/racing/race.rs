@@ -70,18 +70,24 @@ pub struct RaceReport {
     /// The track's name.
     pub track: String,
     /// Each completed lap's time (s).
+    #[serde(serialize_with = "pirl_core::round_to::list::<3, _>")]
     pub laps: Vec<f64>,
     /// Their mean, if every lap was completed.
+    #[serde(serialize_with = "pirl_core::round_to::option::<3, _>")]
     pub avg_lap: Option<f64>,
     /// Mean reward per step after the green light.
+    #[serde(serialize_with = "pirl_core::round_to::one::<4, _>")]
     pub reward_per_step: f64,
     /// Metres raced.
+    #[serde(serialize_with = "pirl_core::round_to::one::<2, _>")]
     pub distance: f64,
     /// Whether the race ended early, and where (metres from the start line).
     pub crashed: bool,
     /// See `crashed`.
+    #[serde(serialize_with = "pirl_core::round_to::option::<2, _>")]
     pub crashed_at: Option<f64>,
     /// Population standard deviation of the steering command over the race.
+    #[serde(serialize_with = "pirl_core::round_to::one::<4, _>")]
     pub steer_std: f64,
 }
 

@@ -298,12 +298,15 @@ impl std::fmt::Display for End {
 pub struct Summary {
     /// Speed (km/h) and engine speed (SCR's `rpm`) at each of [`CHECK_TIMES`] the race
     /// reached: `(time, speed, rpm)`.
+    #[serde(serialize_with = "pirl_core::round_to::triples::<2, _>")]
     pub at_times: Vec<(f64, f64, f64)>,
     /// The gears in the order they were first engaged.
     pub gears: Vec<i32>,
     /// Completed laps' times (s).
+    #[serde(serialize_with = "pirl_core::round_to::list::<3, _>")]
     pub laps: Vec<f64>,
     /// Metres from the start line at the end.
+    #[serde(serialize_with = "pirl_core::round_to::one::<2, _>")]
     pub distance: f64,
     /// How the race ended.
     pub end: End,
@@ -387,10 +390,13 @@ impl Summary {
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Verdict {
     /// The relative error of the mean lap, where both finished.
+    #[serde(serialize_with = "pirl_core::round_to::option::<4, _>")]
     pub lap_error: Option<f64>,
     /// The relative error of the distance from the start line at the end.
+    #[serde(serialize_with = "pirl_core::round_to::one::<4, _>")]
     pub distance_error: f64,
     /// The relative error of the speed at each of [`CHECK_TIMES`] both races reached.
+    #[serde(serialize_with = "pirl_core::round_to::list::<4, _>")]
     pub speed_errors: Vec<f64>,
     /// Whether the race is within the fidelity targets: the same end, and the lap times,
     /// crash point or speeds and gears that end is judged by within their tolerances.

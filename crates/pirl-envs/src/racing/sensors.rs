@@ -1,23 +1,8 @@
 //! The SCR sensor set, with the SCR meanings and units, and the observation built from a chosen
 //! subset of it.
 //!
-//! | sensor | meaning (SCR units) |
-//! |---|---|
-//! | `angle` | track direction minus car heading, in (-π, π] |
-//! | `curLapTime`, `lastLapTime` | seconds |
-//! | `damage` | points |
-//! | `distFromStart`, `distRaced` | metres along the track |
-//! | `fuel` | litres |
-//! | `gear` | -1 … 6 |
-//! | `opponents` | 36 distances, 200 with no opponents |
-//! | `racePos` | 1 |
-//! | `rpm` | engine revolutions per minute |
-//! | `speedX`, `speedY`, `speedZ` | km/h, forward, left, up |
-//! | `track` | 19 range finders to the track edge, metres, at most 200; -1 off the track |
-//! | `trackPos` | 0 on the axis, +1 on the left edge, -1 on the right |
-//! | `wheelSpinVel` | 4 wheels (front right, front left, rear right, rear left), rad/s |
-//! | `z` | height of the car's centre of gravity, metres |
-//! | `focus` | 5 range finders 1° apart around the `focus` action's direction; -1 unless asked for, at most once a second, within ±90° and on the track |
+//! What each sensor measures, in either units, is [`crate::catalog::racing_meaning`] (and
+//! `pirl sensors Racing-v0`).
 //!
 //! Observations can be in SCR units or scaled as gym_torcs scales them (the scale the paper's
 //! programs read: `rpm / 10000`, speeds `/ 300`, `track / 200`, `angle / π`, `wheelSpinVel /

@@ -247,11 +247,14 @@ impl RacingTables {
             }
         }
         let guide = Guide::new(self)?;
-        let mut trained = Vec::new();
-        for track in TRACKS
+        let tracks: Vec<&TrainingTrack> = TRACKS
             .iter()
             .filter(|t| self.track.as_ref().is_none_or(|only| only == t.name))
-        {
+            .collect();
+        // An oracle and a search per variant on each track, then the evaluation.
+        pipeline.plan(tracks.len() * (1 + VARIANTS.len()) + 1);
+        let mut trained = Vec::new();
+        for track in tracks {
             let (oracle, oracle_key) = self.oracle(pipeline, track.name)?;
             let searches = Searches {
                 run: self,

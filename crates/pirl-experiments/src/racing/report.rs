@@ -44,8 +44,10 @@ pub struct Blocked {
     /// The probability that a reading is blocked.
     pub p: f64,
     /// Metres raced, one per fault seed.
+    #[serde(serialize_with = "pirl_core::round_to::list::<2, _>")]
     pub distances: Vec<f64>,
     /// Their mean.
+    #[serde(serialize_with = "pirl_core::round_to::one::<2, _>")]
     pub distance: f64,
     /// How many of the races were finished.
     pub finished: usize,
@@ -76,8 +78,10 @@ pub struct Imitation {
     /// The search's variant.
     pub driver: &'static str,
     /// R² of the steering.
+    #[serde(serialize_with = "pirl_core::round_to::one::<4, _>")]
     pub steer_r2: f64,
     /// R² of the throttle.
+    #[serde(serialize_with = "pirl_core::round_to::one::<4, _>")]
     pub accel_r2: f64,
 }
 
@@ -105,6 +109,7 @@ pub struct RacingReport {
     /// How long each stage took.
     pub stages: Vec<Stage>,
     /// The run's seconds.
+    #[serde(serialize_with = "pirl_core::round_to::one::<1, _>")]
     pub seconds: f64,
     /// The report as it reads: the tables rendered to `racing.md`.
     pub document: Document,
