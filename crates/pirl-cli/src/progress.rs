@@ -36,6 +36,13 @@ impl Reporter {
     }
 }
 
+/// A run's last bar goes with its reporter, not left on the screen under the results.
+impl Drop for Reporter {
+    fn drop(&mut self) {
+        self.clear_work();
+    }
+}
+
 impl Observer for Reporter {
     fn stage_started(&mut self, stage: &str, place: Place) {
         self.clear_work();

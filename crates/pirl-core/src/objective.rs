@@ -16,6 +16,13 @@ pub trait Objective: Send + Sync + std::fmt::Debug {
         false
     }
 
+    /// Whether score `a` reports what `b` does within `margin`, a fraction: what rounding a
+    /// program's constants may change of its result. By default, `a` within `margin` of
+    /// `b`'s size (at least 1).
+    fn agrees(&self, a: f64, b: f64, margin: f64) -> bool {
+        (a - b).abs() <= margin * b.abs().max(1.0)
+    }
+
     /// A score in words, for logs and reports.
     fn describe(&self, score: f64) -> String {
         format!("score {score:.2}")

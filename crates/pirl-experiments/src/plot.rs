@@ -129,10 +129,54 @@ impl LineChart<'_> {
             .label_font((FAMILY, 13))
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
+            .position(self.legend_corner((x0, x1), (y0, y1)))
             .draw()?;
         root.present()?;
         Ok(())
+    }
+}
+
+impl LineChart<'_> {
+    /// The corner of the plot the legend covers least of the lines in: the one where the
+    /// fewest points along the lines (16 between each two of a series') fall in a box of a
+    /// third of the width and a quarter of the height (the upper right on a tie).
+    fn legend_corner(&self, (x0, x1): (f64, f64), (y0, y1): (f64, f64)) -> SeriesLabelPosition {
+        let (w, h) = ((x1 - x0) / 3.0, (y1 - y0) / 4.0);
+        let corners = [
+            (SeriesLabelPosition::UpperRight, x1 - w..=x1, y1 - h..=y1),
+            (SeriesLabelPosition::UpperLeft, x0..=x0 + w, y1 - h..=y1),
+            (SeriesLabelPosition::LowerRight, x1 - w..=x1, y0..=y0 + h),
+            (SeriesLabelPosition::LowerLeft, x0..=x0 + w, y0..=y0 + h),
+        ];
+        let along: Vec<(f64, f64)> = self
+            .series
+            .iter()
+            .flat_map(|s| finite_segments(&s.points))
+            .flat_map(|segment| {
+                let ends = segment
+                    .first()
+                    .copied()
+                    .into_iter()
+                    .chain(segment.last().copied());
+                let between = segment.windows(2).flat_map(|pair| {
+                    let ((ax, ay), (bx, by)) = (pair[0], pair[1]);
+                    (0..16).map(move |k| {
+                        let t = f64::from(k) / 16.0;
+                        (ax + t * (bx - ax), ay + t * (by - ay))
+                    })
+                });
+                between.chain(ends).collect::<Vec<_>>()
+            })
+            .collect();
+        corners
+            .into_iter()
+            .min_by_key(|(_, xs, ys)| {
+                along
+                    .iter()
+                    .filter(|(x, y)| xs.contains(x) && ys.contains(y))
+                    .count()
+            })
+            .map_or(SeriesLabelPosition::UpperRight, |(corner, _, _)| corner)
     }
 }
 
@@ -267,6 +311,38 @@ mod tests {
         assert!(pixels
             .chunks_exact(3)
             .any(|p| p[0] < 100 && p == [p[0]; 3] && p[0] > 0));
+    }
+
+    #[test]
+    fn the_legend_goes_where_the_lines_are_not() {
+        let series = |points| Series {
+            label: "a",
+            color: [0, 0, 0],
+            points,
+        };
+        // High along the top, and falling at the left: the lower right is free.
+        let chart = LineChart {
+            title: "",
+            x_label: "",
+            y_label: "",
+            series: vec![
+                series(vec![(0.0, 10.0), (9.0, 10.0)]),
+                series(vec![(0.0, 10.0), (2.0, 0.0)]),
+            ],
+        };
+        assert!(matches!(
+            chart.legend_corner((0.0, 9.0), (0.0, 10.0)),
+            SeriesLabelPosition::LowerRight
+        ));
+        // Nothing anywhere: the upper right.
+        let empty = LineChart {
+            series: vec![],
+            ..chart
+        };
+        assert!(matches!(
+            empty.legend_corner((0.0, 1.0), (0.0, 1.0)),
+            SeriesLabelPosition::UpperRight
+        ));
     }
 
     #[test]

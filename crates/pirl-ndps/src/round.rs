@@ -14,7 +14,9 @@ pub struct Rounding {
     /// For continuous actions: how far any output may move on any history (discrete actions
     /// must stay identical).
     pub action_tolerance: f64,
-    /// How far the score may move, relative to the unrounded score's size (at least 1).
+    /// How far the score may move, as the objective judges it (`Objective::agrees`): for the
+    /// mean return, relative to the unrounded score's size (at least 1); for races, relative
+    /// to the lap (or, for a race not finished, the reward driven), the race ending as before.
     pub score_margin: f64,
 }
 
@@ -63,14 +65,17 @@ pub(crate) fn round_program(
         .map(|(template, _)| CompiledExpr::new(template, sensors, histories.window()))
         .collect::<Result<Vec<_>, _>>()
         .map_err(crate::FitError::from)?;
-    let margin = rounding.score_margin * score.abs().max(1.0);
-    let t = rounding.action_tolerance;
-    let tolerances: &[f64] = if discrete {
-        &[0.0]
+    // Continuous outputs: the tolerance, then ten times tighter at each try (a race that
+    // crashes can turn on the seventh digit of a gain), then exact.
+    let tolerances: Vec<f64> = if discrete {
+        vec![0.0]
     } else {
-        &[t, t / 10.0, t / 100.0, 0.0]
+        (0..=6)
+            .map(|k| rounding.action_tolerance / 10f64.powi(k))
+            .chain([0.0])
+            .collect()
     };
-    for &tolerance in tolerances {
+    for tolerance in tolerances {
         let rounded = Program {
             header: program.header.clone(),
             outputs: program
@@ -88,7 +93,10 @@ pub(crate) fn round_program(
             break;
         }
         let rounded_score = score_program(spec, &rounded, config)?;
-        if (rounded_score - score).abs() <= margin {
+        if config
+            .objective
+            .agrees(rounded_score, score, rounding.score_margin)
+        {
             return Ok(Rounded {
                 program: rounded,
                 score: rounded_score,

@@ -157,7 +157,6 @@ impl Candidate {
         self.parts.iter().map(|p| p.expr().if_count()).sum()
     }
 
-    /// The candidate with part `j` replaced.
     /// The candidate as a search log names it: each output's fitted template in the paper's
     /// notation, `; ` between outputs, on one line.
     pub(crate) fn log_text(&self) -> String {
@@ -168,6 +167,7 @@ impl Candidate {
             .join("; ")
     }
 
+    /// The candidate with part `j` replaced.
     fn with(&self, j: usize, part: Part) -> Self {
         let mut parts = self.parts.clone();
         parts[j] = part;

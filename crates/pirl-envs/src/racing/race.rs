@@ -204,6 +204,16 @@ impl LapTime {
         (score > Self::UNFINISHED / 2.0).then_some(-score)
     }
 
+    /// How a score's race ended (a finish, a race cut off by the step limit, a crash), and
+    /// what decides between races that ended alike: the lap, or the reward driven.
+    fn outcome(&self, score: f64) -> (u8, f64) {
+        match self.average_lap(score) {
+            Some(lap) => (0, lap),
+            None if score > (Self::UNFINISHED + Self::CRASHED) / 2.0 => (1, (score - Self::UNFINISHED) * 1e6),
+            None => (2, (score - Self::CRASHED) * 1e6),
+        }
+    }
+
     /// One race's score.
     fn race_score(&self, race: &Episode) -> f64 {
         let drive = race.total_reward.max(0.0) * 1e-6;
@@ -228,6 +238,13 @@ impl Objective for LapTime {
         self.average_lap(a).is_some() && self.average_lap(b).is_some() && (a - b).abs() < 1.0
     }
 
+    /// Races that ended alike, with laps (for finishes) or rewards driven (for the others,
+    /// which the tables report by distance) within `margin` of each other.
+    fn agrees(&self, a: f64, b: f64, margin: f64) -> bool {
+        let ((end_a, a), (end_b, b)) = (self.outcome(a), self.outcome(b));
+        end_a == end_b && (a - b).abs() <= margin * b.abs().max(1e-9)
+    }
+
     fn describe(&self, score: f64) -> String {
         match self.average_lap(score) {
             Some(lap) => format!("average lap {lap:.2} s"),
@@ -246,6 +263,29 @@ mod tests {
             length,
             terminated,
         }
+    }
+
+    #[test]
+    fn rounding_may_not_change_how_a_race_ends_nor_much_of_its_result() {
+        let objective = LapTime {
+            laps: 3,
+            max_steps: 30_000,
+        };
+        let score = |length, terminated, reward| objective.score(&[race(length, terminated, reward)]);
+        let lap = |steps| score(steps, false, 1e5);
+        assert!(objective.agrees(lap(8_000), lap(8_050), 0.01));
+        assert!(
+            !objective.agrees(lap(8_000), lap(8_100), 0.01),
+            "a lap 1.25% slower"
+        );
+        let crash = |reward| score(1_000, true, reward);
+        assert!(objective.agrees(crash(10_050.0), crash(10_000.0), 0.01));
+        assert!(
+            !objective.agrees(crash(11_000.0), crash(10_000.0), 0.01),
+            "10% farther"
+        );
+        assert!(!objective.agrees(crash(1e5), lap(29_000), 0.01));
+        assert!(!objective.agrees(score(30_000, false, 1e5), crash(1e5), 0.01));
     }
 
     #[test]
