@@ -99,13 +99,14 @@ impl Observer for Reporter {
             let mut current = current.lock().unwrap_or_else(|e| e.into_inner());
             if *current != Some((work.iteration, work.phase)) {
                 *current = Some((work.iteration, work.phase));
-                bar.reset();
-                bar.set_length(work.total as u64);
                 let step = match work.iteration {
                     0 => "initialisation".to_string(),
                     i => format!("iteration {i}"),
                 };
+                // The phase's name and length first, so that no frame shows the last phase's.
                 bar.set_message(format!("{stage} {step}: {}", work.phase.name()));
+                bar.set_length(work.total as u64);
+                bar.reset();
                 // The initialisation's fits can take minutes: say what they are even where
                 // no bar is drawn.
                 if work.iteration == 0 && work.phase == Phase::Fitting && bar.is_hidden() {
