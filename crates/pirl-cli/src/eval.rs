@@ -187,7 +187,7 @@ fn on_history(program: &Program, path: &PathBuf, json: bool) -> anyhow::Result<(
             names
                 .iter()
                 .zip(values)
-                .map(|(n, v)| format!("{n} = {v}"))
+                .map(|(n, v)| format!("{n} = {}", crate::verify::decimal(*v)))
                 .collect::<Vec<_>>()
                 .join(", ")
         };

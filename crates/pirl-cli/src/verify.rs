@@ -319,7 +319,7 @@ fn range_report(range: &Range) -> RangeReport {
 
 /// A value to the precision that tells it apart, without float noise (`101.08`, not
 /// `101.07999999999998`).
-fn decimal(v: f64) -> String {
+pub(crate) fn decimal(v: f64) -> String {
     pirl_core::trimmed_decimal(v, 10)
 }
 

@@ -84,6 +84,24 @@ fn a_refuted_property_leaves_a_history_that_eval_replays_into_the_violation() {
         outputs["next_outputs"]["steer"].as_f64().unwrap() - outputs["outputs"]["steer"].as_f64().unwrap();
     assert!(change.abs() >= 0.11, "{outputs}");
     assert_eq!(outputs["outputs"]["steer"], goal["outputs"][0]);
+    // As text, the values without float noise (`1.7688`, not `1.7688000000000001`).
+    let text = pirl(
+        &[
+            "eval",
+            "--policy",
+            &aalborg,
+            "--history",
+            history.to_str().unwrap(),
+        ],
+        "",
+    );
+    let printed = String::from_utf8(text.stdout).unwrap();
+    assert!(printed.starts_with("now: steer = "), "{printed}");
+    let decimals = printed
+        .split(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .filter_map(|number| number.split_once('.'))
+        .map(|(_, decimals)| decimals.len());
+    assert!(decimals.max().unwrap_or(0) <= 10, "{printed}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
