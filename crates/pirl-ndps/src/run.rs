@@ -99,7 +99,8 @@ impl<'h> Runner<'h> {
 
     /// Adds a watcher, told of the work within each step as it is done (histories collected,
     /// templates fitted, candidates simulated: [`Work`]), from the worker thread that did it:
-    /// for progress bars and estimates of the time left. Watchers cannot stop the search.
+    /// for progress bars and estimates of the time left. Watchers cannot stop the search. They
+    /// watch NDPS (`run`); the Naive search's steps are each one fit, which its hooks see.
     pub fn with_watcher(mut self, watcher: impl Fn(&Work) + Sync + 'h) -> Self {
         self.watchers.push(Box::new(watcher));
         self

@@ -6,8 +6,8 @@ mod common;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::Sketch;
 use pirl_ndps::{
-    BayesConfig, BayesFitter, Fitter, Found, Iteration, MaxSmtFitter, MaxSmtOptions, MeanReturn, Runner,
-    SearchConfig, StopReason, Weighting,
+    BayesConfig, BayesFitter, Fitter, Found, Iteration, MaxSmtFitter, MaxSmtOptions, MeanReturn, Phase,
+    Runner, SearchConfig, StopReason, Weighting, Work,
 };
 use pirl_neural::NeuralPolicy;
 use std::ops::ControlFlow;
@@ -93,6 +93,53 @@ fn the_search_ends_no_worse_than_it_starts_and_repeats_itself() {
             initial,
             found.reward,
             found.program
+        );
+    }
+}
+
+#[test]
+fn a_watcher_sees_every_unit_of_work_and_changes_nothing() {
+    let oracle = common::cartpole_oracle(5_000, "watch");
+    let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
+    let config = config(Arc::new(BayesFitter(BayesConfig {
+        initial: 4,
+        iterations: 2,
+        candidates: 50,
+        seed: 0,
+    })));
+    let seen = std::sync::Mutex::new(Vec::<Work>::new());
+    let watched = Runner::new(config.clone())
+        .with_watcher(|work| seen.lock().unwrap().push(*work))
+        .run(&spec, &mut oracle.clone())
+        .unwrap();
+    let (unwatched, _) = run(&oracle, &config);
+    assert_eq!(watched, unwatched, "watching changes nothing");
+    let seen = seen.into_inner().unwrap();
+    for step in &watched.log {
+        for phase in [Phase::Histories, Phase::Fitting, Phase::Simulating] {
+            let of_phase: Vec<&Work> = seen
+                .iter()
+                .filter(|w| w.iteration == step.iteration && w.phase == phase)
+                .collect();
+            assert!(!of_phase.is_empty(), "iteration {}: no {phase:?}", step.iteration);
+            let total = of_phase[0].total;
+            assert_eq!(of_phase[0].done, 0, "a phase is told of as it starts");
+            // Fits finish in any order across threads; every one of them is counted.
+            assert_eq!(of_phase.iter().map(|w| w.done).max(), Some(total));
+            assert_eq!(
+                of_phase.len(),
+                total + 1,
+                "{phase:?} of iteration {}",
+                step.iteration
+            );
+        }
+        let fitted = seen
+            .iter()
+            .find(|w| w.iteration == step.iteration && w.phase == Phase::Fitting)
+            .unwrap();
+        assert_eq!(
+            fitted.total, step.candidates,
+            "the step's candidates are its fits"
         );
     }
 }
