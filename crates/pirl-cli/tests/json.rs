@@ -4,15 +4,9 @@
 
 mod common;
 
-use common::{pirl, scratch};
+use common::{json, pirl, scratch};
 use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
-
-fn json(out: &std::process::Output) -> serde_json::Value {
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_slice(&out.stdout)
-        .unwrap_or_else(|e| panic!("{e}: {}", String::from_utf8_lossy(&out.stdout)))
-}
 
 /// Whether `value` is an object with every one of `fields`.
 fn has_fields(value: &serde_json::Value, fields: &[&str]) -> bool {

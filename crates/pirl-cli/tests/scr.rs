@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{example, pirl};
+use common::{example, json, pirl};
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
 
@@ -25,11 +25,6 @@ fn server(args: &[&str]) -> (Child, String) {
         .unwrap_or_else(|| panic!("{first}"))
         .to_string();
     (child, address)
-}
-
-fn json(out: &std::process::Output) -> serde_json::Value {
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_slice(&out.stdout).unwrap()
 }
 
 #[test]

@@ -36,6 +36,16 @@ fn config(fitter: Arc<dyn Fitter>) -> SearchConfig {
     }
 }
 
+/// A Bayesian fitter on a budget small enough for tests that watch the search, not its result.
+fn quick_bayes() -> BayesFitter {
+    BayesFitter(BayesConfig {
+        initial: 4,
+        iterations: 2,
+        candidates: 50,
+        seed: 0,
+    })
+}
+
 fn run(oracle: &NeuralPolicy, config: &SearchConfig) -> (Found, Vec<Iteration>) {
     let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
     let mut seen = Vec::new();
@@ -101,12 +111,7 @@ fn the_search_ends_no_worse_than_it_starts_and_repeats_itself() {
 fn a_watcher_sees_every_unit_of_work_and_changes_nothing() {
     let oracle = common::cartpole_oracle(5_000, "watch");
     let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
-    let config = config(Arc::new(BayesFitter(BayesConfig {
-        initial: 4,
-        iterations: 2,
-        candidates: 50,
-        seed: 0,
-    })));
+    let config = config(Arc::new(quick_bayes()));
     let seen = std::sync::Mutex::new(Vec::<Work>::new());
     let watched = Runner::new(config.clone())
         .with_watcher(|work| seen.lock().unwrap().push(*work))
@@ -148,12 +153,7 @@ fn a_watcher_sees_every_unit_of_work_and_changes_nothing() {
 fn a_report_that_breaks_stops_the_search() {
     let oracle = common::cartpole_oracle(5_000, "stop");
     let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
-    let config = config(Arc::new(BayesFitter(BayesConfig {
-        initial: 4,
-        iterations: 2,
-        candidates: 50,
-        seed: 0,
-    })));
+    let config = config(Arc::new(quick_bayes()));
     // Stopped at once: the initial program is the answer.
     let stopped = Runner::new(config.clone())
         .with_hook(|_| ControlFlow::Break(()))
@@ -218,12 +218,7 @@ impl Fitter for Counting {
 fn the_runner_fits_with_the_fitter_it_is_given() {
     let oracle = common::cartpole_oracle(5_000, "fitter");
     let spec = EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap();
-    let bayes = BayesFitter(BayesConfig {
-        initial: 4,
-        iterations: 2,
-        candidates: 50,
-        seed: 0,
-    });
+    let bayes = quick_bayes();
     let fits = Arc::new(std::sync::atomic::AtomicUsize::new(0));
     let counting = Counting {
         inner: bayes.clone(),

@@ -21,6 +21,13 @@ pub fn pirl_with(args: &[&str], stdin: &str, vars: &[(&str, &str)]) -> Output {
     child.wait_with_output().unwrap()
 }
 
+/// The JSON a successful command printed on stdout (its stderr in the message if it failed).
+pub fn json(out: &Output) -> serde_json::Value {
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout)
+        .unwrap_or_else(|e| panic!("{e}: {}", String::from_utf8_lossy(&out.stdout)))
+}
+
 /// Runs `pirl` with `args`, feeding `stdin`.
 pub fn pirl(args: &[&str], stdin: &str) -> Output {
     pirl_with(args, stdin, &[])
