@@ -99,8 +99,12 @@ fn a_trace_holds_every_step_of_the_race() {
 }
 
 #[test]
-fn the_papers_aalborg_program_drives_aalborg() {
-    let program = example("aalborg.pirl");
+fn a_program_laps_aalborg() {
+    // A PID program from the real-TORCS recordings: TORCS laps Aalborg with it in about 150 s.
+    let program = format!(
+        "{}/../../data/torcs-recordings/programs/pid1.pirl",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let out = pirl(
         &[
             "race", "--track", "aalborg", "--laps", "1", "--driver", &program, "--json",

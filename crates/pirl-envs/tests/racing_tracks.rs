@@ -2,7 +2,7 @@
 //! with hand computation, and every track of an installed TORCS loads or is refused clearly.
 
 use pirl_envs::racing::line::RacingLine;
-use pirl_envs::racing::track::Track;
+use pirl_envs::racing::track::{Track, TrackError};
 use pirl_envs::racing::{find_track, params};
 
 fn shipped(name: &str) -> Track {
@@ -144,37 +144,88 @@ fn every_track_of_the_installed_torcs_loads_or_is_refused_with_a_reason() {
     assert!(params::read(&root.join("tracks/road/nonexistent/nonexistent.xml")).is_err());
 }
 
+/// A track 10 m wide of `segments` (a track file's `Track Segments`), as read from `test.xml`.
+fn build(segments: &str) -> Result<Track, TrackError> {
+    let text = format!(
+        r#"<params name="test"><section name="Main Track"><attnum name="width" unit="m" val="10"/>
+  <section name="Track Segments">{segments}</section></section></params>"#
+    );
+    let top = params::read_text(&text, "test.xml", |_| None).unwrap();
+    Track::from_params(&top, "test.xml")
+}
+
+/// The track of `segments`, which must build.
+fn track_of(segments: &str) -> Track {
+    build(segments).unwrap()
+}
+
 #[test]
 fn heights_and_banking_are_read_as_torcs_reads_them() {
-    let text = r#"<params name="hill">
-  <section name="Main Track">
-    <attnum name="width" unit="m" val="10"/>
-    <section name="Track Segments">
+    let segments = r#"
       <section name="up"><attstr name="type" val="str"/><attnum name="lg" unit="m" val="100"/><attnum name="z end" unit="m" val="5"/></section>
       <section name="graded"><attstr name="type" val="str"/><attnum name="lg" unit="m" val="50"/><attnum name="grade" unit="%" val="-2"/></section>
       <section name="still graded"><attstr name="type" val="str"/><attnum name="lg" unit="m" val="50"/></section>
       <section name="banked"><attstr name="type" val="lft"/><attnum name="radius" unit="m" val="50"/><attnum name="arc" unit="deg" val="90"/>
         <attnum name="banking end" unit="deg" val="5"/></section>
-    </section>
-  </section>
-</params>"#;
-    let dir = std::env::temp_dir().join(format!("pirl-hill-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("hill.xml");
-    std::fs::write(&file, text).unwrap();
-    let track = Track::load(&file).unwrap();
-    std::fs::remove_dir_all(&dir).unwrap();
-    let z: Vec<[f64; 2]> = track.segments.iter().map(|s| s.z).collect();
-    assert_eq!(z[0], [0.0, 5.0]);
+"#;
+    let track = track_of(segments);
+    // Without profile steps, each segment is one span: flat from end to end.
+    let ends: Vec<[f64; 2]> = track
+        .segments
+        .iter()
+        .map(|s| {
+            [
+                s.profile.height(0.0, s.length),
+                s.profile.height(s.length, s.length),
+            ]
+        })
+        .collect();
+    assert_eq!(ends[0], [0.0, 5.0]);
     assert!(
-        (z[1][1] - 4.0).abs() < 1e-12 && (z[2][1] - 3.0).abs() < 1e-12,
-        "a grade holds on: {z:?}"
+        (ends[1][1] - 4.0).abs() < 1e-12 && (ends[2][1] - 3.0).abs() < 1e-12,
+        "a grade holds on: {ends:?}"
     );
-    let banking = track.segments[3].banking;
+    let banked = &track.segments[3];
+    let banking = [0.0, banked.length].map(|along| banked.profile.banking(along, banked.length, track.width));
     assert!(
         banking[0].abs() < 1e-12 && (banking[1] - 5f64.to_radians()).abs() < 1e-12,
         "{banking:?}"
     );
+}
+
+#[test]
+fn heights_follow_torcss_spline_from_tangent_to_tangent() {
+    // Aalborg's first segment: a 3% fall over 120 m, from level ground to a 4% fall, in spans
+    // of at most 9 m; then a segment that carries the 4% on into level ground.
+    let segments = r#"
+      <section name="fall"><attstr name="type" val="str"/><attnum name="lg" unit="m" val="120"/>
+        <attnum name="z start" val="0"/><attnum name="grade" unit="%" val="-3"/>
+        <attnum name="profil end tangent" unit="%" val="-4"/><attnum name="profil steps length" unit="m" val="9"/></section>
+      <section name="level"><attstr name="type" val="str"/><attnum name="lg" unit="m" val="60"/>
+        <attnum name="grade" unit="%" val="0"/><attnum name="profil end tangent" unit="%" val="0"/>
+        <attnum name="profil steps length" unit="m" val="9"/></section>
+"#;
+    let track = track_of(segments);
+    let [fall, level] = [&track.segments[0], &track.segments[1]];
+    assert_eq!(fall.profile.knots.len(), 120 / 9 + 2, "14 spans");
+    assert_eq!(level.profile.knots.len(), 60 / 9 + 2, "7 spans");
+    // Hermite's cubic from 0 m with tangent 0 to -3.6 m with tangent -4% (× 120 m).
+    let cubic = |t: f64| -3.6 * (3.0 * t * t - 2.0 * t * t * t) - 4.8 * (t * t * t - t * t);
+    for (k, [left, right]) in fall.profile.knots.iter().enumerate() {
+        let t = k as f64 / 14.0;
+        assert!(
+            (left - cubic(t)).abs() < 1e-12 && left == right,
+            "knot {k}: {left}"
+        );
+    }
+    let first_span = fall.profile.slope(1.0, fall.length, 0.0, 10.0);
+    assert!((first_span - cubic(1.0 / 14.0) / (120.0 / 14.0)).abs() < 1e-12);
+    assert!((fall.profile.slope(100.0, fall.length, 0.0, 10.0) + 0.042).abs() < 0.001);
+    // The next segment starts where the last ended, with its tangent: -4%, levelling out.
+    assert!((level.profile.height(0.0, level.length) + 3.6).abs() < 1e-12);
+    let start = level.profile.slope(0.0, level.length, 0.0, 10.0);
+    assert!((-0.04..-0.025).contains(&start), "{start}");
+    assert!(level.profile.slope(59.0, level.length, 0.0, 10.0).abs() < 0.01);
 }
 
 #[test]
@@ -227,4 +278,15 @@ fn the_start_line_has_no_gap_where_the_loop_closes() {
             );
         }
     }
+}
+
+#[test]
+fn a_profile_cut_finer_than_any_track_is_refused_with_its_segment() {
+    let segments = r#"<section name="fine"><attstr name="type" val="str"/><attnum name="lg" unit="m" val="100"/>
+        <attnum name="profil steps length" unit="m" val="0.000001"/></section>"#;
+    let error = build(segments).unwrap_err().to_string();
+    assert!(
+        error.contains("test.xml") && error.contains("`fine`") && error.contains("profil steps"),
+        "{error}"
+    );
 }

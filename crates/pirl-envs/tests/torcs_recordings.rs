@@ -153,3 +153,53 @@ fn the_body_rides_the_roads_ripple_as_in_torcs() {
         }
     }
 }
+
+#[test]
+fn the_road_rises_and_falls_under_the_car_as_in_torcs() {
+    // TORCS's vertical speed over the forward speed is the road's slope where the car is, plus
+    // the banking's rise as the car moves across it. Ours, from the track's profile (TORCS's
+    // spline between the segments' heights, its first value where a file gives one twice),
+    // must agree with what TORCS measured all round each reference lap, every hill included.
+    let all = recordings(&recordings_dir()).unwrap();
+    for recording in all.iter().filter(|r| r.name.starts_with("reference.")) {
+        let rows = recording.rows().unwrap();
+        let track = pirl_envs::racing::find_track(&recording.track)
+            .unwrap()
+            .load()
+            .unwrap();
+        let half = track.width / 2.0;
+        let mut errors = Vec::new();
+        let mut hint = 0;
+        for w in rows.windows(3).step_by(5) {
+            let torcs = &w[1].readings;
+            if torcs.speed[0] < 20.0 || torcs.track_pos.abs() > 0.9 {
+                continue;
+            }
+            let (segment, along) = track.segment_at(torcs.dist_from_start);
+            let at = track.point(segment, along, torcs.track_pos * half);
+            let location = track.locate(at, hint);
+            hint = location.segment;
+            let piece = &track.segments[location.segment];
+            let into = track.along_segment(&location);
+            let banking = piece.profile.banking(into, piece.length, track.width);
+            let across = (w[2].readings.track_pos - w[0].readings.track_pos) * half;
+            let travelled = w[2].readings.dist_raced - w[0].readings.dist_raced;
+            let ours = track.slope_at(&location) + across / travelled * banking.tan();
+            errors.push((ours - torcs.speed[2] / torcs.speed[0]).abs());
+        }
+        errors.sort_by(f64::total_cmp);
+        let share = |p: f64| errors[((errors.len() - 1) as f64 * p) as usize];
+        let (median, p90) = (share(0.5), share(0.9));
+        assert!(
+            errors.len() > 1000,
+            "{}: {} samples",
+            recording.name,
+            errors.len()
+        );
+        assert!(
+            median < 0.001 && p90 < 0.004,
+            "{}: the slope is off by {median} at the median and {p90} at 90%",
+            recording.name
+        );
+    }
+}

@@ -149,9 +149,9 @@ fn speed_profile(track: &Track, car: &CarSpec, line: &RacingLine) -> Vec<f64> {
         }
     };
     let slope = |i: usize| {
-        let (k, _) = track.segment_at(line.from_start(i));
+        let (k, along) = track.segment_at(line.from_start(i));
         let segment = &track.segments[k];
-        (segment.z[1] - segment.z[0]) / segment.length
+        segment.profile.slope(along, segment.length, 0.0, track.width)
     };
     let mut profile: Vec<f64> = (0..n).map(cornering).collect();
     // Backwards from each point, twice round so the start line's bends reach the lap's end.

@@ -427,9 +427,8 @@ impl Racing {
         });
         // Downhill along the track, and down the banking across it.
         let along = self.track.along_segment(&location);
-        let u = (along / segment.length).clamp(0.0, 1.0);
-        let slope = (segment.z[1] - segment.z[0]) / segment.length;
-        let banking = segment.banking[0] + (segment.banking[1] - segment.banking[0]) * u;
+        let slope = self.track.slope_at(&location);
+        let banking = segment.profile.banking(along, segment.length, self.track.width);
         let (s, c) = location.heading.sin_cos();
         let (down, across) = (-G * slope, -G * banking.sin());
         // The road under each wheel: the wheel's place in the track's frame, from the car's

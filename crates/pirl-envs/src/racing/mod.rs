@@ -3,6 +3,7 @@
 //!
 //! - [`params`]: TORCS's parameter-file format.
 //! - [`track`]: tracks, their geometry and the queries a car needs.
+//! - [`profile`]: the road's heights along a track, its slopes and banking.
 //! - [`car`]: the vehicle model and its parameters.
 //! - [`suspension`]: the car's suspension and its body's heave, roll and pitch.
 //! - [`sensors`]: the SCR sensor set and observation scaling.
@@ -21,6 +22,7 @@ pub mod driver;
 pub mod env;
 pub mod line;
 pub mod params;
+pub mod profile;
 pub mod race;
 pub mod recording;
 pub mod sensors;

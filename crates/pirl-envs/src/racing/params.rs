@@ -211,15 +211,20 @@ fn fill(
                 };
                 // As TORCS: a missing bound is the value, and the range always holds it.
                 let (low, high) = (bound("min")?.min(number), bound("max")?.max(number));
+                // As TORCS: a name given twice in a section keeps its first value (TORCS's
+                // table of parameters answers with the first it was given).
                 let key = name.to_ascii_lowercase();
-                section.numbers.insert(key.clone(), number * factor);
-                section.limits.insert(key, (low * factor, high * factor));
+                if !section.numbers.contains_key(&key) {
+                    section.numbers.insert(key.clone(), number * factor);
+                    section.limits.insert(key, (low * factor, high * factor));
+                }
             }
             "attstr" => {
                 let value = child.attribute("val").unwrap_or_default();
                 section
                     .strings
-                    .insert(name.to_ascii_lowercase(), value.to_string());
+                    .entry(name.to_ascii_lowercase())
+                    .or_insert_with(|| value.to_string());
             }
             _ => {}
         }
@@ -350,6 +355,23 @@ mod tests {
         assert!((turn.number("radius").unwrap() - 30.48).abs() < 1e-12);
         assert_eq!(top.at("main track").unwrap().number("WIDTH"), Some(15.0));
         assert_eq!(turn.line, 10);
+    }
+
+    #[test]
+    fn a_name_given_twice_keeps_its_first_value() {
+        // Ruudskogen's curve 5 gives its end tangent as -6% and then as 4%: TORCS, and so real
+        // TORCS's car, takes the -6%.
+        let Ok(top) = parse(
+            r#"<params><section name="curve 5">
+  <attnum name="profil end tangent" unit="%" val="-6"/><attstr name="surface" val="grass"/>
+  <attnum name="profil end tangent" unit="%" val="4"/><attstr name="surface" val="sand"/>
+</section></params>"#,
+        ) else {
+            panic!("parses")
+        };
+        let curve = top.section("curve 5").unwrap();
+        assert_eq!(curve.number("profil end tangent"), Some(-0.06));
+        assert_eq!(curve.string("surface"), Some("grass"));
     }
 
     #[test]

@@ -189,12 +189,13 @@ impl Recording {
 }
 
 /// The columns a trace must have, in SCR's names.
-const COLUMNS: [&str; 17] = [
+const COLUMNS: [&str; 18] = [
     "curLapTime",
     "distFromStart",
     "distRaced",
     "speedX",
     "speedY",
+    "speedZ",
     "rpm",
     "gear",
     "trackPos",
@@ -241,7 +242,7 @@ fn parse_rows(text: &str) -> Result<Vec<Row>, String> {
             cur_lap_time: value("curLapTime")?,
             dist_from_start: value("distFromStart")?,
             dist_raced: value("distRaced")?,
-            speed: [value("speedX")?, value("speedY")?, 0.0],
+            speed: [value("speedX")?, value("speedY")?, value("speedZ")?],
             rpm: value("rpm")?,
             gear: value("gear")?,
             track_pos: value("trackPos")?,

@@ -7,11 +7,10 @@
 //! steps from the start radius to the end radius, and so does this, piece for piece). The first segment starts at the origin heading along
 //! +x; the start line is at its beginning. The main track is `width` wide; its sides (verge,
 //! grass, sand: `Left Side` / `Right Side`, per segment or inherited) extend it to the
-//! barriers. Heights and banking are read as TORCS reads them (`z start`/`z end`, per edge or
-//! both, `grade`, `banking start`/`banking end`) and taken as linear along each segment, where
-//! TORCS smooths them with a spline.
+//! barriers. Heights and banking are TORCS's ([`super::profile`]).
 
 use super::params::{self, ParamsError, Section};
+use super::profile::{profile_steps, Elevation, Profile};
 use std::f64::consts::{PI, TAU};
 use std::path::Path;
 use thiserror::Error;
@@ -74,10 +73,8 @@ pub struct Segment {
     pub ripple: [Ripple; 3],
     /// The barriers beyond the left and the right side.
     pub barriers: [Barrier; 2],
-    /// Height of the centre line at the beginning and at the end (linear between).
-    pub z: [f64; 2],
-    /// Banking at the beginning and at the end (rad, positive when the left edge is higher).
-    pub banking: [f64; 2],
+    /// The road's heights along it: its slope and banking.
+    pub profile: Profile,
     /// A circle holding the whole segment with its sides, to skip it quickly.
     bound: ([f64; 2], f64),
 }
@@ -264,7 +261,8 @@ impl Track {
             let kind = section.string("type").ok_or_else(|| at("has no `type`"))?;
             // The pieces of this TORCS segment: shape, length, end heading, end point.
             let mut pieces: Vec<(SegmentShape, f64, f64, [f64; 2])> = Vec::new();
-            match kind {
+            // Its length as TORCS reads it, by which its heights are laid out.
+            let nominal = match kind {
                 "str" => {
                     let length = section
                         .number("lg")
@@ -275,6 +273,7 @@ impl Track {
                         origin[1] + length * heading.sin(),
                     ];
                     pieces.push((SegmentShape::Straight, length, heading, end));
+                    length
                 }
                 "lft" | "rgt" => {
                     let left = kind == "lft";
@@ -298,7 +297,7 @@ impl Track {
                     let steps = if end_radius == radius {
                         1
                     } else {
-                        profile_steps(section, global_step, length)
+                        profile_steps(section, global_step, length).map_err(|e| at(&e))?
                     };
                     let (piece, change) = if steps > 1 {
                         let change = (end_radius - radius) / (steps - 1) as f64;
@@ -333,20 +332,17 @@ impl Track {
                         ));
                         (from, towards) = (end, end_heading);
                     }
+                    length
                 }
                 other => return Err(at(&format!("has the unknown type `{other}` (str, lft or rgt)"))),
-            }
-            let total: f64 = pieces.iter().map(|p| p.1).sum();
-            let (z, banking) = elevation.next(section, total, width);
-            let mut done = 0.0;
-            for (shape, length, end_heading, end) in pieces {
-                let at = |d: f64| d / total.max(f64::MIN_POSITIVE);
-                let lerp = |pair: [f64; 2], u: f64| pair[0] + (pair[1] - pair[0]) * u;
-                let (u0, u1) = (at(done), at(done + length));
-                done += length;
+            };
+            let profile = elevation
+                .next(section, nominal, width, global_step)
+                .map_err(|e| at(&e))?;
+            let count = pieces.len();
+            for (k, (shape, length, end_heading, end)) in pieces.into_iter().enumerate() {
                 segments.push(Segment {
-                    z: [lerp(z, u0), lerp(z, u1)],
-                    banking: [lerp(banking, u0), lerp(banking, u1)],
+                    profile: profile.piece(k, count),
                     name: section.name.clone(),
                     shape,
                     start,
@@ -417,6 +413,24 @@ impl Track {
     /// How far into its segment `location` is, along the centre line.
     pub fn along_segment(&self, location: &Location) -> f64 {
         (location.from_start - self.segments[location.segment].start).rem_euclid(self.length)
+    }
+
+    /// The road's slope (rise per metre) at `location`, in the track's direction: its
+    /// segment's profile at the point's offset, over the distance the point travels there
+    /// (on a curve, longer outside the centre line and shorter inside).
+    pub fn slope_at(&self, location: &Location) -> f64 {
+        let segment = &self.segments[location.segment];
+        let along = self.along_segment(location);
+        let rise = segment
+            .profile
+            .slope(along, segment.length, location.to_middle, self.width);
+        match segment.shape {
+            SegmentShape::Straight => rise,
+            SegmentShape::Arc { radius, left, .. } => {
+                let sign = if left { 1.0 } else { -1.0 };
+                rise * radius / (radius - sign * location.to_middle).max(1.0)
+            }
+        }
     }
 
     /// The road's ripple (`Ripple`) at a point of `segment`, `along` metres into it and
@@ -610,73 +624,6 @@ impl Track {
                 })
             }
         }
-    }
-}
-
-/// The elevation TORCS carries from segment to segment: each edge's height at the end of the
-/// last one, and the last grade given (a grade, once set, holds for the segments after it).
-#[derive(Default)]
-struct Elevation {
-    left: f64,
-    right: f64,
-    grade: Option<f64>,
-}
-
-impl Elevation {
-    /// The centre line's height and the banking at the start and end of `section`, `length`
-    /// long, as TORCS reads `z start`/`z end` (per edge or both), `grade` and `banking
-    /// start`/`banking end`; then carries the end on.
-    fn next(&mut self, section: &Section, length: f64, width: f64) -> ([f64; 2], [f64; 2]) {
-        let (mut start_left, mut start_right) = (
-            section.number("z start left").unwrap_or(self.left),
-            section.number("z start right").unwrap_or(self.right),
-        );
-        let (mut end_left, mut end_right) = (
-            section.number("z end left").unwrap_or(self.left),
-            section.number("z end right").unwrap_or(self.right),
-        );
-        self.grade = section.number("grade").or(self.grade);
-        let start = match section.number("z start") {
-            Some(z) => {
-                (start_left, start_right) = (z, z);
-                z
-            }
-            None => (start_left + start_right) / 2.0,
-        };
-        let end = match (section.number("z end"), self.grade) {
-            (Some(z), _) => {
-                (end_left, end_right) = (z, z);
-                z
-            }
-            (None, Some(grade)) => start + length * grade,
-            (None, None) => (end_left + end_right) / 2.0,
-        };
-        let banking_start = section
-            .number("banking start")
-            .unwrap_or_else(|| (start_left - start_right).atan2(width));
-        let banking_end = section
-            .number("banking end")
-            .unwrap_or_else(|| (end_left - end_right).atan2(width));
-        let rise = banking_end.tan() * width / 2.0;
-        (self.left, self.right) = (end + rise, end - rise);
-        ([start, end], [banking_start, banking_end])
-    }
-}
-
-/// How many elevation-profile steps TORCS divides a segment of `length` into: its `profil
-/// steps`, or one per `profil steps length` (its own, or the track's `global`) plus one, for
-/// the default spline profile; one for a linear profile.
-fn profile_steps(section: &Section, global: f64, length: f64) -> usize {
-    if section.string("profil").is_some_and(|p| p != "spline") {
-        return 1;
-    }
-    let steps = section.number("profil steps").map_or(1, |s| s.max(1.0) as usize);
-    if steps != 1 {
-        return steps;
-    }
-    match section.number("profil steps length").unwrap_or(global) {
-        step if step > 0.0 => (length / step) as usize + 1,
-        _ => 1,
     }
 }
 
