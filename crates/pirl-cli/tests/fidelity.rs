@@ -16,7 +16,7 @@ fn our_races_end_as_torcss_and_the_reference_driver_laps_within_three_percent() 
     // Every race ends as it did in TORCS (finished, crashed or at the cap) but two. At three
     // quarters throttle, TORCS's car got through the gearbox's hunting between 4th and 5th at
     // 110 km/h sooner, and was still on the track when the step limit came at 591 m; ours
-    // hunts longer and leaves the track at the bend, at 545 m. The paper's Aalborg program,
+    // hunts longer and leaves the track at the bend, at 539 m. The paper's Aalborg program,
     // whose throttle answers the engine speed's every jump, hunts between 2nd and 3rd gear at
     // 80 km/h on the long straight in TORCS, its throttle pulsing by a fifth; ours pulses
     // fully, stays in 3rd up to 103 km/h, and arrives at the 12 m hairpin at 1.36 km a little

@@ -2,7 +2,7 @@
 //! SCR says they mean, and a seed fixes an episode, sensor faults included.
 
 use pirl_core::{Action, Env};
-use pirl_envs::racing::car::Controls;
+use pirl_envs::racing::car::{CarState, Controls, Ground};
 use pirl_envs::racing::driver::ReferenceDriver;
 use pirl_envs::racing::env::{Racing, RacingError, RacingOptions};
 use pirl_envs::racing::{find_track, scr_car_spec};
@@ -191,4 +191,39 @@ fn focus_range_finders_answer_once_a_second_within_ninety_degrees() {
     };
     env.step_controls(&beyond, &mut observation).unwrap();
     assert_eq!(env.readings().focus, [-1.0; 5], "beyond 90 degrees");
+}
+
+#[test]
+fn at_walking_pace_the_car_rolls_round_its_steering() {
+    // Below 1 m/s the tyres do not slide: the car turns about its rear axle's line, the rear
+    // axle moving straight ahead and the centre of gravity, ahead of it, sideways with the turn.
+    let spec = scr_car_spec().unwrap();
+    let mut car = CarState::at_rest(&spec, [0.0, 0.0], 0.0);
+    car.velocity = [0.8, 0.0];
+    let ground = Ground {
+        friction: 1.0,
+        rolling: 0.0,
+        wall: None,
+        gravity: [0.0, 0.0],
+        road: [0.0; 4],
+    };
+    let controls = Controls {
+        steer: 0.8,
+        gear: Some(0),
+        ..Controls::default()
+    };
+    for _ in 0..100 {
+        car.substep(&spec, &controls, &ground, 0.002);
+    }
+    let [_, behind] = spec.axles;
+    let wheelbase = spec.axles[0] + behind;
+    let [ahead, sideways] = car.velocity;
+    assert!(car.steer > 0.1 && ahead > 0.1 && ahead < 1.0, "{car:?}");
+    let turning = ahead * car.steer.tan() / wheelbase;
+    assert!((car.yaw_rate - turning).abs() < 1e-3 * turning, "{car:?}");
+    let rear_axle = sideways - car.yaw_rate * behind;
+    assert!(
+        rear_axle.abs() < 1e-9,
+        "the rear axle slides sideways at {rear_axle} m/s"
+    );
 }

@@ -772,7 +772,10 @@ impl CarState {
         };
         spec.chassis
             .move_body(&mut self.body, &self.rides, &loads, &forces, dt);
-        self.velocity = [new_vx, if vx.abs() < 1.0 { 0.0 } else { new_vy }];
+        // Rolling without sliding, the rear axle moves along the car and the centre of gravity,
+        // ahead of it, sideways with the turn.
+        let rolling = vx * delta.tan() * b / wheelbase;
+        self.velocity = [new_vx, if vx.abs() < 1.0 { rolling } else { new_vy }];
         self.yaw += self.yaw_rate * dt;
         let (s, c) = self.yaw.sin_cos();
         let [vx, vy] = self.velocity;
