@@ -207,11 +207,11 @@ fn heights_follow_torcss_spline_from_tangent_to_tangent() {
 "#;
     let track = track_of(segments);
     let [fall, level] = [&track.segments[0], &track.segments[1]];
-    assert_eq!(fall.profile.knots.len(), 120 / 9 + 2, "14 spans");
-    assert_eq!(level.profile.knots.len(), 60 / 9 + 2, "7 spans");
+    assert_eq!(fall.profile.knots().len(), 120 / 9 + 2, "14 spans");
+    assert_eq!(level.profile.knots().len(), 60 / 9 + 2, "7 spans");
     // Hermite's cubic from 0 m with tangent 0 to -3.6 m with tangent -4% (× 120 m).
     let cubic = |t: f64| -3.6 * (3.0 * t * t - 2.0 * t * t * t) - 4.8 * (t * t * t - t * t);
-    for (k, [left, right]) in fall.profile.knots.iter().enumerate() {
+    for (k, [left, right]) in fall.profile.knots().iter().enumerate() {
         let t = k as f64 / 14.0;
         assert!(
             (left - cubic(t)).abs() < 1e-12 && left == right,

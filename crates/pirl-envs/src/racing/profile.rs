@@ -18,10 +18,16 @@ use super::params::Section;
 pub struct Profile {
     /// The left and the right edge's heights at each knot, the first at the segment's
     /// beginning and the last at its end; at least two.
-    pub knots: Vec<[f64; 2]>,
+    knots: Vec<[f64; 2]>,
 }
 
 impl Profile {
+    /// The left and the right edge's heights at each knot, the first at the segment's
+    /// beginning and the last at its end; at least two.
+    pub fn knots(&self) -> &[[f64; 2]] {
+        &self.knots
+    }
+
     /// The span `along` metres into a segment `length` long: its first knot's index, how far
     /// through it `along` is (0 to 1), and its length.
     fn span(&self, along: f64, length: f64) -> (usize, f64, f64) {
