@@ -14,7 +14,7 @@ fn our_races_end_as_torcss_and_the_reference_driver_laps_within_three_percent() 
     assert_eq!(all.len(), 21);
     let by_name = |name: &str| all.iter().find(|c| c["name"] == name).unwrap();
     // Every race ends as it did in TORCS (finished, crashed or at the cap) but two. At three
-    // quarters throttle, TORCS's car got through the gearbox's hunting between 4th and 5th at
+    // quarters throttle, TORCS's car got through the gearbox's hunting between 3rd and 4th at
     // 110 km/h sooner, and was still on the track when the step limit came at 591 m; ours
     // hunts longer and leaves the track at the bend, at 539 m. The paper's Aalborg program,
     // whose throttle answers the engine speed's every jump, hunts between 2nd and 3rd gear at
@@ -36,7 +36,7 @@ fn our_races_end_as_torcss_and_the_reference_driver_laps_within_three_percent() 
         let error = c["verdict"]["lap_error"].as_f64().unwrap();
         assert!(error.abs() <= 0.03, "{track}: {error:+.4}");
     }
-    // Its PID programs that lap Aalborg and CG Speedway hold the car within 10% of TORCS's
+    // The PID programs that lap Aalborg and CG Speedway hold the car within 10% of TORCS's
     // lap time, driving through the same engine-speed jumps.
     for name in [
         "pid1.aalborg",
