@@ -41,9 +41,9 @@ fn main() {
 #[test]
 fn the_papers_program_drives_aalborg_into_its_hairpin() {
     // Real TORCS: three laps of 157.28 s (the paper prints 158.87 s). Here the program drives
-    // as in TORCS for the first kilometre, then climbs into 3rd gear on the long straight,
-    // which TORCS's car does not, and leaves the track at the 12 m hairpin after 1.36 km: the
-    // fidelity suite's open case (`pirl fidelity`).
+    // as in TORCS for the first kilometre, then stays in 3rd gear on the long straight, where
+    // TORCS's car hunts between 2nd and 3rd, and leaves the track at the 12 m hairpin after
+    // 1.36 km: the fidelity suite's open case (`pirl fidelity`).
     let report = lap_of_aalborg();
     assert!(report.distance > 1000.0, "{report:?}");
     assert!(report.steer_std > 0.0 && report.steer_std < 0.5, "{report:?}");
