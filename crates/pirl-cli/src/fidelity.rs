@@ -55,13 +55,14 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         return Ok(());
     }
     outln!(
-        "{:<32} {:>22} {:>22} {:>7}  {:<30} {:>7}",
+        "{:<32} {:>22} {:>22} {:>7}  {:<30} {:>7}  {:<22}",
         "recording",
         "real TORCS",
         "pirl",
         "error",
         "speed at 2/5/10/20 s (T/pirl)",
-        "replay"
+        "replay",
+        "1 s on: km/h, km/h, m"
     );
     for c in &comparisons {
         let speeds: Vec<String> = c
@@ -75,14 +76,16 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             Some(e) => format!("{:+.1}%", 100.0 * e),
             None => format!("{:+.0}% m", 100.0 * c.verdict.distance_error),
         };
+        let r = &c.restarts;
         outln!(
-            "{:<32} {:>22} {:>22} {:>7}  {:<30} {:>6.1}s {}",
+            "{:<32} {:>22} {:>22} {:>7}  {:<30} {:>6.1}s  {:<22} {}",
             c.name,
             outcome(&c.torcs),
             outcome(&c.ours),
             error,
             speeds.join(" "),
             c.replay_agrees_for,
+            format!("{:.2} {:.2} {:.2}", r.speed, r.sideways, r.across),
             if c.verdict.within { "within" } else { "OUTSIDE" }
         );
         if c.ours.end == End::Cap || c.torcs.end == End::Cap {
@@ -93,6 +96,10 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     outln!(
         "{within} of {} recordings within the fidelity targets",
         comparisons.len()
+    );
+    outln!(
+        "1 s on: how far ours is from TORCS's car a second after restarts from its motion every \
+         5 s, in forward speed, sideways speed and across the track (90th percentile)"
     );
     Ok(())
 }

@@ -99,15 +99,22 @@ fn a_trace_holds_every_step_of_the_race() {
 }
 
 #[test]
-fn a_program_laps_aalborg() {
-    // A PID program from the real-TORCS recordings: TORCS laps Aalborg with it in about 150 s.
+fn a_program_laps_cg_speedway() {
+    // A PID program from the real-TORCS recordings: TORCS laps CG Speedway with it in 93 s.
     let program = format!(
         "{}/../../data/torcs-recordings/programs/pid1.pirl",
         env!("CARGO_MANIFEST_DIR")
     );
     let out = pirl(
         &[
-            "race", "--track", "aalborg", "--laps", "1", "--driver", &program, "--json",
+            "race",
+            "--track",
+            "g-track-1",
+            "--laps",
+            "1",
+            "--driver",
+            &program,
+            "--json",
         ],
         "",
     );

@@ -219,8 +219,10 @@ fn at_walking_pace_the_car_rolls_round_its_steering() {
     let wheelbase = spec.axles[0] + behind;
     let [ahead, sideways] = car.velocity;
     assert!(car.steer > 0.1 && ahead > 0.1 && ahead < 1.0, "{car:?}");
+    // The yaw rate is the last substep's, from the speed it started at: within 2% of the
+    // speed the tyres' scrubbing has left at its end.
     let turning = ahead * car.steer.tan() / wheelbase;
-    assert!((car.yaw_rate - turning).abs() < 1e-3 * turning, "{car:?}");
+    assert!((car.yaw_rate - turning).abs() < 0.02 * turning, "{car:?}");
     let rear_axle = sideways - car.yaw_rate * behind;
     assert!(
         rear_axle.abs() < 1e-9,

@@ -86,13 +86,22 @@ fn constant_throttle_keeps_torcss_speed_and_engine_speed() {
     // light, for every throttle, and engine speed within 5% at 5 s. At 2 s the engine speed
     // still differs by up to 15%: in first gear the rear wheels slip, and TORCS's slip at a
     // standing start (its two rear wheels apart, each on its own suspension) is not all ours.
+    // The engine speed is the mean over a fifth of a second: in first gear it jumps by 100 to
+    // 200 rpm from step to step in both, with the rear wheels' spin on the rough asphalt.
+    let mean_rpm =
+        |readings: &[Readings]| readings.iter().map(|r| r.rpm).sum::<f64>() / readings.len() as f64;
     for name in ["a020", "a035", "a050", "a075", "a100"] {
         let (rows, replayed) = replay(&format!("straight-{name}.g-track-1"));
+        let recorded: Vec<Readings> = rows.iter().map(|r| r.readings.clone()).collect();
         for (at, rpm_tolerance) in [(2.0, 0.2), (5.0, 0.05)] {
             let k = rows.iter().position(|r| r.readings.cur_lap_time >= at).unwrap();
             let (torcs, ours) = (&rows[k].readings, &replayed[k]);
             let speed = (ours.speed[0] - torcs.speed[0]) / torcs.speed[0];
-            let rpm = (ours.rpm - torcs.rpm) / torcs.rpm;
+            let (ours_rpm, torcs_rpm) = (
+                mean_rpm(&replayed[k - 5..k + 5]),
+                mean_rpm(&recorded[k - 5..k + 5]),
+            );
+            let rpm = (ours_rpm - torcs_rpm) / torcs_rpm;
             assert!(
                 speed.abs() < 0.02,
                 "{name} at {at} s: {} km/h against {}",
@@ -101,9 +110,7 @@ fn constant_throttle_keeps_torcss_speed_and_engine_speed() {
             );
             assert!(
                 rpm.abs() < rpm_tolerance,
-                "{name} at {at} s: rpm {} against {}",
-                ours.rpm,
-                torcs.rpm
+                "{name} at {at} s: rpm {ours_rpm} against {torcs_rpm}"
             );
             assert_eq!(ours.gear, torcs.gear, "{name} at {at} s");
         }
@@ -202,4 +209,79 @@ fn the_road_rises_and_falls_under_the_car_as_in_torcs() {
             recording.name
         );
     }
+}
+
+#[test]
+fn a_restart_puts_the_car_where_the_recording_has_it() {
+    // Restarted from a recorded message, the car reads as TORCS's did there, and drives on
+    // with the recorded answers from it.
+    let (recording, rows) = recording("reference.ruudskogen");
+    let k = rows.iter().position(|r| r.readings.dist_raced >= 1000.0).unwrap();
+    let snapshot = Recording::snapshot(&rows, k).unwrap();
+    let mut race = recording.race().unwrap();
+    let mut observation = vec![0.0; pirl_core::Env::observation_space(&race).dim()];
+    race.restart_at(&snapshot, &mut observation).unwrap();
+    let (ours, torcs) = (race.readings(), &rows[k].readings);
+    assert!((ours.dist_from_start - torcs.dist_from_start).abs() < 0.01);
+    assert!((ours.track_pos - torcs.track_pos).abs() < 1e-3);
+    assert!((ours.angle - torcs.angle).abs() < 1e-3);
+    assert!((ours.speed[0] - torcs.speed[0]).abs() < 1e-9);
+    assert!((ours.speed[1] - torcs.speed[1]).abs() < 1e-9);
+    assert_eq!((ours.gear, ours.wheel_spin), (torcs.gear, torcs.wheel_spin));
+    assert!((ours.rpm - torcs.rpm).abs() < 1e-6);
+    assert_eq!((ours.dist_raced, ours.cur_lap_time), (0.0, 0.0));
+    // TORCS's clock from there: the next 50 control steps as long as TORCS's.
+    let driven = Recording::replay_from(&mut race, &rows, k, 50).unwrap();
+    assert_eq!(driven.len(), 50);
+    let torcs_took = rows[k + 50].readings.cur_lap_time - rows[k].readings.cur_lap_time;
+    assert!(
+        (driven[49].cur_lap_time - torcs_took).abs() < 1e-6,
+        "{}",
+        driven[49].cur_lap_time
+    );
+    // No snapshot on the grid, nor one a car cannot be in.
+    assert!(Recording::snapshot(&rows, 10).is_none());
+    let broken = pirl_envs::racing::env::Snapshot { gear: 9, ..snapshot };
+    assert!(race.restart_at(&broken, &mut observation).is_err());
+    let timeless = pirl_envs::racing::env::Snapshot {
+        time: f64::NAN,
+        ..snapshot
+    };
+    assert!(race.restart_at(&timeless, &mut observation).is_err());
+}
+
+#[test]
+fn a_slide_at_full_lock_follows_torcss() {
+    // The paper's Aalborg program into the 12 m hairpin on its third lap in real TORCS: full
+    // lock at 75 km/h, the car sliding out to the track's edge. Put in its place and given
+    // its answers, ours slides as TORCS's does: its sideways speed, its angle to the track and
+    // its place across it stay with TORCS's for two seconds. (With the outer front wheel
+    // turned further than the inner, ours slid at half TORCS's sideways speed.)
+    let (recording, rows) = recording("paper-aalborg.aalborg");
+    let mut race = recording.race().unwrap();
+    let two_laps = 2.0 * race.track().length;
+    let k = rows
+        .iter()
+        .position(|r| r.readings.dist_raced >= two_laps + 1340.0)
+        .unwrap();
+    let driven = Recording::replay_from(&mut race, &rows, k, 110).unwrap();
+    assert_eq!(driven.len(), 110);
+    let mut widest = 0.0_f64;
+    for (j, ours) in driven.iter().enumerate() {
+        let torcs = &rows[k + j + 1].readings;
+        widest = widest.max(torcs.speed[1].abs());
+        assert!(
+            (ours.speed[1] - torcs.speed[1]).abs() < 2.0,
+            "step {j}: sideways {} against {}",
+            ours.speed[1],
+            torcs.speed[1]
+        );
+        assert!((ours.angle - torcs.angle).abs() < 0.05, "step {j}: angle");
+        assert!(
+            (ours.track_pos - torcs.track_pos).abs() < 0.06,
+            "step {j}: trackPos"
+        );
+        assert!((ours.speed[0] - torcs.speed[0]).abs() < 2.0, "step {j}: speed");
+    }
+    assert!(widest > 15.0, "TORCS's car slides at {widest} km/h");
 }

@@ -601,6 +601,30 @@ impl CarState {
         }
     }
 
+    /// The car moving: `velocity` (m/s, forward and to the left) and `yaw_rate` (rad/s), the
+    /// front wheels turned to `steer` (rad), in `gear` with the engine at `engine` (rad/s),
+    /// the wheels spinning at `wheel_spin` (rad/s), as they were in the last substep too.
+    pub(crate) fn set_motion(
+        &mut self,
+        velocity: [f64; 2],
+        yaw_rate: f64,
+        steer: f64,
+        gear: i32,
+        engine: f64,
+        wheel_spin: [f64; 4],
+    ) {
+        self.velocity = velocity;
+        self.yaw_rate = yaw_rate;
+        self.steer = steer;
+        self.gear = gear;
+        self.engine = engine;
+        self.shifting = None;
+        self.wheel_spin = wheel_spin;
+        for (relaxed, spin) in self.relaxed.iter_mut().zip(wheel_spin) {
+            relaxed.spin = spin;
+        }
+    }
+
     /// Forward speed (m/s).
     pub fn speed(&self) -> f64 {
         self.velocity[0]
@@ -673,14 +697,16 @@ impl CarState {
         let loads = spec
             .chassis
             .loads(&self.body, &mut self.rides, &wheels, &ground.road, dt);
-        // The steering follows the command at its speed; the wheel outside of the bend turns
-        // more, as TORCS's geometry has it (`SimSteerUpdate`).
+        // The steering follows the command at its speed; the wheel inside the bend turns by
+        // the steering angle, the one outside less, on the circle round the same centre
+        // (TORCS's `SimSteerUpdate`, whose track width is the right wheels' offset less the
+        // left ones', a negative number: its `wheelbase - tan · track` is our `+`).
         let wanted = controls.steer * spec.steer_lock;
         let most = spec.steer_speed * dt;
         self.steer += (wanted - self.steer).clamp(-most, most);
         let delta = self.steer;
         let track = spec.tyres[0].half_track + spec.tyres[1].half_track;
-        let outer = (wheelbase * delta.tan().abs()).atan2(wheelbase - delta.tan().abs() * track);
+        let outer = (wheelbase * delta.tan().abs()).atan2(wheelbase + delta.tan().abs() * track);
         let steers = if delta > 0.0 {
             [outer, delta]
         } else {

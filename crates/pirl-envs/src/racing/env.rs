@@ -45,6 +45,37 @@ pub enum RacingError {
     /// A fault probability outside [0, 1].
     #[error("a sensor fault probability must be in [0, 1], not {0}")]
     FaultProbability(String),
+    /// A snapshot to restart from that no car can be in.
+    #[error("cannot restart from this snapshot: {0}")]
+    Snapshot(String),
+}
+
+/// A car's motion at one moment in SCR's terms, as a recording of TORCS holds it: enough to
+/// put our car in the recorded car's place ([`Racing::restart_at`]) and drive on from there.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Snapshot {
+    /// Distance from the start line along the track (m), SCR's `distFromStart`.
+    pub from_start: f64,
+    /// Offset from the centre line, SCR's `trackPos`: 1 at the left edge, -1 at the right.
+    pub track_pos: f64,
+    /// The track's direction less the car's (rad), SCR's `angle`.
+    pub angle: f64,
+    /// Forward and leftward speed (km/h), SCR's `speedX` and `speedY`.
+    pub speed: [f64; 2],
+    /// Yaw rate (rad/s, anticlockwise).
+    pub yaw_rate: f64,
+    /// The steering command (-1 to 1) the front wheels are turned by.
+    pub steer: f64,
+    /// The engaged gear (-1 reverse, 0 neutral).
+    pub gear: i32,
+    /// Engine speed, SCR's `rpm` (ten times rad/s).
+    pub rpm: f64,
+    /// Wheel spin (rad/s), SCR's `wheelSpinVel`: front right, front left, rear right, rear
+    /// left.
+    pub wheel_spin: [f64; 4],
+    /// Seconds since the green light on TORCS's clock, which decides which control steps
+    /// from here last 22 ms.
+    pub time: f64,
 }
 
 /// How rewards are computed.
@@ -237,6 +268,90 @@ impl Racing {
             rng: SplitMix64::new(0),
             running: false,
         })
+    }
+
+    /// Starts a race with the car at `snapshot`, moving, past the countdown: as a random start
+    /// does, the race's distance and time count from there. The body settles on its
+    /// suspension where it stands first, as on the grid. An error for a snapshot that is not
+    /// finite, or in a gear the car does not have; the race is left unstarted then.
+    pub fn restart_at(&mut self, snapshot: &Snapshot, observation: &mut [f64]) -> Result<(), RacingError> {
+        let numbers = [
+            snapshot.from_start,
+            snapshot.track_pos,
+            snapshot.angle,
+            snapshot.speed[0],
+            snapshot.speed[1],
+            snapshot.yaw_rate,
+            snapshot.steer,
+            snapshot.rpm,
+            snapshot.time,
+        ];
+        if numbers.iter().chain(&snapshot.wheel_spin).any(|v| !v.is_finite()) {
+            return Err(RacingError::Snapshot(format!(
+                "a value is not finite: {snapshot:?}"
+            )));
+        }
+        // A day of racing: the clock below is counted out from the green light.
+        if !(0.0..=86_400.0).contains(&snapshot.time) {
+            return Err(RacingError::Snapshot(format!(
+                "the time {} s is not within a day after the green light",
+                snapshot.time
+            )));
+        }
+        if !(-1..=self.car.gears.len() as i32).contains(&snapshot.gear) {
+            return Err(RacingError::Snapshot(format!(
+                "gear {} (the car has reverse and {} forward gears)",
+                snapshot.gear,
+                self.car.gears.len()
+            )));
+        }
+        self.running = false;
+        let (i, along) = self
+            .track
+            .segment_at(snapshot.from_start.rem_euclid(self.track.length));
+        let position = self
+            .track
+            .point(i, along, snapshot.track_pos * self.track.width / 2.0);
+        let yaw = self.track.heading_at(i, along) - snapshot.angle;
+        self.state = CarState::at_rest(&self.car, position, yaw);
+        self.location = self.track.locate(position, i);
+        self.state
+            .settle(&self.car, &self.ground().road, SETTLING_SUBSTEPS, SUBSTEP);
+        self.state.set_motion(
+            [snapshot.speed[0] / 3.6, snapshot.speed[1] / 3.6],
+            snapshot.yaw_rate,
+            snapshot.steer.clamp(-1.0, 1.0) * self.car.steer_lock,
+            snapshot.gear,
+            snapshot.rpm / 10.0,
+            snapshot.wheel_spin,
+        );
+        self.record = RaceRecord::default();
+        // TORCS's clock, 2 ms at a time from the green light, calling the driver as it does.
+        self.clock = 0.0;
+        self.last_call = 0.0;
+        while self.time() < snapshot.time - SUBSTEP / 2.0 {
+            self.clock += SUBSTEP;
+            while self.clock - self.last_call < CONTROL_PERIOD {
+                self.clock += SUBSTEP;
+            }
+            self.last_call = self.clock;
+        }
+        self.countdown_left = 0;
+        self.lap_start = self.time();
+        self.counters = [0; 3];
+        self.readings = Readings::default();
+        self.focused_at = f64::NEG_INFINITY;
+        self.controls = Controls {
+            gear: Some(snapshot.gear),
+            steer: snapshot.steer,
+            ..Controls::default()
+        };
+        self.sense(None);
+        self.readings.dist_raced = 0.0;
+        self.readings.cur_lap_time = 0.0;
+        self.running = true;
+        self.observe(observation);
+        Ok(())
     }
 
     /// Points the 19 range finders at `angles` (degrees from the car's axis, positive to the

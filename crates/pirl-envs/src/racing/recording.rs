@@ -3,17 +3,19 @@
 //!
 //! A recording is an SCR client's every message, the readings TORCS sent and the action that
 //! answered them (the folder's `README.md` says how they were made). [`Recording::replay`]
-//! drives a race of ours with the recorded actions; [`Summary`] is what a race is judged by:
+//! drives a race of ours with the recorded actions from the grid, [`Recording::replay_from`]
+//! from the recorded car's motion at any message; [`Summary`] is what a race is judged by:
 //! speed and engine speed at fixed times after the green light, the order gears were first
 //! engaged in, lap times, and how and where it ended.
 
 use super::car::Controls;
-use super::env::{Racing, RacingOptions};
+use super::env::{Racing, RacingOptions, Snapshot};
 use super::sensors::Readings;
 use super::{race_on, SetupError};
 use pirl_core::Env;
 use serde::Deserialize;
 use std::collections::BTreeMap;
+use std::f64::consts::PI;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
@@ -90,6 +92,9 @@ pub struct Recording {
 pub struct Row {
     /// The readings (SCR units), of the sensors the recordings keep.
     pub readings: Readings,
+    /// The car's heading in TORCS's world (rad), which SCR's sensors do not give: its changes
+    /// are the car's yaw rate.
+    pub yaw: f64,
     /// The client's answer.
     pub action: Option<Controls>,
 }
@@ -173,23 +178,82 @@ impl Recording {
         let mut observation = vec![0.0; race.observation_space().dim()];
         race.reset(Some(0), &mut observation);
         let mut seen = vec![race.readings().clone()];
-        for action in rows.iter().map_while(|row| row.action) {
-            match race.step_controls(&action, &mut observation) {
-                Ok(step) => {
-                    seen.push(race.readings().clone());
-                    if step.done() {
-                        break;
-                    }
-                }
-                Err(_) => break,
-            }
-        }
+        drive_on(race, &mut observation, rows, &mut seen);
         seen
+    }
+
+    /// The recorded car's motion at message `k`, to restart from: its yaw rate from the
+    /// headings of the messages either side, its steering the answer to the message before.
+    /// `None` on the grid, at either end of the recording, or where an answer is missing.
+    pub fn snapshot(rows: &[Row], k: usize) -> Option<Snapshot> {
+        let (before, now, after) = (rows.get(k.checked_sub(1)?)?, rows.get(k)?, rows.get(k + 1)?);
+        let r = &now.readings;
+        let elapsed = after.readings.cur_lap_time - before.readings.cur_lap_time;
+        if r.cur_lap_time < 0.0
+            || before.readings.cur_lap_time < 0.0
+            || !elapsed.is_finite()
+            || elapsed <= 0.0
+        {
+            return None;
+        }
+        let turned = (after.yaw - before.yaw + PI).rem_euclid(2.0 * PI) - PI;
+        // The laps' times before this one, where the lap time starts again.
+        let earlier: f64 = rows[..=k]
+            .windows(2)
+            .filter(|w| w[1].readings.cur_lap_time < w[0].readings.cur_lap_time - 1.0)
+            .map(|w| w[0].readings.cur_lap_time)
+            .sum();
+        Some(Snapshot {
+            from_start: r.dist_from_start,
+            track_pos: r.track_pos,
+            angle: r.angle,
+            speed: [r.speed[0], r.speed[1]],
+            yaw_rate: turned / elapsed,
+            steer: before.action?.steer,
+            gear: r.gear as i32,
+            rpm: r.rpm,
+            wheel_spin: r.wheel_spin,
+            time: earlier + r.cur_lap_time,
+        })
+    }
+
+    /// Drives `race` from the recorded car's motion at message `k` with the recorded answers
+    /// to `steps` messages from there, and returns its readings after each (the counterparts of
+    /// the messages after `k`), fewer if the race or the recording ends first; `None` where
+    /// there is no snapshot to restart from.
+    pub fn replay_from(race: &mut Racing, rows: &[Row], k: usize, steps: usize) -> Option<Vec<Readings>> {
+        let snapshot = Self::snapshot(rows, k)?;
+        let mut observation = vec![0.0; race.observation_space().dim()];
+        race.restart_at(&snapshot, &mut observation).ok()?;
+        let mut seen = Vec::with_capacity(steps);
+        drive_on(
+            race,
+            &mut observation,
+            &rows[k..k.saturating_add(steps).min(rows.len())],
+            &mut seen,
+        );
+        Some(seen)
+    }
+}
+
+/// Drives `race` with the answers of `rows` in turn, adding its readings after each to `seen`,
+/// until the race or the answers end.
+fn drive_on(race: &mut Racing, observation: &mut [f64], rows: &[Row], seen: &mut Vec<Readings>) {
+    for action in rows.iter().map_while(|row| row.action) {
+        match race.step_controls(&action, observation) {
+            Ok(step) => {
+                seen.push(race.readings().clone());
+                if step.done() {
+                    break;
+                }
+            }
+            Err(_) => break,
+        }
     }
 }
 
 /// The columns a trace must have, in SCR's names.
-const COLUMNS: [&str; 18] = [
+const COLUMNS: [&str; 23] = [
     "curLapTime",
     "distFromStart",
     "distRaced",
@@ -208,6 +272,11 @@ const COLUMNS: [&str; 18] = [
     "act_gear",
     "act_clutch",
     "z",
+    "wheelSpinVel_0",
+    "wheelSpinVel_1",
+    "wheelSpinVel_2",
+    "wheelSpinVel_3",
+    "yaw",
 ];
 
 fn parse_rows(text: &str) -> Result<Vec<Row>, String> {
@@ -254,6 +323,12 @@ fn parse_rows(text: &str) -> Result<Vec<Row>, String> {
                 track[9] = value("track_9")?;
                 track
             },
+            wheel_spin: [
+                value("wheelSpinVel_0")?,
+                value("wheelSpinVel_1")?,
+                value("wheelSpinVel_2")?,
+                value("wheelSpinVel_3")?,
+            ],
             ..Readings::default()
         };
         let action = match cell("act_accel")? {
@@ -267,7 +342,11 @@ fn parse_rows(text: &str) -> Result<Vec<Row>, String> {
                 focus: None,
             }),
         };
-        rows.push(Row { readings, action });
+        rows.push(Row {
+            readings,
+            yaw: value("yaw")?,
+            action,
+        });
     }
     Ok(rows)
 }
@@ -440,13 +519,13 @@ impl Recording {
 mod tests {
     use super::parse_rows;
 
-    const HEADER: &str = "step,curLapTime,distFromStart,distRaced,speedX,speedY,speedZ,rpm,gear,trackPos,angle,track_9,z,damage,act_steer,act_accel,act_brake,act_gear,act_clutch";
+    const HEADER: &str = "step,curLapTime,distFromStart,distRaced,speedX,speedY,speedZ,rpm,gear,trackPos,angle,track_9,wheelSpinVel_0,wheelSpinVel_1,wheelSpinVel_2,wheelSpinVel_3,z,damage,yaw,act_steer,act_accel,act_brake,act_gear,act_clutch";
 
     #[test]
     fn a_trace_reads_its_rows_and_the_unanswered_last_one() {
         let text = format!(
-            "{HEADER}\n1,-0.982,2052.5,0,0.03,0,0,942.478,0,0,0,107.3,0.345,0,0.01,0.5,0,1,0\n\
-             2,-0.962,2052.5,0,0.03,0,0,1020.38,0,0,0,107.3,0.345,0,,,,,\n"
+            "{HEADER}\n1,-0.982,2052.5,0,0.03,0,0,942.478,0,0,0,107.3,0,0,2.38,-2.36,0.345,0,0.002,0.01,0.5,0,1,0\n\
+             2,-0.962,2052.5,0,0.03,0,0,1020.38,0,0,0,107.3,0,0,2.38,-2.36,0.345,0,0.002,,,,,\n"
         );
         let rows = parse_rows(&text).unwrap();
         assert_eq!(rows.len(), 2);
@@ -460,7 +539,8 @@ mod tests {
     fn a_malformed_trace_says_what_and_where() {
         let missing = parse_rows("step,curLapTime\n1,0\n").unwrap_err();
         assert!(missing.contains("no column `distFromStart`"), "{missing}");
-        let text = format!("{HEADER}\n1,-0.982,2052.5,0,fast,0,0,942,0,0,0,107,0.3,0,0,0.5,0,1,0\n");
+        let text =
+            format!("{HEADER}\n1,-0.982,2052.5,0,fast,0,0,942,0,0,0,107,0,0,0,0,0.3,0,0,0,0.5,0,1,0\n");
         let bad = parse_rows(&text).unwrap_err();
         assert!(
             bad.contains("line 2") && bad.contains("`speedX` is `fast`"),
