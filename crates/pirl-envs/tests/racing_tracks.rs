@@ -290,3 +290,28 @@ fn a_profile_cut_finer_than_any_track_is_refused_with_its_segment() {
         "{error}"
     );
 }
+
+#[test]
+fn the_ripple_starts_again_at_each_span_of_the_profile() {
+    // TORCS builds each span of a segment's profile as a segment of its own and measures the
+    // ripple along it from the span's start: on CG Speedway's rough asphalt the ripple is 0 at
+    // every span's start, and not between.
+    let track = shipped("g-track-1");
+    let (i, segment) = track
+        .segments
+        .iter()
+        .enumerate()
+        .find(|(_, s)| s.profile.knots().len() > 3 && s.ripple[0].amplitude > 0.0)
+        .expect("a rough segment of several spans");
+    let spans = segment.profile.knots().len() - 1;
+    let step = segment.length / spans as f64;
+    let across = 0.3;
+    for k in 0..spans {
+        let at_start = track.ripple_at(i, k as f64 * step + 1e-9, across);
+        assert!(at_start.abs() < 1e-9, "span {k}: {at_start}");
+    }
+    let between = (0..200)
+        .map(|j| track.ripple_at(i, step * j as f64 / 200.0, across).abs())
+        .fold(0.0, f64::max);
+    assert!(between > 0.5 * segment.ripple[0].amplitude, "{between}");
+}

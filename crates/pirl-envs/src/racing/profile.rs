@@ -38,6 +38,13 @@ impl Profile {
         (k, position - k as f64, step)
     }
 
+    /// How far `along` metres into a segment `length` long is into its span: TORCS builds each
+    /// span as a segment of its own, and measures what lies along it from the span's start.
+    pub fn into_span(&self, along: f64, length: f64) -> f64 {
+        let (k, _, step) = self.span(along, length);
+        along - k as f64 * step
+    }
+
     /// The centre line's height `along` metres into a segment `length` long.
     pub fn height(&self, along: f64, length: f64) -> f64 {
         let (k, u, _) = self.span(along, length);

@@ -121,8 +121,9 @@ pub struct Barrier {
 }
 
 /// TORCS's ripple on a surface's height (`RtTrackHeightL`): its `roughness` halved, times the
-/// sines of the distances across (from the surface's right edge) and along (from the segment's
-/// start) in its `roughness wavelength`. It is what a car's suspension feels of a rough surface.
+/// sines of the distances across (from the surface's right edge) and along (from the start of
+/// the segment's span: TORCS builds each span of a segment's profile as a segment of its own)
+/// in its `roughness wavelength`. It is what a car's suspension feels of a rough surface.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Ripple {
     /// The ripple's height at its crests (m).
@@ -133,7 +134,7 @@ pub struct Ripple {
 
 impl Ripple {
     /// The ripple's height `across` metres from the surface's right edge and `along` metres
-    /// from the segment's start.
+    /// from the start of the span.
     pub fn height(&self, across: f64, along: f64) -> f64 {
         if self.amplitude == 0.0 {
             return 0.0;
@@ -438,6 +439,7 @@ impl Track {
     /// track's or a side's.
     pub fn ripple_at(&self, segment: usize, along: f64, to_middle: f64) -> f64 {
         let segment = &self.segments[segment];
+        let along = segment.profile.into_span(along, segment.length);
         let to_right = self.width / 2.0 - to_middle;
         if to_right < 0.0 {
             segment.ripple[2].height(to_right + segment.sides[1], along)
