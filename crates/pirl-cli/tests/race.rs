@@ -98,6 +98,17 @@ fn a_trace_holds_every_step_of_the_race() {
     std::fs::remove_file(&file).unwrap();
 }
 
+/// `pirl race` of `program` for a lap of `track` with `extra` arguments, its JSON report.
+fn lap_report(program: &str, track: &str, extra: &[&str]) -> serde_json::Value {
+    let mut args = vec![
+        "race", "--track", track, "--laps", "1", "--driver", program, "--json",
+    ];
+    args.extend_from_slice(extra);
+    let out = pirl(&args, "");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
 #[test]
 fn a_program_laps_cg_speedway() {
     // A PID program from the real-TORCS recordings: TORCS laps CG Speedway with it in 93 s.
@@ -105,21 +116,7 @@ fn a_program_laps_cg_speedway() {
         "{}/../../data/torcs-recordings/programs/pid1.pirl",
         env!("CARGO_MANIFEST_DIR")
     );
-    let out = pirl(
-        &[
-            "race",
-            "--track",
-            "g-track-1",
-            "--laps",
-            "1",
-            "--driver",
-            &program,
-            "--json",
-        ],
-        "",
-    );
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let report = lap_report(&program, "g-track-1", &[]);
     assert_eq!(report["laps"].as_array().unwrap().len(), 1, "{report}");
 }
 
@@ -127,22 +124,9 @@ fn a_program_laps_cg_speedway() {
 fn a_race_with_blocked_sensors_is_table_3s_and_repeats_with_its_seed() {
     let program = example("cg-speedway-1.pirl");
     let race = |extra: &[&str]| {
-        let mut args = vec![
-            "race",
-            "--track",
-            "g-track-1",
-            "--laps",
-            "1",
-            "--driver",
-            &program,
-            "--json",
-            "--seed",
-            "12345",
-        ];
+        let mut args = vec!["--seed", "12345"];
         args.extend_from_slice(extra);
-        let out = pirl(&args, "");
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+        lap_report(&program, "g-track-1", &args)
     };
     let clear = race(&[]);
     let blocked = race(&["--block", "rpm,trackPos", "--block-p", "0.9"]);
