@@ -16,7 +16,7 @@ fn our_races_end_as_torcss_and_the_reference_driver_laps_within_three_percent() 
     // Every race ends as it did in TORCS (finished, crashed or at the cap) but three. At three
     // quarters throttle, TORCS's car got through the gearbox's hunting between 3rd and 4th at
     // 110 km/h sooner, and was still on the track when the step limit came at 591 m; ours
-    // hunts longer and leaves the track at the bend, at 547 m. The paper's Aalborg program and
+    // hunts longer and leaves the track at the bend, at 528 m. The paper's Aalborg program and
     // pid1, whose throttle answers the engine speed's every jump, hunt between 2nd and 3rd
     // gear at 80 km/h on the long straight (pid1 only in ours: TORCS's car holds 70 km/h
     // there); in TORCS they stay in 2nd, in ours they get out into 3rd and reach the 12 m
@@ -29,7 +29,7 @@ fn our_races_end_as_torcss_and_the_reference_driver_laps_within_three_percent() 
         assert_eq!(c["ours"]["end"], c["torcs"]["end"], "{}", c["name"]);
     }
     let within = all.iter().filter(|c| c["verdict"]["within"] == true).count();
-    assert!(within >= 15, "{within} of 21 within the fidelity targets");
+    assert!(within >= 16, "{within} of 21 within the fidelity targets");
     // Put in TORCS's car's place every 5 s and driven a second with its answers, ours stays
     // with it wherever the races went: within 3.5 km/h and 1.5 m at the 90th percentile for
     // every driver, 0.5 km/h and 0.8 m for the reference driver's laps.

@@ -285,3 +285,33 @@ fn a_slide_at_full_lock_follows_torcss() {
     }
     assert!(widest > 15.0, "TORCS's car slides at {widest} km/h");
 }
+
+#[test]
+fn a_restart_in_a_gear_change_keeps_the_clutch_open() {
+    // At full throttle on CG Speedway's straight the gearbox hunts between 4th and 5th at
+    // 140 km/h. Restarted 40 ms after a change down to 4th, with the clutch still open for the
+    // rest of its 0.15 s, the car coasts as TORCS's did, and drives on when the clutch closes.
+    let (recording, rows) = recording("straight-a100.g-track-1");
+    let k = rows.iter().position(|r| r.readings.cur_lap_time >= 9.6).unwrap();
+    let snapshot = Recording::snapshot(&rows, k).unwrap();
+    let since = snapshot.gear_changed.expect("the gear changed 40 ms before");
+    assert!(since > 0.0 && since < 0.15, "{since}");
+    let mut race = recording.race().unwrap();
+    let driven = Recording::replay_from(&mut race, &rows, k, 4).unwrap();
+    for (j, ours) in driven.iter().enumerate() {
+        let torcs = &rows[k + j + 1].readings;
+        assert!(torcs.speed[0] < rows[k].readings.speed[0], "TORCS's car coasts");
+        assert!(
+            (ours.speed[0] - torcs.speed[0]).abs() < 0.05,
+            "step {j}: {} against {}",
+            ours.speed[0],
+            torcs.speed[0]
+        );
+        assert!(
+            (ours.rpm - torcs.rpm).abs() < 1.0,
+            "step {j}: rpm {} against {}",
+            ours.rpm,
+            torcs.rpm
+        );
+    }
+}

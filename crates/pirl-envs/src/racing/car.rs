@@ -602,14 +602,15 @@ impl CarState {
     }
 
     /// The car moving: `velocity` (m/s, forward and to the left) and `yaw_rate` (rad/s), the
-    /// front wheels turned to `steer` (rad), in `gear` with the engine at `engine` (rad/s),
-    /// the wheels spinning at `wheel_spin` (rad/s), as they were in the last substep too.
+    /// front wheels turned to `steer` (rad), in `gear` with the clutch open for the given
+    /// seconds more if it is changing, the engine at `engine` (rad/s), the wheels spinning at
+    /// `wheel_spin` (rad/s), as they were in the last substep too.
     pub(crate) fn set_motion(
         &mut self,
         velocity: [f64; 2],
         yaw_rate: f64,
         steer: f64,
-        gear: i32,
+        (gear, shifting): (i32, Option<f64>),
         engine: f64,
         wheel_spin: [f64; 4],
     ) {
@@ -618,7 +619,7 @@ impl CarState {
         self.steer = steer;
         self.gear = gear;
         self.engine = engine;
-        self.shifting = None;
+        self.shifting = shifting;
         self.wheel_spin = wheel_spin;
         for (relaxed, spin) in self.relaxed.iter_mut().zip(wheel_spin) {
             relaxed.spin = spin;

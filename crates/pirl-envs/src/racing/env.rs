@@ -76,6 +76,9 @@ pub struct Snapshot {
     /// Seconds since the green light on TORCS's clock, which decides which control steps
     /// from here last 22 ms.
     pub time: f64,
+    /// Seconds since the gear last changed, if that was recently: a change holds the clutch
+    /// open for the car's shift time.
+    pub gear_changed: Option<f64>,
 }
 
 /// How rewards are computed.
@@ -285,6 +288,7 @@ impl Racing {
             snapshot.steer,
             snapshot.rpm,
             snapshot.time,
+            snapshot.gear_changed.unwrap_or(0.0),
         ];
         if numbers.iter().chain(&snapshot.wheel_spin).any(|v| !v.is_finite()) {
             return Err(RacingError::Snapshot(format!(
@@ -317,11 +321,15 @@ impl Racing {
         self.location = self.track.locate(position, i);
         self.state
             .settle(&self.car, &self.ground().road, SETTLING_SUBSTEPS, SUBSTEP);
+        let shifting = snapshot
+            .gear_changed
+            .map(|since| self.car.shift_time - since.max(0.0))
+            .filter(|left| *left > 0.0);
         self.state.set_motion(
             [snapshot.speed[0] / 3.6, snapshot.speed[1] / 3.6],
             snapshot.yaw_rate,
             snapshot.steer.clamp(-1.0, 1.0) * self.car.steer_lock,
-            snapshot.gear,
+            (snapshot.gear, shifting),
             snapshot.rpm / 10.0,
             snapshot.wheel_spin,
         );

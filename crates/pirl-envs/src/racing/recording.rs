@@ -183,7 +183,8 @@ impl Recording {
     }
 
     /// The recorded car's motion at message `k`, to restart from: its yaw rate from the
-    /// headings of the messages either side, its steering the answer to the message before.
+    /// headings of the messages either side, its steering the answer to the message before,
+    /// and when its gear last changed from the gear it read.
     /// `None` on the grid, at either end of the recording, or where an answer is missing.
     pub fn snapshot(rows: &[Row], k: usize) -> Option<Snapshot> {
         let (before, now, after) = (rows.get(k.checked_sub(1)?)?, rows.get(k)?, rows.get(k + 1)?);
@@ -203,6 +204,21 @@ impl Recording {
             .filter(|w| w[1].readings.cur_lap_time < w[0].readings.cur_lap_time - 1.0)
             .map(|w| w[0].readings.cur_lap_time)
             .sum();
+        // The last change of gear within a second: TORCS made it in the first substep after
+        // the message before the one that first reads the new gear (or, for a change asked for
+        // while the last one's clutch was still open, up to a step later).
+        let recent = &rows[k.saturating_sub(GEAR_CHANGE_LOOKBACK)..=k];
+        let gear_changed = recent
+            .windows(2)
+            .rposition(|w| w[1].readings.gear != w[0].readings.gear)
+            .map(|j| {
+                let elapsed: f64 = recent[j..]
+                    .windows(2)
+                    .map(|w| w[1].readings.cur_lap_time - w[0].readings.cur_lap_time)
+                    .filter(|dt| *dt > 0.0)
+                    .sum();
+                elapsed
+            });
         Some(Snapshot {
             from_start: r.dist_from_start,
             track_pos: r.track_pos,
@@ -214,6 +230,7 @@ impl Recording {
             rpm: r.rpm,
             wheel_spin: r.wheel_spin,
             time: earlier + r.cur_lap_time,
+            gear_changed,
         })
     }
 
@@ -235,6 +252,10 @@ impl Recording {
         Some(seen)
     }
 }
+
+/// How many messages back a snapshot looks for a change of gear whose shift may still be on
+/// (a second: TORCS's shift times are a fraction of one).
+const GEAR_CHANGE_LOOKBACK: usize = 50;
 
 /// Drives `race` with the answers of `rows` in turn, adding its readings after each to `seen`,
 /// until the race or the answers end.
