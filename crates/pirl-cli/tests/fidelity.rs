@@ -13,23 +13,21 @@ fn our_races_end_as_torcss_and_the_reference_driver_laps_within_three_percent() 
     let all: Vec<Value> = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(all.len(), 21);
     let by_name = |name: &str| all.iter().find(|c| c["name"] == name).unwrap();
-    // Every race ends as it did in TORCS (finished, crashed or at the cap) but three. At three
-    // quarters throttle, TORCS's car got through the gearbox's hunting between 3rd and 4th at
-    // 110 km/h sooner, and was still on the track when the step limit came at 591 m; ours
-    // hunts longer and leaves the track at the bend, at 528 m. The paper's Aalborg program and
-    // pid1, whose throttle answers the engine speed's every jump, hunt between 2nd and 3rd
-    // gear at 80 km/h on the long straight (pid1 only in ours: TORCS's car holds 70 km/h
-    // there); in TORCS they stay in 2nd, in ours they get out into 3rd and reach the 12 m
-    // hairpin at 1.36 km at 85-88 km/h instead of 70-76, too fast to stay on the track.
-    let open = ["straight-a075.g-track-1", "paper-aalborg.aalborg", "pid1.aalborg"];
-    for c in all
-        .iter()
-        .filter(|c| !open.contains(&c["name"].as_str().unwrap()))
-    {
+    // Every race ends as it did in TORCS (finished, crashed or at the cap) but one: pid1,
+    // whose throttle answers the engine speed's every jump, gets out of the gearbox's hunting
+    // between 2nd and 3rd gear at 80 km/h on Aalborg's long straight here, where TORCS's car
+    // holds 70 km/h in 2nd, and reaches the 12 m hairpin at 1.36 km too fast to stay on the
+    // track.
+    for c in all.iter().filter(|c| c["name"] != "pid1.aalborg") {
         assert_eq!(c["ours"]["end"], c["torcs"]["end"], "{}", c["name"]);
     }
+    // The paper's Aalborg program laps within 5% of TORCS's 157.28 s.
+    let paper = by_name("paper-aalborg.aalborg")["verdict"]["lap_error"]
+        .as_f64()
+        .unwrap();
+    assert!(paper.abs() <= 0.05, "{paper:+.4}");
     let within = all.iter().filter(|c| c["verdict"]["within"] == true).count();
-    assert!(within >= 16, "{within} of 21 within the fidelity targets");
+    assert!(within >= 18, "{within} of 21 within the fidelity targets");
     // Put in TORCS's car's place every 5 s and driven a second with its answers, ours stays
     // with it wherever the races went: within 3.5 km/h and 1.5 m at the 90th percentile for
     // every driver, 0.5 km/h and 0.8 m for the reference driver's laps.

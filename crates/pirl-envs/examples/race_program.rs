@@ -39,12 +39,10 @@ fn main() {
 }
 
 #[test]
-fn the_papers_program_drives_aalborg_into_its_hairpin() {
-    // Real TORCS: three laps of 157.28 s (the paper prints 158.87 s). Here the program drives
-    // as in TORCS for the first kilometre, then stays in 3rd gear on the long straight, where
-    // TORCS's car hunts between 2nd and 3rd, and leaves the track at the 12 m hairpin after
-    // 1.36 km: the fidelity suite's open case (`pirl fidelity`).
+fn the_papers_program_laps_aalborg_as_in_torcs() {
+    // Real TORCS: a first lap of 159.68 s (three of 157.28 s; the paper prints 158.87 s).
     let report = lap_of_aalborg();
-    assert!(report.distance > 1000.0, "{report:?}");
+    let lap = report.avg_lap.unwrap_or_else(|| panic!("no lap: {report:?}"));
+    assert!((lap / 159.68 - 1.0).abs() < 0.05, "{lap} s");
     assert!(report.steer_std > 0.0 && report.steer_std < 0.5, "{report:?}");
 }

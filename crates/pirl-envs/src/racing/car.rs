@@ -12,7 +12,8 @@
 //! are relaxed over two substeps as TORCS relaxes them: that is what makes the engine speed of a
 //! car spinning its wheels in first gear jump by hundreds of rpm from one control step to the
 //! next. Aerodynamics are TORCS's: body drag, the wings' drag and downforce, and ground effect
-//! at the setup's ride heights; rolling resistance is the surface's.
+//! at the ride heights of the moment (as the car squats at speed, or rides the road's ripple),
+//! falling away as it slides sideways; rolling resistance is the surface's.
 //!
 //! Each wheel's load is its suspension's force (`suspension`: TORCS's springs, dampers and
 //! anti-roll bars, and the body's heave, roll and pitch over the road's ripple), so load moves
@@ -137,9 +138,14 @@ pub struct CarSpec {
     pub half_width: f64,
     /// Drag, body and wings, per squared speed (N per (m/s)²).
     pub drag: f64,
-    /// Downforce on the front and the rear axle per squared speed (N per (m/s)²): ground effect
-    /// and wings.
-    pub lift: [f64; 2],
+    /// The wings' downforce on the front and the rear axle per squared speed (N per (m/s)²).
+    pub wing_lift: [f64; 2],
+    /// The body's ground effect on the front and the rear axle per squared speed (TORCS's
+    /// `front Clift`, `rear Clift`), before the factor of the car's ride heights
+    /// (`ground_effect`).
+    pub ground_lift: [f64; 2],
+    /// The four wheels' ride heights in the setup, summed (m).
+    pub setup_ride: f64,
     /// Engine torque (N·m) at engine speeds (rad/s), ascending.
     pub torque_curve: Vec<(f64, f64)>,
     /// Engine speed at the rev limiter and at idle (rad/s).
@@ -333,8 +339,8 @@ impl CarSpec {
             ],
         };
 
-        // TORCS's aerodynamics: body drag, ground effect at the setup's ride heights (one
-        // factor for the whole car), and the wings, whose downforce the axles share by lever.
+        // TORCS's aerodynamics: body drag, ground effect (its factor of the ride heights is the
+        // moment's, in `substep`), and the wings, whose downforce the axles share by lever.
         let ride: f64 = [
             "Front Right Wheel",
             "Front Left Wheel",
@@ -344,21 +350,21 @@ impl CarSpec {
         .iter()
         .map(|w| or(w, "ride height", 0.2))
         .sum();
-        let ground_effect = 2.0 * (-3.0 * (1.5 * ride).powi(4)).exp();
         let cg_x = front * front_share + rear * (1.0 - front_share);
         let mut drag = 0.645 * or("Aerodynamics", "Cx", 0.4) * or("Aerodynamics", "front area", 2.5);
-        let mut lift = [
-            or("Aerodynamics", "front Clift", 0.0) * ground_effect,
-            or("Aerodynamics", "rear Clift", 0.0) * ground_effect,
+        let ground_lift = [
+            or("Aerodynamics", "front Clift", 0.0),
+            or("Aerodynamics", "rear Clift", 0.0),
         ];
+        let mut wing_lift = [0.0; 2];
         for wing in ["Front Wing", "Rear Wing"] {
             let kx = 1.23 * or(wing, "area", 0.0);
             let angle = or(wing, "angle", 0.0).sin();
             drag += kx * angle;
             let down = 4.0 * kx * angle;
             let to_front = (or(wing, "xpos", cg_x) - rear) / wheelbase;
-            lift[0] += down * to_front;
-            lift[1] += down * (1.0 - to_front);
+            wing_lift[0] += down * to_front;
+            wing_lift[1] += down * (1.0 - to_front);
         }
         let k = or("Car", "mass repartition coefficient", 1.0);
         Ok(Self {
@@ -369,7 +375,9 @@ impl CarSpec {
             yaw_inertia: mass * (width * width + k * k * length * length) / 12.0,
             half_width: or("Car", "overall width", width) / 2.0,
             drag,
-            lift,
+            wing_lift,
+            ground_lift,
+            setup_ride: ride,
             torque_curve,
             limiter: number("Engine", "revs limiter")?,
             idle: number("Engine", "tickover")?,
@@ -393,7 +401,8 @@ impl CarSpec {
 
     /// Downforce per squared speed, both axles (N per (m/s)²).
     pub fn downforce(&self) -> f64 {
-        self.lift[0] + self.lift[1]
+        let ground = ground_effect(self.setup_ride);
+        self.wing_lift[0] + self.wing_lift[1] + (self.ground_lift[0] + self.ground_lift[1]) * ground
     }
 
     /// The overall ratio from engine to rear wheels in `gear` (0 in neutral).
@@ -693,6 +702,11 @@ impl CarState {
         let wheelbase = a + b;
         let mass = spec.mass + self.fuel;
 
+        // The ground effect of the ride heights the last substep left, as TORCS's aerodynamics
+        // come before the wheels' rides; it falls away as the car slides sideways.
+        let speed = vx.hypot(vy);
+        let facing = if speed > 1.0 { (vx / speed).max(0.0) } else { 1.0 };
+        let pressed = ground_effect(spec.chassis.ride_heights(&self.rides)) * facing;
         // Loads: each wheel's suspension over the road's ripple under it, carrying the body.
         let wheels: [[f64; 2]; 4] = std::array::from_fn(|k| spec.wheel_position(k));
         let loads = spec
@@ -794,7 +808,9 @@ impl CarState {
         let forces = BodyForces {
             wheels,
             tyres,
-            downforce: [spec.lift[0] * vx * vx, spec.lift[1] * vx * vx],
+            downforce: std::array::from_fn(|axle| {
+                (spec.wing_lift[axle] + spec.ground_lift[axle] * pressed) * vx * vx
+            }),
             mass,
         };
         spec.chassis
@@ -861,6 +877,12 @@ impl CarState {
         self.position[0] += normal[0] * depth;
         self.position[1] += normal[1] * depth;
     }
+}
+
+/// TORCS's factor on the body's lift coefficients for the four wheels' ride heights summed
+/// (`SimAeroUpdate`): the lower the car, the more it is pressed down.
+fn ground_effect(ride: f64) -> f64 {
+    2.0 * (-3.0 * (1.5 * ride).powi(4)).exp()
 }
 
 /// A wheel's tyre force `[longitudinal, lateral]` in the wheel's frame (TORCS's

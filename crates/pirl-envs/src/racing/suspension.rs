@@ -291,6 +291,12 @@ impl Chassis {
         })
     }
 
+    /// The four wheels' ride heights summed (m): how high the car stands over the road, which
+    /// its ground effect depends on.
+    pub fn ride_heights(&self, rides: &[WheelRide; 4]) -> f64 {
+        rides.iter().map(|r| r.ride_height).sum()
+    }
+
     /// Moves the body by what its wheels and the air push it with (TORCS's `SimCarUpdateForces`
     /// and `SimCarUpdateSpeed` for heave, roll and pitch), then lifts it off any wheel on its
     /// packers (`SimCarCollideZ`).
