@@ -248,6 +248,15 @@ fn a_restart_puts_the_car_where_the_recording_has_it() {
         ..snapshot
     };
     assert!(race.restart_at(&timeless, &mut observation).is_err());
+    let supersonic = pirl_envs::racing::env::Snapshot {
+        speed: [5000.0, 0.0],
+        ..snapshot
+    };
+    let refusal = race.restart_at(&supersonic, &mut observation).unwrap_err();
+    assert!(
+        refusal.to_string().contains("beyond what a car does"),
+        "{refusal}"
+    );
 }
 
 #[test]

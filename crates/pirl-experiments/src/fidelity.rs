@@ -3,7 +3,7 @@
 //! fidelity targets name (lap times, crash points, speeds and gears), and the recorded actions
 //! replayed open loop, to show how long the two simulators stay together on the same inputs:
 //! from the grid, and for a second from the recorded car's motion every five seconds, which
-//! holds the car model to TORCS's wherever the races go, a slide or a spin included.
+//! holds the car model to TORCS's wherever the races go on the track, a slide included.
 
 use crate::error::{ExperimentError, Result};
 use pirl_core::Env;

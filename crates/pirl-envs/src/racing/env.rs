@@ -276,7 +276,8 @@ impl Racing {
     /// Starts a race with the car at `snapshot`, moving, past the countdown: as a random start
     /// does, the race's distance and time count from there. The body settles on its
     /// suspension where it stands first, as on the grid. An error for a snapshot that is not
-    /// finite, or in a gear the car does not have; the race is left unstarted then.
+    /// finite, beyond what a car does (1,000 km/h, 2,000 rad/s of wheel spin, 100 rad/s of
+    /// yaw, 100,000 rpm), or in a gear the car does not have; the race is left as it was then.
     pub fn restart_at(&mut self, snapshot: &Snapshot, observation: &mut [f64]) -> Result<(), RacingError> {
         let numbers = [
             snapshot.from_start,
@@ -293,6 +294,15 @@ impl Racing {
         if numbers.iter().chain(&snapshot.wheel_spin).any(|v| !v.is_finite()) {
             return Err(RacingError::Snapshot(format!(
                 "a value is not finite: {snapshot:?}"
+            )));
+        }
+        let beyond = snapshot.speed.iter().any(|v| v.abs() > 1000.0)
+            || snapshot.wheel_spin.iter().any(|w| w.abs() > 2000.0)
+            || snapshot.yaw_rate.abs() > 100.0
+            || !(0.0..=100_000.0).contains(&snapshot.rpm);
+        if beyond {
+            return Err(RacingError::Snapshot(format!(
+                "a value is beyond what a car does: {snapshot:?}"
             )));
         }
         // A day of racing: the clock below is counted out from the green light.
