@@ -315,3 +315,24 @@ fn the_ripple_starts_again_at_each_span_of_the_profile() {
         .fold(0.0, f64::max);
     assert!(between > 0.5 * segment.ripple[0].amplitude, "{between}");
 }
+
+#[test]
+fn the_ripple_is_measured_from_the_right_edge() {
+    // TORCS's ripple is the product of the sines of the distances along the span and from the
+    // surface's right edge (`RtTrackHeightL`'s `toRight`).
+    let track = shipped("g-track-1");
+    let (i, segment) = track
+        .segments
+        .iter()
+        .enumerate()
+        .find(|(_, s)| s.ripple[0].amplitude > 0.0)
+        .expect("a rough segment");
+    let ripple = segment.ripple[0];
+    for (along, from_right) in [(0.13, 0.2), (0.4, 1.3), (0.71, 4.05)] {
+        let to_middle = from_right - track.width / 2.0;
+        let expected = ripple.height(from_right, along);
+        let ours = track.ripple_at(i, along, to_middle);
+        assert!((ours - expected).abs() < 1e-12, "{ours} against {expected}");
+        assert!(expected.abs() > 1e-4, "{expected}");
+    }
+}

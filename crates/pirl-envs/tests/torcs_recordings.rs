@@ -324,3 +324,32 @@ fn a_restart_in_a_gear_change_keeps_the_clutch_open() {
         );
     }
 }
+
+#[test]
+fn the_wheels_ride_the_ripple_in_step_with_torcss() {
+    // Half throttle on CG Speedway's rough straight in 3rd gear: put in TORCS's car's place,
+    // our wheels' spin rises and falls with the ripple from step to step as TORCS's does (the
+    // ripple measured from the wrong edge put them in opposition, at -0.8).
+    let (recording, rows) = recording("straight-a050.g-track-1");
+    let mut race = recording.race().unwrap();
+    let detrended = |spin: &[f64]| -> Vec<f64> {
+        (5..spin.len() - 5)
+            .map(|i| spin[i] - spin[i - 5..=i + 5].iter().sum::<f64>() / 11.0)
+            .collect()
+    };
+    for at in [9.0, 10.0, 11.0] {
+        let k = rows.iter().position(|r| r.readings.cur_lap_time >= at).unwrap();
+        let ours = Recording::replay_from(&mut race, &rows, k, 40).unwrap();
+        for wheel in [0, 2] {
+            let theirs: Vec<f64> = rows[k + 1..=k + 40]
+                .iter()
+                .map(|r| r.readings.wheel_spin[wheel])
+                .collect();
+            let ours: Vec<f64> = ours.iter().map(|r| r.wheel_spin[wheel]).collect();
+            let (a, b) = (detrended(&theirs), detrended(&ours));
+            let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| p * q).sum::<f64>();
+            let correlation = dot(&a, &b) / (dot(&a, &a) * dot(&b, &b)).sqrt();
+            assert!(correlation > 0.7, "at {at} s, wheel {wheel}: {correlation:+.2}");
+        }
+    }
+}

@@ -440,7 +440,7 @@ impl Track {
     pub fn ripple_at(&self, segment: usize, along: f64, to_middle: f64) -> f64 {
         let segment = &self.segments[segment];
         let along = segment.profile.into_span(along, segment.length);
-        let to_right = self.width / 2.0 - to_middle;
+        let to_right = self.width / 2.0 + to_middle;
         if to_right < 0.0 {
             segment.ripple[2].height(to_right + segment.sides[1], along)
         } else if to_right > self.width {
