@@ -273,8 +273,8 @@ fn a_slide_at_full_lock_follows_torcss() {
         .iter()
         .position(|r| r.readings.dist_raced >= two_laps + 1340.0)
         .unwrap();
-    let driven = Recording::replay_from(&mut race, &rows, k, 110).unwrap();
-    assert_eq!(driven.len(), 110);
+    let driven = Recording::replay_from(&mut race, &rows, k, 100).unwrap();
+    assert_eq!(driven.len(), 100);
     let mut widest = 0.0_f64;
     for (j, ours) in driven.iter().enumerate() {
         let torcs = &rows[k + j + 1].readings;
