@@ -291,18 +291,23 @@ fn a_profile_cut_finer_than_any_track_is_refused_with_its_segment() {
     );
 }
 
+/// A segment of `track` of several profile spans whose asphalt is rough, and its index.
+fn rough_segment(track: &Track) -> (usize, &pirl_envs::racing::track::Segment) {
+    track
+        .segments
+        .iter()
+        .enumerate()
+        .find(|(_, s)| s.profile.knots().len() > 3 && s.ripple[0].amplitude > 0.0)
+        .expect("a rough segment of several spans")
+}
+
 #[test]
 fn the_ripple_starts_again_at_each_span_of_the_profile() {
     // TORCS builds each span of a segment's profile as a segment of its own and measures the
     // ripple along it from the span's start: on CG Speedway's rough asphalt the ripple is 0 at
     // every span's start, and not between.
     let track = shipped("g-track-1");
-    let (i, segment) = track
-        .segments
-        .iter()
-        .enumerate()
-        .find(|(_, s)| s.profile.knots().len() > 3 && s.ripple[0].amplitude > 0.0)
-        .expect("a rough segment of several spans");
+    let (i, segment) = rough_segment(&track);
     let spans = segment.profile.knots().len() - 1;
     let step = segment.length / spans as f64;
     let across = 0.3;
@@ -321,12 +326,7 @@ fn the_ripple_is_measured_from_the_right_edge() {
     // TORCS's ripple is the product of the sines of the distances along the span and from the
     // surface's right edge (`RtTrackHeightL`'s `toRight`).
     let track = shipped("g-track-1");
-    let (i, segment) = track
-        .segments
-        .iter()
-        .enumerate()
-        .find(|(_, s)| s.ripple[0].amplitude > 0.0)
-        .expect("a rough segment");
+    let (i, segment) = rough_segment(&track);
     let ripple = segment.ripple[0];
     for (along, from_right) in [(0.13, 0.2), (0.4, 1.3), (0.71, 4.05)] {
         let to_middle = from_right - track.width / 2.0;
