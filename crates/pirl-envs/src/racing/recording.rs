@@ -198,27 +198,15 @@ impl Recording {
             return None;
         }
         let turned = (after.yaw - before.yaw + PI).rem_euclid(2.0 * PI) - PI;
-        // The laps' times before this one, where the lap time starts again.
-        let earlier: f64 = rows[..=k]
-            .windows(2)
-            .filter(|w| w[1].readings.cur_lap_time < w[0].readings.cur_lap_time - 1.0)
-            .map(|w| w[0].readings.cur_lap_time)
-            .sum();
+        let time = race_time(rows, k);
         // The last change of gear within a second: TORCS made it in the first substep after
         // the message before the one that first reads the new gear (or, for a change asked for
         // while the last one's clutch was still open, up to a step later).
-        let recent = &rows[k.saturating_sub(GEAR_CHANGE_LOOKBACK)..=k];
-        let gear_changed = recent
+        let start = k.saturating_sub(GEAR_CHANGE_LOOKBACK);
+        let gear_changed = rows[start..=k]
             .windows(2)
             .rposition(|w| w[1].readings.gear != w[0].readings.gear)
-            .map(|j| {
-                let elapsed: f64 = recent[j..]
-                    .windows(2)
-                    .map(|w| w[1].readings.cur_lap_time - w[0].readings.cur_lap_time)
-                    .filter(|dt| *dt > 0.0)
-                    .sum();
-                elapsed
-            });
+            .map(|j| time - race_time(rows, start + j));
         Some(Snapshot {
             from_start: r.dist_from_start,
             track_pos: r.track_pos,
@@ -229,7 +217,7 @@ impl Recording {
             gear: r.gear as i32,
             rpm: r.rpm,
             wheel_spin: r.wheel_spin,
-            time: earlier + r.cur_lap_time,
+            time,
             gear_changed,
         })
     }
@@ -251,6 +239,17 @@ impl Recording {
         );
         Some(seen)
     }
+}
+
+/// Seconds from the green light to message `k`: its lap time after the laps before it, each
+/// ending where the lap time starts again.
+fn race_time(rows: &[Row], k: usize) -> f64 {
+    let earlier: f64 = rows[..=k]
+        .windows(2)
+        .filter(|w| w[1].readings.cur_lap_time < w[0].readings.cur_lap_time - 1.0)
+        .map(|w| w[0].readings.cur_lap_time)
+        .sum();
+    earlier + rows[k].readings.cur_lap_time
 }
 
 /// How many messages back a snapshot looks for a change of gear whose shift may still be on
