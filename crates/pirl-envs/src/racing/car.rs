@@ -786,7 +786,6 @@ impl CarState {
             -ground.gravity[0] * sy + ground.gravity[1] * cy,
         ];
         // Rolling resistance opposes the motion and never reverses it.
-        let speed = vx.hypot(vy);
         let carried: f64 = loads.iter().map(|l| l.tyre).sum();
         let slowing = (ground.rolling * carried / mass * dt).min(speed);
         let (rx, ry) = if speed > 1e-9 {
