@@ -7,24 +7,14 @@ use common::pirl;
 use serde_json::Value;
 
 #[test]
-fn our_races_end_as_torcss_and_the_reference_driver_laps_within_three_percent() {
+fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent() {
     let out = pirl(&["fidelity", "--json"], "");
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let all: Vec<Value> = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(all.len(), 21);
     let by_name = |name: &str| all.iter().find(|c| c["name"] == name).unwrap();
-    // Every race ends as it did in TORCS (finished, crashed or at the cap) but two, both where
-    // the gearbox hunts between two gears and the car gets out of it sooner or later than in
-    // TORCS. pid1, whose throttle answers the engine speed's every jump, gets out into 3rd at
-    // 80 km/h on Aalborg's long straight here, where TORCS's car holds 70 km/h in 2nd, and
-    // reaches the 12 m hairpin too fast to stay on the track. At three quarters throttle our
-    // car hunts between 3rd and 4th at 110 km/h longer than TORCS's, and leaves the track at
-    // CG Speedway's first bend, where TORCS's was still on it at the step limit.
-    let open = ["pid1.aalborg", "straight-a075.g-track-1"];
-    for c in all
-        .iter()
-        .filter(|c| !open.contains(&c["name"].as_str().unwrap()))
-    {
+    // Every race ends as it did in TORCS: finished, crashed or at the cap.
+    for c in &all {
         assert_eq!(c["ours"]["end"], c["torcs"]["end"], "{}", c["name"]);
     }
     // The paper's Aalborg program laps within 5% of TORCS's 157.28 s.
@@ -33,7 +23,7 @@ fn our_races_end_as_torcss_and_the_reference_driver_laps_within_three_percent() 
         .unwrap();
     assert!(paper.abs() <= 0.05, "{paper:+.4}");
     let within = all.iter().filter(|c| c["verdict"]["within"] == true).count();
-    assert!(within >= 15, "{within} of 21 within the fidelity targets");
+    assert!(within >= 18, "{within} of 21 within the fidelity targets");
     // Put in TORCS's car's place every 5 s and driven a second with its answers, ours stays
     // with it wherever the races went: within 4 km/h and 1.5 m at the 90th percentile for
     // every driver, 0.5 km/h and 0.8 m for the reference driver's laps.

@@ -336,3 +336,41 @@ fn the_ripple_is_measured_from_the_right_edge() {
         assert!(expected.abs() > 1e-4, "{expected}");
     }
 }
+
+#[test]
+fn sides_widen_and_narrow_along_a_segment_and_borders_add_to_them() {
+    // TORCS's `addSides`: a side starts as wide as the last one ended unless it says otherwise
+    // (`start width`), and ends as wide as its `width`, or its `end width`; a border (kerb)
+    // lies between the track and the side, as wide as the last one unless it says otherwise.
+    let track = track_of(
+        r#"<section name="a"><attstr name="type" val="str"/><attnum name="lg" val="100"/>
+             <section name="Left Side"><attnum name="width" val="3"/></section>
+             <section name="Right Side"><attnum name="width" val="2"/></section></section>
+           <section name="b"><attstr name="type" val="str"/><attnum name="lg" val="100"/>
+             <section name="Left Side"><attnum name="end width" val="15"/></section>
+             <section name="Right Border"><attnum name="width" val="2"/></section>
+             <section name="Right Side"><attnum name="start width" val="0"/></section></section>
+           <section name="c"><attstr name="type" val="str"/><attnum name="lg" val="100"/></section>"#,
+    );
+    let widths = |name: &str| {
+        let segment = track.segments.iter().find(|s| s.name == name).unwrap();
+        [0.0, 50.0, 100.0].map(|along| [segment.side_width(0, along), segment.side_width(1, along)])
+    };
+    // A side that gives only its `width` ends that wide, starting from the last end (none
+    // here, 0 m), as in TORCS.
+    assert_eq!(widths("a"), [[0.0, 0.0], [1.5, 1.0], [3.0, 2.0]]);
+    assert_eq!(widths("b"), [[3.0, 2.0], [9.0, 2.0], [15.0, 2.0]]);
+    // The left side keeps its last end width; the right keeps its kerb and its width of 0.
+    assert_eq!(widths("c"), [[15.0, 2.0]; 3]);
+}
+
+#[test]
+fn aalborgs_verge_beyond_the_first_hairpin_narrows_as_torcss() {
+    // Out of Aalborg's first hairpin the verge on the left narrows from 15 m to 2 m over 20 m;
+    // real TORCS's car on pid3's run left the track there and reached 13.8 m from the centre
+    // line (2.76 half-widths) before it met the barrier.
+    let track = shipped("aalborg");
+    let segment = track.segments.iter().find(|s| s.name == "30").unwrap();
+    assert_eq!(segment.sides[0], [15.0, 2.0]);
+    assert!((segment.side_width(0, 10.0) - 8.5).abs() < 1e-9);
+}

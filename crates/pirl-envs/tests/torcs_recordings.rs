@@ -296,6 +296,38 @@ fn a_slide_at_full_lock_follows_torcss() {
 }
 
 #[test]
+fn gear_changes_fall_on_torcss_messages() {
+    // Every recording replayed: wherever TORCS's gear changes, and while our car is within
+    // 1 km/h of TORCS's, ours reads the gear TORCS's does at the messages either side of the
+    // change. Where the gearbox hunts, a change asked for while the clutch is still open for
+    // the last one waits for it to close, and TORCS counts that wait in single precision (the
+    // 0.15 s shift time lasts 76 substeps of 2 ms there, not 75): counted in double precision,
+    // 17 of these messages read another gear.
+    let mut checked = 0;
+    for recording in recordings(&recordings_dir()).unwrap() {
+        let rows = recording.rows().unwrap();
+        let mut race = recording.race().unwrap();
+        let replayed = recording.replay(&mut race, &rows);
+        for (k, ours) in replayed.iter().enumerate() {
+            let torcs = &rows[k].readings;
+            if (torcs.speed[0] - ours.speed[0]).abs() > 1.0 {
+                break;
+            }
+            let changes = |j: usize| rows.get(j).is_some_and(|r| r.readings.gear != torcs.gear);
+            if torcs.cur_lap_time >= 0.0 && ((k > 0 && changes(k - 1)) || changes(k + 1)) {
+                checked += 1;
+                assert_eq!(
+                    ours.gear, torcs.gear,
+                    "{} at {} s",
+                    recording.name, torcs.cur_lap_time
+                );
+            }
+        }
+    }
+    assert!(checked > 200, "{checked} messages next to a change");
+}
+
+#[test]
 fn a_restart_in_a_gear_change_keeps_the_clutch_open() {
     // At full throttle on CG Speedway's straight the gearbox hunts between 4th and 5th at
     // 140 km/h. Restarted 40 ms after a change down to 4th, with the clutch still open for the

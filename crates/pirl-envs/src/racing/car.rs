@@ -499,8 +499,10 @@ pub struct CarState {
     /// Engine speed (rad/s).
     pub engine: f64,
     /// Seconds the clutch stays open for the last gear change, while it is opening (TORCS's
-    /// `CLUTCH_RELEASING`); `None` once it is closed.
-    pub shifting: Option<f64>,
+    /// `CLUTCH_RELEASING`); `None` once it is closed. Single precision, as TORCS counts it:
+    /// there the 0.15 s of the car's shift time lasts 76 substeps of 2 ms, not 75, and that
+    /// substep decides at which message a change asked for during the last one is made.
+    pub shifting: Option<f32>,
     /// Wheel spin velocities, front right, front left, rear right, rear left (rad/s).
     pub wheel_spin: [f64; 4],
     /// Accumulated damage points.
@@ -619,7 +621,7 @@ impl CarState {
         velocity: [f64; 2],
         yaw_rate: f64,
         steer: f64,
-        (gear, shifting): (i32, Option<f64>),
+        (gear, shifting): (i32, Option<f32>),
         engine: f64,
         wheel_spin: [f64; 4],
     ) {
@@ -674,9 +676,11 @@ impl CarState {
         let wanted = controls
             .gear
             .unwrap_or_else(|| spec.automatic_gear(self.velocity[0] * 3.6));
+        // TORCS's `timeToRelease -= SimDeltaTime`, both `tdble`.
+        let substep = dt as f32;
         match self.shifting {
-            Some(left) if left - dt > 0.0 => {
-                self.shifting = Some(left - dt);
+            Some(left) if left - substep > 0.0 => {
+                self.shifting = Some(left - substep);
                 if transfer > 0.99 {
                     transfer = 0.0;
                     accel = accel.min(SHIFT_THROTTLE);
@@ -685,7 +689,7 @@ impl CarState {
             Some(_) => self.shifting = None,
             None if wanted != self.gear && (-1..=top).contains(&wanted) => {
                 self.gear = wanted;
-                self.shifting = Some(if wanted != 0 { spec.shift_time } else { 0.0 });
+                self.shifting = Some(if wanted != 0 { spec.shift_time as f32 } else { 0.0 });
             }
             None => {}
         }

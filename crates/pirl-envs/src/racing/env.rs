@@ -331,10 +331,16 @@ impl Racing {
         self.location = self.track.locate(position, i);
         self.state
             .settle(&self.car, &self.ground().road, SETTLING_SUBSTEPS, SUBSTEP);
+        // What is left of the shift time, counted down substep by substep as TORCS counts it
+        // (in single precision: see `CarState::shifting`).
         let shifting = snapshot
             .gear_changed
-            .map(|since| self.car.shift_time - since.max(0.0))
-            .filter(|left| *left > 0.0);
+            .filter(|since| *since < self.car.shift_time)
+            .and_then(|since| {
+                let substeps = (since.max(0.0) / SUBSTEP).round() as usize;
+                let left = (0..substeps).fold(self.car.shift_time as f32, |left, _| left - SUBSTEP as f32);
+                (left > 0.0).then_some(left)
+            });
         self.state.set_motion(
             [snapshot.speed[0] / 3.6, snapshot.speed[1] / 3.6],
             snapshot.yaw_rate,
@@ -543,10 +549,11 @@ impl Racing {
         let location = self.location;
         let segment = &self.track.segments[location.segment];
         let half = self.track.width / 2.0;
+        let along = self.track.along_segment(&location);
         let (side, width) = if location.to_middle >= 0.0 {
-            (1, segment.sides[0])
+            (1, segment.side_width(0, along))
         } else {
-            (2, segment.sides[1])
+            (2, segment.side_width(1, along))
         };
         let off = location.to_middle.abs() > half;
         // The car's side meets the barrier beyond the verge (TORCS checks the body's corners).
@@ -559,7 +566,6 @@ impl Racing {
             ([-s * sign, c * sign], depth, segment.barriers[side - 1])
         });
         // Downhill along the track, and down the banking across it.
-        let along = self.track.along_segment(&location);
         let slope = self.track.slope_at(&location);
         let banking = segment.profile.banking(along, segment.length, self.track.width);
         let (s, c) = location.heading.sin_cos();

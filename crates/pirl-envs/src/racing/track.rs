@@ -5,9 +5,11 @@
 //! A segment is a straight (`str`, length `lg`) or a curve (`lft`/`rgt`, `radius`, `arc`, and
 //! an optional `end radius`: TORCS builds such a curve as arcs of equal length whose radius
 //! steps from the start radius to the end radius, and so does this, piece for piece). The first segment starts at the origin heading along
-//! +x; the start line is at its beginning. The main track is `width` wide; its sides (verge,
-//! grass, sand: `Left Side` / `Right Side`, per segment or inherited) extend it to the
-//! barriers. Heights and banking are TORCS's ([`super::profile`]).
+//! +x; the start line is at its beginning. The main track is `width` wide; beyond each edge a
+//! border (kerb: `Left Border` / `Right Border`) and a side (verge, grass, sand: `Left Side` /
+//! `Right Side`) extend it to the barriers, each per segment or inherited, the side widening or
+//! narrowing along a segment from its `start width` to its `end width` as TORCS lays it out.
+//! Heights and banking are TORCS's ([`super::profile`]).
 
 use super::params::{self, ParamsError, Section};
 use super::profile::{profile_steps, Elevation, Profile};
@@ -62,8 +64,10 @@ pub struct Segment {
     pub origin: [f64; 2],
     /// The direction it begins in (radians, counter-clockwise from +x).
     pub heading: f64,
-    /// Width of the verge beyond the main track on the left and on the right.
-    pub sides: [f64; 2],
+    /// Width of the verge beyond the main track, from its edge to the barrier (TORCS's border
+    /// and side together), on the left and on the right, each at the segment's start and at
+    /// its end: in between it changes linearly, as TORCS's sides do.
+    pub sides: [[f64; 2]; 2],
     /// Friction of the main track's surface and of each side's.
     pub friction: [f64; 3],
     /// Rolling resistance of the main track's surface and of each side's (a fraction of the
@@ -77,6 +81,19 @@ pub struct Segment {
     pub profile: Profile,
     /// A circle holding the whole segment with its sides, to skip it quickly.
     bound: ([f64; 2], f64),
+}
+
+impl Segment {
+    /// The verge's width (m) on `side` (0 left, 1 right), `along` metres into the segment.
+    pub fn side_width(&self, side: usize, along: f64) -> f64 {
+        let [start, end] = self.sides[side];
+        let through = if self.length > 0.0 {
+            (along / self.length).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        start + (end - start) * through
+    }
 }
 
 /// Where a point is relative to the track.
@@ -197,20 +214,28 @@ impl Track {
             return Err(invalid(format!("line {}: the track has no segments", list.line)));
         }
         let surfaces = Surfaces::of(top);
-        let side_width = |section: Option<&Section>, inherited: f64| {
-            section
-                .and_then(|s| s.number("width").or_else(|| s.number("end width")))
-                .unwrap_or(inherited)
+        // TORCS's `addSides`: a side starts as wide as the last one ended unless it says
+        // otherwise, and ends as wide as it starts unless it says otherwise; a border is as
+        // wide as the last one.
+        let side_widths = |section: Option<&Section>, last_end: f64| {
+            let number = |name: &str| section.and_then(|s| s.number(name));
+            let start = number("start width").unwrap_or(last_end);
+            let width = number("width").unwrap_or(start);
+            [start, number("end width").unwrap_or(width)]
+        };
+        let border_width = |section: Option<&Section>, inherited: f64| {
+            section.and_then(|s| s.number("width")).unwrap_or(inherited)
         };
         let side_surface = |section: Option<&Section>, inherited: Surface| {
             section
                 .and_then(|s| s.string("surface"))
                 .map_or(inherited, |name| surfaces.of_surface(name))
         };
-        let mut sides = [
-            side_width(main.section("Left Side"), 0.0),
-            side_width(main.section("Right Side"), 0.0),
-        ];
+        let side_sections = ["Left Side", "Right Side"];
+        let border_sections = ["Left Border", "Right Border"];
+        let mut side_ends =
+            side_sections.map(|name| main.section(name).and_then(|s| s.number("width")).unwrap_or(0.0));
+        let mut borders = border_sections.map(|name| border_width(main.section(name), 0.0));
         let barrier = |section: Option<&Section>, inherited: Barrier| {
             section
                 .and_then(|s| s.string("surface"))
@@ -241,10 +266,12 @@ impl Track {
                     section.line, section.name
                 ))
             };
-            sides = [
-                side_width(section.section("Left Side"), sides[0]),
-                side_width(section.section("Right Side"), sides[1]),
-            ];
+            let side_spans: [[f64; 2]; 2] = std::array::from_fn(|k| {
+                borders[k] = border_width(section.section(border_sections[k]), borders[k]);
+                let [start, end] = side_widths(section.section(side_sections[k]), side_ends[k]);
+                side_ends[k] = end;
+                [start + borders[k], end + borders[k]]
+            });
             surface = [
                 section
                     .string("surface")
@@ -342,6 +369,16 @@ impl Track {
                 .map_err(|e| at(&e))?;
             let count = pieces.len();
             for (k, (shape, length, end_heading, end)) in pieces.into_iter().enumerate() {
+                // The pieces are of equal length: each takes its share of the sides' change.
+                let share = |j: usize| {
+                    std::array::from_fn(|side| {
+                        let [start, end] = side_spans[side];
+                        start + (end - start) * j as f64 / count as f64
+                    })
+                };
+                let ([left_start, right_start], [left_end, right_end]): ([f64; 2], [f64; 2]) =
+                    (share(k), share(k + 1));
+                let sides = [[left_start, left_end], [right_start, right_end]];
                 segments.push(Segment {
                     profile: profile.piece(k, count),
                     name: section.name.clone(),
@@ -379,7 +416,7 @@ impl Track {
 
     fn bounding_circle(&self, i: usize) -> ([f64; 2], f64) {
         let segment = &self.segments[i];
-        let reach = self.width / 2.0 + segment.sides[0].max(segment.sides[1]);
+        let reach = self.width / 2.0 + segment.sides.iter().flatten().fold(0.0f64, |a, &b| a.max(b));
         let middle = self.point(i, segment.length / 2.0, 0.0);
         let half = segment.length / 2.0;
         (
@@ -439,10 +476,11 @@ impl Track {
     /// track's or a side's.
     pub fn ripple_at(&self, segment: usize, along: f64, to_middle: f64) -> f64 {
         let segment = &self.segments[segment];
+        let right_side = segment.side_width(1, along);
         let along = segment.profile.into_span(along, segment.length);
         let to_right = self.width / 2.0 + to_middle;
         if to_right < 0.0 {
-            segment.ripple[2].height(to_right + segment.sides[1], along)
+            segment.ripple[2].height(to_right + right_side, along)
         } else if to_right > self.width {
             segment.ripple[1].height(to_right - self.width, along)
         } else {
