@@ -214,9 +214,9 @@ impl Track {
             return Err(invalid(format!("line {}: the track has no segments", list.line)));
         }
         let surfaces = Surfaces::of(top);
-        // TORCS's `addSides`: a side starts as wide as the last one ended unless it says
-        // otherwise, and ends as wide as it starts unless it says otherwise; a border is as
-        // wide as the last one.
+        // TORCS's `addSides`: a side starts at its `start width`, else as wide as the last one
+        // ended, and ends at its `end width`, else its `width`, else as wide as it starts; a
+        // border keeps the last one's width unless it gives its own.
         let side_widths = |section: Option<&Section>, last_end: f64| {
             let number = |name: &str| section.and_then(|s| s.number(name));
             let start = number("start width").unwrap_or(last_end);
@@ -370,15 +370,10 @@ impl Track {
             let count = pieces.len();
             for (k, (shape, length, end_heading, end)) in pieces.into_iter().enumerate() {
                 // The pieces are of equal length: each takes its share of the sides' change.
-                let share = |j: usize| {
-                    std::array::from_fn(|side| {
-                        let [start, end] = side_spans[side];
-                        start + (end - start) * j as f64 / count as f64
-                    })
-                };
-                let ([left_start, right_start], [left_end, right_end]): ([f64; 2], [f64; 2]) =
-                    (share(k), share(k + 1));
-                let sides = [[left_start, left_end], [right_start, right_end]];
+                let sides = side_spans.map(|[start, end]| {
+                    let at = |j: usize| start + (end - start) * j as f64 / count as f64;
+                    [at(k), at(k + 1)]
+                });
                 segments.push(Segment {
                     profile: profile.piece(k, count),
                     name: section.name.clone(),
