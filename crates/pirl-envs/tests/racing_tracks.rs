@@ -339,9 +339,10 @@ fn the_ripple_is_measured_from_the_right_edge() {
 
 #[test]
 fn sides_widen_and_narrow_along_a_segment_and_borders_add_to_them() {
-    // TORCS's `addSides`: a side starts as wide as the last one ended unless it says otherwise
-    // (`start width`), and ends as wide as its `width`, or its `end width`; a border (kerb)
-    // lies between the track and the side, as wide as the last one unless it says otherwise.
+    // TORCS's `addSides`: a side starts at its `start width`, else as wide as the last one
+    // ended, and ends at its `end width`, else its `width`, else as wide as it starts; a border
+    // (kerb) lies between the track and the side, as wide as the last one unless it says
+    // otherwise.
     let track = track_of(
         r#"<section name="a"><attstr name="type" val="str"/><attnum name="lg" val="100"/>
              <section name="Left Side"><attnum name="width" val="3"/></section>

@@ -471,15 +471,16 @@ impl Track {
     /// track's or a side's.
     pub fn ripple_at(&self, segment: usize, along: f64, to_middle: f64) -> f64 {
         let segment = &self.segments[segment];
-        let right_side = segment.side_width(1, along);
-        let along = segment.profile.into_span(along, segment.length);
+        let in_span = segment.profile.into_span(along, segment.length);
         let to_right = self.width / 2.0 + to_middle;
         if to_right < 0.0 {
-            segment.ripple[2].height(to_right + right_side, along)
+            // The right side's ripple runs across from its own right edge, at the barrier.
+            let from_barrier = to_right + segment.side_width(1, along);
+            segment.ripple[2].height(from_barrier, in_span)
         } else if to_right > self.width {
-            segment.ripple[1].height(to_right - self.width, along)
+            segment.ripple[1].height(to_right - self.width, in_span)
         } else {
-            segment.ripple[0].height(to_right, along)
+            segment.ripple[0].height(to_right, in_span)
         }
     }
 
