@@ -51,6 +51,16 @@ pub fn probability(text: &str) -> Result<f64, String> {
     }
 }
 
+/// A fraction strictly between 0 and 1.
+pub fn fraction(text: &str) -> Result<f64, String> {
+    let value = number(text)?;
+    if value > 0.0 && value < 1.0 {
+        Ok(value)
+    } else {
+        Err(format!("`{text}` is not a fraction between 0 and 1"))
+    }
+}
+
 fn number(text: &str) -> Result<f64, String> {
     match text.trim().parse::<f64>() {
         Ok(value) if value.is_finite() => Ok(value),

@@ -36,6 +36,10 @@ pub struct Args {
     /// The probability that each blocked sensor fails at a step.
     #[arg(long, requires = "block", value_parser = crate::args::probability)]
     block_p: Option<f64>,
+    /// The tyres' grip as a factor on the car's (1: the car as it is): how much margin a
+    /// driver keeps (`pirl reproduce racing --grip-margin` searches for it).
+    #[arg(long, default_value_t = 1.0, value_parser = crate::args::positive)]
+    grip: f64,
     /// Print the result as JSON.
     #[arg(long)]
     json: bool,
@@ -53,6 +57,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let options = RacingOptions {
         laps: args.laps,
         faults: (args.block.clone(), args.block_p.unwrap_or(0.0)),
+        grip: args.grip,
         ..RacingOptions::default()
     };
     let mut race = race_with(&args.track, options)?;

@@ -57,6 +57,10 @@ enum Table {
         /// the built-in PID sketch.
         #[arg(long)]
         sketch: Option<PathBuf>,
+        /// Race every program the searches score with the tyres' grip this fraction below and
+        /// above the car's too (0.03: 0.97 and 1.03), and score it by the slowest race.
+        #[arg(long, value_parser = crate::args::fraction)]
+        grip_margin: Option<f64>,
     },
 }
 
@@ -78,12 +82,18 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             let json = serde_json::to_string(&report)?;
             (report.document, json)
         }
-        Table::Racing { track, sketch, .. } => {
+        Table::Racing {
+            track,
+            sketch,
+            grip_margin,
+            ..
+        } => {
             let tables = RacingTables {
                 seed: common.seed,
                 quick: common.quick,
                 track: track.clone(),
                 sketch: sketch.as_ref().map(read_source).transpose()?,
+                grip_margin: *grip_margin,
             };
             let report = tables.run(&mut pipeline).map_err(crate::experiment_error)?;
             let json = serde_json::to_string(&report)?;

@@ -20,7 +20,7 @@ pub const ENV_IDS: &[(&str, usize)] = &[
 pub const DEFAULT_TRACK: &str = "g-track-1";
 
 /// Options every environment takes.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct EnvOptions {
     /// Truncate episodes after this many steps instead of the id's own limit (the paper runs
     /// Acrobot-v1 for 200 steps).
@@ -35,6 +35,9 @@ pub struct EnvOptions {
     pub random_start: Option<bool>,
     /// For `Racing-v0`: the laps of a race (default 3).
     pub laps: Option<usize>,
+    /// For `Racing-v0`: the tyres' grip as a factor on the car's (default 1; see
+    /// [`RacingOptions::grip`]).
+    pub grip: Option<f64>,
 }
 
 /// Why an environment could not be specified.
@@ -86,6 +89,7 @@ impl EnvSpec {
                     brake: options.brake.unwrap_or(true),
                     random_start: options.random_start.unwrap_or(false),
                     laps: options.laps.unwrap_or(3),
+                    grip: options.grip.unwrap_or(1.0),
                     ..RacingOptions::default()
                 };
                 let race = race_on(track, racing).map_err(|e| SpecError::Racing(e.to_string()))?;

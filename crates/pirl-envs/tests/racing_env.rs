@@ -5,6 +5,7 @@ use pirl_core::{Action, Env};
 use pirl_envs::racing::car::{CarState, Controls, Ground};
 use pirl_envs::racing::driver::ReferenceDriver;
 use pirl_envs::racing::env::{Racing, RacingError, RacingOptions};
+use pirl_envs::racing::race;
 use pirl_envs::racing::{find_track, scr_car_spec};
 use std::sync::Arc;
 
@@ -54,6 +55,44 @@ fn the_reference_driver_finishes_a_lap_of_cg_speedway_inside_the_track() {
         seen.iter().all(|o| o[20].abs() <= 1.0),
         "the car stays on the track"
     );
+}
+
+#[test]
+fn less_grip_is_a_slower_lap_and_a_grip_must_be_positive() {
+    let lap = |grip: f64| {
+        let mut env = race(RacingOptions {
+            laps: 1,
+            grip,
+            ..RacingOptions::default()
+        });
+        let nominal = scr_car_spec().unwrap();
+        for (tyre, car) in env.car_spec().tyres.iter().zip(&nominal.tyres) {
+            assert_eq!(tyre.mu, car.mu * grip);
+        }
+        let mut driver = ReferenceDriver::new(env.track(), env.car_spec());
+        let report = race::run(&mut env, &mut driver, 0, 120.0, &mut |_| {});
+        report
+            .avg_lap
+            .unwrap_or_else(|| panic!("grip {grip}: {report:?}"))
+    };
+    let (less, as_it_is) = (lap(0.9), lap(1.0));
+    assert!(
+        less > as_it_is + 1.0,
+        "{less} s with 10% less grip, {as_it_is} s without"
+    );
+    for grip in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let track = Arc::new(find_track("g-track-1").unwrap().load().unwrap());
+        let error = Racing::new(
+            track,
+            Arc::new(scr_car_spec().unwrap()),
+            RacingOptions {
+                grip,
+                ..RacingOptions::default()
+            },
+        )
+        .unwrap_err();
+        assert!(matches!(error, RacingError::Grip(_)), "{grip}: {error}");
+    }
 }
 
 #[test]

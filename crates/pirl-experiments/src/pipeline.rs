@@ -247,6 +247,7 @@ pub fn search_key(config: &SearchConfig, sketch_text: &str, oracle: &serde_json:
         "bound": config.bound,
         "objective": format!("{:?}", config.objective),
         "ridge": config.ridge,
+        "perturbations": format!("{:?}", config.perturbations),
         "seed": config.seed,
     })
 }

@@ -127,6 +127,7 @@ fn run() -> (String, StopReason, f64, f64) {
         bound: 2.0,
         objective: std::sync::Arc::new(MeanReturn),
         ridge: 0.0,
+        perturbations: Vec::new(),
         seed: 0,
     };
     let mut oracle = thermostat;

@@ -42,4 +42,4 @@ pub use progress::{Phase, Watcher, Work};
 pub use round::{Rounded, Rounding};
 pub use run::{Hook, Runner};
 pub use scale::parameter_scales;
-pub use search::{Candidate, Found, Iteration, Part, SearchConfig, SearchError, StopReason};
+pub use search::{Candidate, Found, Iteration, Part, Perturbation, SearchConfig, SearchError, StopReason};

@@ -41,6 +41,7 @@ pub fn classic(fitter: ClassicFitter, sketch: Sketch, seed: u64) -> SearchConfig
         bound: 2.0,
         objective: Arc::new(MeanReturn),
         ridge: 0.0,
+        perturbations: Vec::new(),
         seed,
     }
 }
@@ -122,6 +123,7 @@ pub fn racing(sketch: Sketch, objective: Arc<dyn Objective>, seed: u64) -> Searc
         bound: 2.0,
         objective,
         ridge: 1e-2,
+        perturbations: Vec::new(),
         seed,
     }
 }

@@ -26,7 +26,9 @@
 //! throttle), each a template of the sketch fitted to its own column of the oracle's actions:
 //! initialisation combines each output's closest templates, and a neighbour regenerates one
 //! subtree of one output's template. "Best" is the [`Objective`]'s: the mean return, or a race's
-//! average lap.
+//! average lap. A search may also measure every reward in [`Perturbation`]s of its environment,
+//! the objective scoring all their episodes together, so that the program it returns does not
+//! do well only on the one environment it was searched in.
 
 use crate::distance::Weighting;
 use crate::fit::{FitError, FitProblem, Fitter};
@@ -34,7 +36,7 @@ use crate::histories::{HistoryError, LabelledHistories};
 use crate::progress::{Phase, Tally, Work};
 use crate::round::{round_program, Rounded, Rounding};
 use crate::scale::parameter_scales;
-use pirl_core::{episode_seed, rollout, ActionSpace, Env, EnvError, EnvFactory, Objective, Oracle};
+use pirl_core::{episode_seed, rollout, ActionSpace, Env, EnvError, EnvFactory, Episode, Objective, Oracle};
 use pirl_lang::{
     BindError, Expr, Header, Output, Program, ProgramPolicy, Shape, Sketch, Template, TemplateError,
 };
@@ -115,10 +117,31 @@ pub struct SearchConfig {
     /// What "better" means: the mean return (`pirl_core::MeanReturn`), a race's average lap
     /// (`pirl_envs::racing::race::LapTime`), or any objective of one's own.
     pub objective: Arc<dyn Objective>,
+    /// Environments besides the search's own that every reward is also measured in,
+    /// `reward_episodes` in each, the objective scoring all the episodes together (none: the
+    /// paper's search).
+    pub perturbations: Vec<Perturbation>,
     /// Least squares' relative ridge on linear gains (0: exact).
     pub ridge: f64,
     /// The seed of histories, rewards and fits.
     pub seed: u64,
+}
+
+/// An environment a little different from the search's own that every program's reward is
+/// also measured in: the racing tables race each program with a little more and a little less
+/// grip too, so that the search prefers programs that keep a margin.
+#[derive(Clone)]
+pub struct Perturbation {
+    /// What differs, for logs and stage keys (`grip 0.97`).
+    pub name: String,
+    /// Its environments.
+    pub env: Arc<dyn EnvFactory + Send>,
+}
+
+impl std::fmt::Debug for Perturbation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.name)
+    }
 }
 
 /// A template with fitted parameters, for one action output.
@@ -188,7 +211,7 @@ pub struct Iteration {
     pub distance: f64,
     /// The chosen program, in the paper's notation.
     pub program: String,
-    /// Its mean reward.
+    /// Its score by the objective (the mean reward, or a race's average lap).
     pub reward: f64,
 }
 
@@ -229,7 +252,7 @@ pub struct Found {
     pub simplified: Vec<String>,
     /// The program with its constants rounded for a reader (`Rounding`), and its score.
     pub rounded: Rounded,
-    /// Its mean reward on the reward episodes.
+    /// Its score by the objective on the reward episodes (the perturbations' with them).
     pub reward: f64,
     /// Every step.
     pub log: Vec<Iteration>,
@@ -682,7 +705,8 @@ pub(crate) fn score(
     score_program(spec, &program_of(spec, candidate, config), config)
 }
 
-/// A program's score over the search's reward episodes, by the search's objective.
+/// A program's score over the search's reward episodes, in its environment and each
+/// perturbation of it, by the search's objective.
 pub(crate) fn score_program(
     spec: &dyn EnvFactory,
     program: &Program,
@@ -690,13 +714,22 @@ pub(crate) fn score_program(
 ) -> Result<f64, SearchError> {
     let env = spec.make();
     let policy = ProgramPolicy::new(program, env.observation_space(), env.action_space())?;
-    let episodes = rollout(
-        || spec.make(),
-        &policy,
-        config.reward_episodes.max(1),
-        config.seed ^ REWARD_SALT,
-    )?;
-    Ok(config.objective.score(&episodes))
+    let envs: Vec<&dyn EnvFactory> = std::iter::once(spec)
+        .chain(config.perturbations.iter().map(|p| &*p.env as &dyn EnvFactory))
+        .collect();
+    // The same seeded episodes in each environment, in this order whatever the thread count.
+    let episodes: Vec<Vec<Episode>> = envs
+        .par_iter()
+        .map(|env| {
+            rollout(
+                || env.make(),
+                &policy,
+                config.reward_episodes.max(1),
+                config.seed ^ REWARD_SALT,
+            )
+        })
+        .collect::<Result<_, _>>()?;
+    Ok(config.objective.score(&episodes.concat()))
 }
 
 fn step_log(

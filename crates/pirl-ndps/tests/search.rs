@@ -6,8 +6,8 @@ mod common;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::Sketch;
 use pirl_ndps::{
-    BayesConfig, BayesFitter, Fitter, Found, Iteration, MaxSmtFitter, MaxSmtOptions, MeanReturn, Phase,
-    Runner, SearchConfig, StopReason, Weighting, Work,
+    BayesConfig, BayesFitter, Fitter, Found, Iteration, MaxSmtFitter, MaxSmtOptions, MeanReturn,
+    Perturbation, Phase, Runner, SearchConfig, StopReason, Weighting, Work,
 };
 use pirl_neural::NeuralPolicy;
 use std::ops::ControlFlow;
@@ -32,6 +32,7 @@ fn config(fitter: Arc<dyn Fitter>) -> SearchConfig {
         bound: 2.0,
         objective: std::sync::Arc::new(MeanReturn),
         ridge: 0.0,
+        perturbations: Vec::new(),
         seed: 7,
     }
 }
@@ -105,6 +106,42 @@ fn the_search_ends_no_worse_than_it_starts_and_repeats_itself() {
             found.program
         );
     }
+}
+
+#[test]
+fn every_reward_is_also_measured_in_the_perturbations() {
+    let oracle = common::cartpole_oracle(5_000, "perturbed");
+    let plain = config(Arc::new(quick_bayes()));
+    // The same CartPole, cut off after 10 steps: its episodes return at most 10.
+    let short = EnvSpec::new(
+        "CartPole-v0",
+        &EnvOptions {
+            max_steps: Some(10),
+            ..EnvOptions::default()
+        },
+    )
+    .unwrap();
+    let perturbed = SearchConfig {
+        perturbations: vec![Perturbation {
+            name: "10 steps".into(),
+            env: Arc::new(short),
+        }],
+        ..plain.clone()
+    };
+    let (found, _) = run(&oracle, &perturbed);
+    let (unperturbed, _) = run(&oracle, &plain);
+    // Half the episodes are the short ones: no mean return can pass (200 + 10) / 2.
+    for step in &found.log {
+        assert!(step.reward <= 105.0, "{step:?}");
+    }
+    assert!(found.reward > 0.0);
+    assert!(
+        unperturbed.log.iter().any(|step| step.reward > 105.0),
+        "the same search in CartPole alone does better than that: {:?}",
+        unperturbed.log
+    );
+    let (again, _) = run(&oracle, &perturbed);
+    assert_eq!(again, found, "the same seed gives the same program");
 }
 
 #[test]

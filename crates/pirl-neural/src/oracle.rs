@@ -135,6 +135,7 @@ fn spec_of(
             brake: config.brake,
             random_start: random_start.then_some(true),
             laps,
+            grip: None,
         },
     )
     .map_err(|e| TrainError::Unsuitable(e.to_string()))

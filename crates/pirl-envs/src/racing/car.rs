@@ -457,6 +457,15 @@ impl CarSpec {
         ]
     }
 
+    /// The car with its tyres' friction coefficients multiplied by `factor`.
+    pub fn with_grip(&self, factor: f64) -> Self {
+        let mut car = self.clone();
+        for tyre in &mut car.tyres {
+            tyre.mu *= factor;
+        }
+        car
+    }
+
     /// What the driven wheels feel of `gear`: its inertia and efficiency.
     fn gear_feel(&self, gear: i32) -> (f64, f64) {
         let index = (gear + 1).clamp(0, self.gear_inertia.len() as i32 - 1) as usize;

@@ -48,6 +48,9 @@ pub enum RacingError {
     /// A snapshot to restart from that no car can be in.
     #[error("cannot restart from this snapshot: {0}")]
     Snapshot(String),
+    /// A grip factor that is not a positive number.
+    #[error("the tyres' grip factor must be a positive number, not {0}")]
+    Grip(String),
 }
 
 /// A car's motion at one moment in SCR's terms, as a recording of TORCS holds it: enough to
@@ -139,6 +142,11 @@ pub struct RacingOptions {
     /// The control steps of the countdown before the green light, for a race from the grid
     /// (TORCS's: [`COUNTDOWN`]); the last of them reaches past the green light.
     pub countdown: usize,
+    /// The tyres' grip, a factor on the car's friction coefficients (1: the car as it is): a
+    /// driver that still finishes with a little more and a little less grip keeps a margin,
+    /// where one that finishes only on the car as it is drives on the edge of what this
+    /// simulator gets right.
+    pub grip: f64,
 }
 
 impl Default for RacingOptions {
@@ -156,6 +164,7 @@ impl Default for RacingOptions {
             backwards_steps: 100,
             stalled: (5.0, 250),
             countdown: COUNTDOWN,
+            grip: 1.0,
         }
     }
 }
@@ -225,6 +234,14 @@ impl Racing {
         if !(0.0..=1.0).contains(&options.faults.1) {
             return Err(RacingError::FaultProbability(options.faults.1.to_string()));
         }
+        if !(options.grip.is_finite() && options.grip > 0.0) {
+            return Err(RacingError::Grip(options.grip.to_string()));
+        }
+        let car = if options.grip == 1.0 {
+            car
+        } else {
+            Arc::new(car.with_grip(options.grip))
+        };
         let faulty = names
             .iter()
             .map(|n| options.faults.0.iter().any(|f| f.eq_ignore_ascii_case(n)))

@@ -181,8 +181,9 @@ impl Tally {
 /// steps (the race's own limit, `EnvFactory::max_steps`): a finished race scores minus its
 /// average lap in seconds; a race still running at the limit (a program that crawls) scores
 /// less than any finish, and a crash less than that, a longer drive more than a shorter one
-/// either way. Of two finished races within a second a lap of each other, the simpler program
-/// is preferred, as the paper prefers it.
+/// either way. Of several races, the worst counts: a program has finished only if it finished
+/// them all, and its lap is its slowest. Of two finished races within a second a lap of each
+/// other, the simpler program is preferred, as the paper prefers it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LapTime {
     /// Laps in a race.
@@ -228,10 +229,13 @@ impl LapTime {
 }
 
 impl Objective for LapTime {
-    /// The mean of each race's score.
+    /// The worst race's score (a crash's with no races).
     fn score(&self, episodes: &[Episode]) -> f64 {
-        let total: f64 = episodes.iter().map(|race| self.race_score(race)).sum();
-        total / episodes.len().max(1) as f64
+        episodes
+            .iter()
+            .map(|race| self.race_score(race))
+            .reduce(f64::min)
+            .unwrap_or(Self::CRASHED)
     }
 
     fn close(&self, a: f64, b: f64) -> bool {
@@ -286,6 +290,22 @@ mod tests {
         );
         assert!(!objective.agrees(crash(1e5), lap(29_000), 0.01));
         assert!(!objective.agrees(score(30_000, false, 1e5), crash(1e5), 0.01));
+    }
+
+    #[test]
+    fn of_several_races_the_worst_counts() {
+        let objective = LapTime {
+            laps: 3,
+            max_steps: 30_000,
+        };
+        let fast = race(8_000, false, 1e5);
+        let slow = race(9_000, false, 1e5);
+        let crash = race(1_000, true, 1e4);
+        let score = |races: &[Episode]| objective.score(races);
+        assert_eq!(score(&[fast, slow]), score(&[slow]));
+        assert_eq!(objective.average_lap(score(&[fast, slow])), Some(60.0));
+        assert_eq!(score(&[fast, crash]), score(&[crash]));
+        assert_eq!(objective.average_lap(score(&[])), None);
     }
 
     #[test]

@@ -29,7 +29,7 @@ use pirl_core::EnvFactory;
 use pirl_envs::racing::race::LapTime;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{Sketch, PID_SKETCH, UNRESTRICTED_SKETCH};
-use pirl_ndps::{paper, Runner, SearchConfig};
+use pirl_ndps::{paper, Perturbation, Runner, SearchConfig};
 use pirl_neural::{NeuralPolicy, OracleConfig};
 pub use report::{Blocked, Entry, Imitation, RacingReport, Transfer};
 use std::path::{Path, PathBuf};
@@ -48,6 +48,10 @@ pub struct RacingTables {
     /// A sketch for NDPS, NoAug, NoIF (without its conditionals) and Naive instead of the
     /// built-in PID sketch: its name (for errors) and text.
     pub sketch: Option<(String, String)>,
+    /// Race every program the searches score with the tyres' grip this fraction below and
+    /// above the car's too, and score it by the slowest race ([`grip_perturbations`]; `None`:
+    /// the paper's search, on the car as it is).
+    pub grip_margin: Option<f64>,
 }
 
 /// A training track, its two transfer tracks, and the paper's figures for it.
@@ -169,14 +173,41 @@ pub fn race_search(spec: &EnvSpec, sketch: Sketch, seed: u64, quick: bool) -> Se
     }
 }
 
+/// The race on `track` (with the brake as an action if `brake`) with the tyres' grip a
+/// fraction `margin` below and above the car's, as two [`Perturbation`]s: a search given them
+/// scores each program by the slowest of its three races, and so prefers programs that do not
+/// finish only on the car exactly as simulated.
+pub fn grip_perturbations(track: &str, brake: bool, margin: f64) -> Result<Vec<Perturbation>> {
+    if !(margin > 0.0 && margin < 1.0) {
+        return Err(ExperimentError::Input(format!(
+            "a grip margin is a fraction between 0 and 1, not {margin}"
+        )));
+    }
+    [1.0 - margin, 1.0 + margin]
+        .into_iter()
+        .map(|grip| {
+            Ok(Perturbation {
+                name: format!("grip {grip}"),
+                env: Arc::new(race_spec_with(track, brake, grip)?),
+            })
+        })
+        .collect()
+}
+
 /// The environment the searches imitate and race in: the race the tables judge (`LAPS` laps
 /// from a standing start) on `track`, with the brake as an action if `brake` (the tables'
 /// oracles and programs steer and throttle only).
 pub fn race_spec(track: &str, brake: bool) -> Result<EnvSpec> {
+    race_spec_with(track, brake, 1.0)
+}
+
+/// [`race_spec`] with the tyres' grip a factor `grip` on the car's.
+fn race_spec_with(track: &str, brake: bool, grip: f64) -> Result<EnvSpec> {
     let options = EnvOptions {
         track: Some(track.to_string()),
         brake: Some(brake),
         laps: Some(LAPS),
+        grip: Some(grip),
         ..EnvOptions::default()
     };
     EnvSpec::new("Racing-v0", &options).map_err(|e| ExperimentError::Input(e.to_string()))
@@ -225,13 +256,24 @@ struct Trained {
 }
 
 impl RacingTables {
-    /// The search of `variant` in the race `spec`.
-    fn search_config(&self, spec: &EnvSpec, variant: Variant, guide: &Guide) -> SearchConfig {
+    /// The search of `variant` in the race `spec` on `track`.
+    fn search_config(
+        &self,
+        track: &str,
+        spec: &EnvSpec,
+        variant: Variant,
+        guide: &Guide,
+    ) -> Result<SearchConfig> {
         let (sketch, _) = guide.for_variant(variant);
-        SearchConfig {
+        let perturbations = match self.grip_margin {
+            Some(margin) => grip_perturbations(track, false, margin)?,
+            None => Vec::new(),
+        };
+        Ok(SearchConfig {
             update_episodes: usize::from(variant != Variant::NoAug),
+            perturbations,
             ..race_search(spec, sketch, self.seed, self.quick)
-        }
+        })
     }
 
     /// Runs the tables' stages in `pipeline` (reusing what an earlier run finished), races
@@ -342,7 +384,7 @@ impl Searches<'_> {
             .join("search")
             .join(format!("{track}-{}", variant.name()));
         let stage = format!("search {track} {}", variant.label());
-        let config = self.run.search_config(&self.spec, variant, self.guide);
+        let config = self.run.search_config(track, &self.spec, variant, self.guide)?;
         let (_, sketch_text) = self.guide.for_variant(variant);
         // Naive imitates nothing: its key names no oracle.
         let key = match variant {
@@ -372,5 +414,22 @@ impl Searches<'_> {
             &program.rounded,
         )?;
         Ok(program)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_grip_margin_is_a_race_with_less_grip_and_one_with_more() {
+        let races = grip_perturbations("g-track-1", false, 0.03).unwrap();
+        let names: Vec<&str> = races.iter().map(|race| race.name.as_str()).collect();
+        assert_eq!(names, ["grip 0.97", "grip 1.03"]);
+        assert_eq!(races[0].env.id(), "Racing-v0");
+        for margin in [0.0, 1.0, -0.1, f64::NAN] {
+            let error = grip_perturbations("g-track-1", false, margin).unwrap_err();
+            assert!(error.to_string().contains("grip margin"), "{error}");
+        }
     }
 }
