@@ -51,13 +51,13 @@ pub fn probability(text: &str) -> Result<f64, String> {
     }
 }
 
-/// A fraction strictly between 0 and 1.
+/// A fraction from 0 up to (not including) 1.
 pub fn fraction(text: &str) -> Result<f64, String> {
     let value = number(text)?;
-    if value > 0.0 && value < 1.0 {
+    if (0.0..1.0).contains(&value) {
         Ok(value)
     } else {
-        Err(format!("`{text}` is not a fraction between 0 and 1"))
+        Err(format!("`{text}` is not a fraction from 0 up to 1"))
     }
 }
 

@@ -9,7 +9,7 @@ use crate::progress::Reporter;
 use crate::show::read_source;
 use crate::{experiment_error, InputError, Interrupted};
 use pirl_envs::DEFAULT_TRACK;
-use pirl_experiments::racing::{race_search, race_spec};
+use pirl_experiments::racing::{grip_perturbations, race_search, race_spec, GRIP_MARGIN};
 use pirl_experiments::record::search_into;
 use pirl_lang::{Sketch, Style};
 use pirl_ndps::paper::{self, ClassicFitter};
@@ -39,13 +39,18 @@ pub struct Args {
     /// for a race).
     #[arg(long)]
     sketch: Option<PathBuf>,
-    /// Iterations at most (default: the paper's budget, 10 for Table 6's tasks, 15 for a race).
+    /// Iterations at most (default: the paper's budget, 10 for Table 6's tasks, 20 for a race).
     #[arg(long, value_parser = crate::args::count)]
     iterations: Option<usize>,
     /// Episodes each program's reward is averaged over (default: 500; 1 for a race from the
     /// grid, which is deterministic).
     #[arg(long, value_parser = crate::args::episodes)]
     reward_episodes: Option<usize>,
+    /// For a race: every program is also raced with the tyres' grip this fraction below and
+    /// above the car's, and scored by the slowest race (default: 0.03, as the racing tables;
+    /// 0: on the car as it is).
+    #[arg(long, value_parser = crate::args::fraction)]
+    grip_margin: Option<f64>,
     /// Every template parameter is searched within ±this (default: 2).
     #[arg(long, value_parser = crate::args::positive)]
     bound: Option<f64>,
@@ -106,10 +111,20 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         }
         let sketch = sketch.unwrap_or_else(Sketch::pid);
         // The oracle's own actions: with the brake unless it was trained without.
-        let spec = race_spec(track, manifest.config.brake.unwrap_or(true)).map_err(experiment_error)?;
-        let config = race_search(&spec, sketch, args.seed, false);
+        let brake = manifest.config.brake.unwrap_or(true);
+        let spec = race_spec(track, brake).map_err(experiment_error)?;
+        let margin = args.grip_margin.unwrap_or(GRIP_MARGIN);
+        let config = SearchConfig {
+            perturbations: grip_perturbations(track, brake, margin).map_err(experiment_error)?,
+            ..race_search(&spec, sketch, args.seed, false)
+        };
         (spec, config)
     } else {
+        if args.grip_margin.is_some() {
+            return Err(
+                InputError("--grip-margin is for a race; this oracle's env is not one".into()).into(),
+            );
+        }
         let sketch = sketch.unwrap_or_else(Sketch::classic);
         let fitter = args.fitter.unwrap_or(FitterArg::Smt);
         let config = paper::classic(fitter.into(), sketch, args.seed);

@@ -75,13 +75,24 @@ fn programs_and_their_files() {
 #[test]
 fn arguments_out_of_their_range() {
     let cartpole = example("cartpole.pirl");
-    let cases: [&[&str]; 12] = [
+    let cases: [&[&str]; 15] = [
         &["eval", "--policy", &cartpole, "--episodes", "0"],
         &["eval", "--policy", &cartpole, "--episodes", "1000000000000"],
         &["eval", "--policy", &cartpole, "--max-steps", "0"],
         &["race", "--max-seconds", "NaN"],
         &["race", "--laps", "0"],
         &["race", "--block", "rpm", "--block-p", "2"],
+        &["race", "--grip", "0"],
+        &["reproduce", "racing", "--grip-margin", "1"],
+        &[
+            "search",
+            "--oracle",
+            "unused",
+            "--out",
+            "unused",
+            "--grip-margin",
+            "-0.1",
+        ],
         &[
             "drive",
             "--scr",

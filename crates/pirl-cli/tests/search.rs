@@ -83,6 +83,22 @@ fn a_search_writes_a_program_that_eval_runs() {
     assert!(String::from_utf8(refused.stderr)
         .unwrap()
         .contains("trained on CartPole-v0"));
+    let refused = pirl(
+        &[
+            "search",
+            "--oracle",
+            oracle.to_str().unwrap(),
+            "--grip-margin",
+            "0.03",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "",
+    );
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(String::from_utf8(refused.stderr)
+        .unwrap()
+        .contains("--grip-margin is for a race"));
     std::fs::remove_dir_all(dir).unwrap();
 }
 

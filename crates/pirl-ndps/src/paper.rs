@@ -90,6 +90,12 @@ pub const RACING_BAYES: BayesConfig = BayesConfig {
     seed: 0,
 };
 
+/// The Naive ablation's combinations of templates in a race, each optimised on
+/// [`RACING_BAYES`]'s budget: its `initial_simulated` in the tables, fewer than NDPS starts
+/// from, since each combination takes 40 races one after the other (the optimiser's steps)
+/// where NDPS races one.
+pub const RACING_NAIVE_COMBINATIONS: usize = 64;
+
 /// [`RACING_BAYES`] on the smoke budget.
 pub const RACING_SMOKE_BAYES: BayesConfig = BayesConfig {
     initial: 4,
@@ -101,8 +107,8 @@ pub const RACING_SMOKE_BAYES: BayesConfig = BayesConfig {
 /// The racing experiment's search over `sketch` (the PID sketch, `Sketch::pid()`, in the
 /// tables), scoring each program by `objective` (a race's average lap, `LapTime` of
 /// `pirl_envs::racing::race`): histories from one
-/// race of the oracle and one of each program, 40 templates at the start with 64 combinations
-/// simulated, pools of 40 all simulated, at most 15 iterations with a patience of 5, θ by
+/// race of the oracle and one of each program, 80 templates at the start with 256 combinations
+/// simulated, pools of 80 all simulated, at most 20 iterations with a patience of 6, θ by
 /// Bayesian optimisation (least squares for the PID gains, with a small ridge).
 pub fn racing(sketch: Sketch, objective: Arc<dyn Objective>, seed: u64) -> SearchConfig {
     SearchConfig {
@@ -112,12 +118,12 @@ pub fn racing(sketch: Sketch, objective: Arc<dyn Objective>, seed: u64) -> Searc
         create_episodes: 1,
         update_episodes: 1,
         reward_episodes: 1,
-        initial_templates: 40,
-        initial_simulated: 64,
-        pool_size: 40,
-        simulated_per_iteration: 40,
-        max_iterations: 15,
-        patience: 5,
+        initial_templates: 80,
+        initial_simulated: 256,
+        pool_size: 80,
+        simulated_per_iteration: 80,
+        max_iterations: 20,
+        patience: 6,
         fitter: Arc::new(BayesFitter(RACING_BAYES)),
         weighting: Weighting::Uniform,
         bound: 2.0,

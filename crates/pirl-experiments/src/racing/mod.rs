@@ -36,7 +36,8 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
 
-/// A run of the racing tables: the seed, the budget, which training tracks, which sketch.
+/// A run of the racing tables: the seed, the budget, which training tracks, which sketch, and
+/// the grip margin of its searches.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RacingTables {
     /// The seed of oracle training and of the searches.
@@ -49,9 +50,9 @@ pub struct RacingTables {
     /// built-in PID sketch: its name (for errors) and text.
     pub sketch: Option<(String, String)>,
     /// Race every program the searches score with the tyres' grip this fraction below and
-    /// above the car's too, and score it by the slowest race ([`grip_perturbations`]; `None`:
-    /// the paper's search, on the car as it is).
-    pub grip_margin: Option<f64>,
+    /// above the car's too, and score it by the slowest race ([`grip_perturbations`]; the
+    /// tables': [`GRIP_MARGIN`]; 0: the paper's search, on the car as it is).
+    pub grip_margin: f64,
 }
 
 /// A training track, its two transfer tracks, and the paper's figures for it.
@@ -173,15 +174,26 @@ pub fn race_search(spec: &EnvSpec, sketch: Sketch, seed: u64, quick: bool) -> Se
     }
 }
 
+/// The grip margin of the tables' searches: each program is also raced with 3% less and 3%
+/// more grip than the car's, and scored by the slowest of the three races. Our laps are within
+/// a few percent of real TORCS's, and a program that finishes only on the car exactly as
+/// simulated drives on the edge of what the simulator gets right: the CG Speedway program of
+/// the search without it lapped here, and left the track after about 1 km with either change of
+/// grip, as it did in real TORCS; the one found with it laps both.
+pub const GRIP_MARGIN: f64 = 0.03;
+
 /// The race on `track` (with the brake as an action if `brake`) with the tyres' grip a
-/// fraction `margin` below and above the car's, as two [`Perturbation`]s: a search given them
-/// scores each program by the slowest of its three races, and so prefers programs that do not
-/// finish only on the car exactly as simulated.
+/// fraction `margin` below and above the car's, as two [`Perturbation`]s (none for a margin
+/// of 0): a search given them scores each program by the slowest of its three races, and so
+/// prefers programs that do not finish only on the car exactly as simulated.
 pub fn grip_perturbations(track: &str, brake: bool, margin: f64) -> Result<Vec<Perturbation>> {
-    if !(margin > 0.0 && margin < 1.0) {
+    if !(0.0..1.0).contains(&margin) {
         return Err(ExperimentError::Input(format!(
-            "a grip margin is a fraction between 0 and 1, not {margin}"
+            "a grip margin is a fraction from 0 up to 1, not {margin}"
         )));
+    }
+    if margin == 0.0 {
+        return Ok(Vec::new());
     }
     [1.0 - margin, 1.0 + margin]
         .into_iter()
@@ -265,14 +277,16 @@ impl RacingTables {
         guide: &Guide,
     ) -> Result<SearchConfig> {
         let (sketch, _) = guide.for_variant(variant);
-        let perturbations = match self.grip_margin {
-            Some(margin) => grip_perturbations(track, false, margin)?,
-            None => Vec::new(),
+        let search = race_search(spec, sketch, self.seed, self.quick);
+        let initial_simulated = match variant {
+            Variant::Naive if !self.quick => paper::RACING_NAIVE_COMBINATIONS,
+            _ => search.initial_simulated,
         };
         Ok(SearchConfig {
             update_episodes: usize::from(variant != Variant::NoAug),
-            perturbations,
-            ..race_search(spec, sketch, self.seed, self.quick)
+            initial_simulated,
+            perturbations: grip_perturbations(track, false, self.grip_margin)?,
+            ..search
         })
     }
 
@@ -427,7 +441,8 @@ mod tests {
         let names: Vec<&str> = races.iter().map(|race| race.name.as_str()).collect();
         assert_eq!(names, ["grip 0.97", "grip 1.03"]);
         assert_eq!(races[0].env.id(), "Racing-v0");
-        for margin in [0.0, 1.0, -0.1, f64::NAN] {
+        assert!(grip_perturbations("g-track-1", false, 0.0).unwrap().is_empty());
+        for margin in [1.0, -0.1, f64::NAN] {
             let error = grip_perturbations("g-track-1", false, margin).unwrap_err();
             assert!(error.to_string().contains("grip margin"), "{error}");
         }
