@@ -90,8 +90,7 @@ fn arguments_out_of_their_range() {
             "unused",
             "--out",
             "unused",
-            "--grip-margin",
-            "-0.1",
+            "--grip-margin=-0.1",
         ],
         &[
             "drive",
