@@ -5,7 +5,7 @@
 use crate::progress::Reporter;
 use crate::show::read_source;
 use pirl_experiments::pipeline::Pipeline;
-use pirl_experiments::racing::{RacingTables, GRIP_MARGIN};
+use pirl_experiments::racing::RacingTables;
 use pirl_experiments::table6::Table6;
 use std::path::PathBuf;
 
@@ -60,7 +60,7 @@ enum Table {
         /// Race every program the searches score with the tyres' grip this fraction below and
         /// above the car's too (0.03: 0.97 and 1.03), and score it by the slowest race (0: on
         /// the car as it is, as the paper's search).
-        #[arg(long, default_value_t = GRIP_MARGIN, value_parser = crate::args::fraction)]
+        #[arg(long, default_value_t = 0.0, value_parser = crate::args::fraction)]
         grip_margin: f64,
     },
 }

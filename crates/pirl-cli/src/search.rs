@@ -9,7 +9,7 @@ use crate::progress::Reporter;
 use crate::show::read_source;
 use crate::{experiment_error, InputError, Interrupted};
 use pirl_envs::DEFAULT_TRACK;
-use pirl_experiments::racing::{grip_perturbations, race_search, race_spec, GRIP_MARGIN};
+use pirl_experiments::racing::{grip_perturbations, race_search, race_spec};
 use pirl_experiments::record::search_into;
 use pirl_lang::{Sketch, Style};
 use pirl_ndps::paper::{self, ClassicFitter};
@@ -47,8 +47,8 @@ pub struct Args {
     #[arg(long, value_parser = crate::args::episodes)]
     reward_episodes: Option<usize>,
     /// For a race: every program is also raced with the tyres' grip this fraction below and
-    /// above the car's, and scored by the slowest race (default: 0.03, as the racing tables;
-    /// 0: on the car as it is).
+    /// above the car's, and scored by the slowest race (default: 0, on the car as it is, as
+    /// the racing tables).
     #[arg(long, value_parser = crate::args::fraction)]
     grip_margin: Option<f64>,
     /// Every template parameter is searched within ±this (default: 2).
@@ -113,7 +113,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         // The oracle's own actions: with the brake unless it was trained without.
         let brake = manifest.config.brake.unwrap_or(true);
         let spec = race_spec(track, brake).map_err(experiment_error)?;
-        let margin = args.grip_margin.unwrap_or(GRIP_MARGIN);
+        let margin = args.grip_margin.unwrap_or(0.0);
         let config = SearchConfig {
             perturbations: grip_perturbations(track, brake, margin).map_err(experiment_error)?,
             ..race_search(&spec, sketch, args.seed, false)

@@ -50,8 +50,8 @@ pub struct RacingTables {
     /// built-in PID sketch: its name (for errors) and text.
     pub sketch: Option<(String, String)>,
     /// Race every program the searches score with the tyres' grip this fraction below and
-    /// above the car's too, and score it by the slowest race ([`grip_perturbations`]; the
-    /// tables': [`GRIP_MARGIN`]; 0: the paper's search, on the car as it is).
+    /// above the car's too, and score it by the slowest race ([`grip_perturbations`]; 0, the
+    /// tables': the paper's search, on the car as it is).
     pub grip_margin: f64,
 }
 
@@ -174,18 +174,12 @@ pub fn race_search(spec: &EnvSpec, sketch: Sketch, seed: u64, quick: bool) -> Se
     }
 }
 
-/// The grip margin of the tables' searches: each program is also raced with 3% less and 3%
-/// more grip than the car's, and scored by the slowest of the three races. Our laps are within
-/// a few percent of real TORCS's, and a program that finishes only on the car exactly as
-/// simulated drives on the edge of what the simulator gets right: the CG Speedway program of
-/// the search without it lapped here, and left the track after about 1 km with either change of
-/// grip, as it did in real TORCS; the one found with it laps both.
-pub const GRIP_MARGIN: f64 = 0.03;
-
 /// The race on `track` (with the brake as an action if `brake`) with the tyres' grip a
 /// fraction `margin` below and above the car's, as two [`Perturbation`]s (none for a margin
 /// of 0): a search given them scores each program by the slowest of its three races, and so
-/// prefers programs that do not finish only on the car exactly as simulated.
+/// prefers programs that do not finish only on the car exactly as simulated. (With a margin of
+/// 0.03 the tables' searches of seed 0 found programs that lap less often in real TORCS than
+/// those found without one, and that drive less far with sensors blocked.)
 pub fn grip_perturbations(track: &str, brake: bool, margin: f64) -> Result<Vec<Perturbation>> {
     if !(0.0..1.0).contains(&margin) {
         return Err(ExperimentError::Input(format!(
