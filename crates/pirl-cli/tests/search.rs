@@ -67,38 +67,28 @@ fn a_search_writes_a_program_that_eval_runs() {
         String::from_utf8_lossy(&evaluated.stderr)
     );
 
-    let refused = pirl(
-        &[
+    // Input that does not suit the oracle: another env, a race's option.
+    for (option, value, says) in [
+        ("--env", "Acrobot-v1", "trained on CartPole-v0"),
+        ("--grip-margin", "0.03", "--grip-margin is for a race"),
+    ] {
+        let oracle = oracle.to_str().unwrap();
+        let args = [
             "search",
             "--oracle",
-            oracle.to_str().unwrap(),
-            "--env",
-            "Acrobot-v1",
+            oracle,
+            option,
+            value,
             "--out",
             out.to_str().unwrap(),
-        ],
-        "",
-    );
-    assert_eq!(refused.status.code(), Some(2));
-    assert!(String::from_utf8(refused.stderr)
-        .unwrap()
-        .contains("trained on CartPole-v0"));
-    let refused = pirl(
-        &[
-            "search",
-            "--oracle",
-            oracle.to_str().unwrap(),
-            "--grip-margin",
-            "0.03",
-            "--out",
-            out.to_str().unwrap(),
-        ],
-        "",
-    );
-    assert_eq!(refused.status.code(), Some(2));
-    assert!(String::from_utf8(refused.stderr)
-        .unwrap()
-        .contains("--grip-margin is for a race"));
+        ];
+        let refused = pirl(&args, "");
+        assert_eq!(refused.status.code(), Some(2), "{option}");
+        assert!(
+            String::from_utf8_lossy(&refused.stderr).contains(says),
+            "{option}"
+        );
+    }
     std::fs::remove_dir_all(dir).unwrap();
 }
 
