@@ -13,9 +13,13 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
     let all: Vec<Value> = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(all.len(), 27);
     let by_name = |name: &str| all.iter().find(|c| c["name"] == name).unwrap();
-    // Every race ends as it did in TORCS (finished, crashed or at the cap), but two NDPS
-    // programs' on their training tracks: they pass a bend here that TORCS's car leaves.
-    let misses = ["ndps-aalborg.aalborg", "ndps-nomargin-cg-speedway-1.g-track-1"];
+    // Every race ends as it did in TORCS (finished, crashed or at the cap), but two of NDPS
+    // programs found with other search settings, on their training tracks: they pass a bend
+    // here that TORCS's car leaves.
+    let misses = [
+        "ndps-grip-margin-aalborg.aalborg",
+        "ndps-small-budget-cg-speedway-1.g-track-1",
+    ];
     for c in &all {
         let name = c["name"].as_str().unwrap();
         let same = c["ours"]["end"] == c["torcs"]["end"];
