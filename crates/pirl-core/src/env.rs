@@ -33,6 +33,14 @@ pub enum EnvError {
     /// `step` was called on an episode that is over, or before the first `reset`.
     #[error("{0}: step called before reset or after the episode ended")]
     NeedsReset(String),
+    /// An environment defined outside pirl (a Python one) failed in its own code.
+    #[error("{env} failed: {message}")]
+    Failed {
+        /// The environment's id.
+        env: String,
+        /// Its own error, as text.
+        message: String,
+    },
 }
 
 /// An environment with Gymnasium's semantics.

@@ -39,6 +39,12 @@ pub fn request() {
     REQUESTED.store(true, Ordering::SeqCst);
 }
 
+/// Withdraws a stop request once the computations it stopped have returned: for a front end
+/// that runs again in the same process after a stop (a Python session after Ctrl-C).
+pub fn clear() {
+    REQUESTED.store(false, Ordering::SeqCst);
+}
+
 /// Whether a stop was asked for.
 pub fn requested() -> bool {
     REQUESTED.load(Ordering::SeqCst)

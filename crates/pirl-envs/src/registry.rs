@@ -110,6 +110,13 @@ impl EnvSpec {
     pub fn id(&self) -> &'static str {
         self.id
     }
+
+    /// For `Racing-v0`, a fresh race in its time limit, as [`EnvFactory::make`] makes it but
+    /// with the race itself reachable (its readings, its record); `None` for other ids.
+    pub fn make_race(&self) -> Option<TimeLimit<Racing>> {
+        let race = self.race.as_deref()?;
+        Some(TimeLimit::new(race.clone(), self.max_steps).named(self.id))
+    }
 }
 
 /// A registry entry is a source of its environments: each made in a `TimeLimit` at its step
@@ -133,12 +140,12 @@ impl EnvFactory for EnvSpec {
 
     /// A fresh environment, before its first reset.
     fn make(&self) -> Box<dyn Env> {
+        if let Some(race) = self.make_race() {
+            return Box::new(race);
+        }
         let limited = |env: Box<dyn Env>| -> Box<dyn Env> {
             Box::new(TimeLimit::new(env, self.max_steps).named(self.id))
         };
-        if let Some(race) = &self.race {
-            return limited(Box::new(Racing::clone(race)));
-        }
         match self.id.split('-').next() {
             Some("CartPole") => limited(Box::<CartPole>::default()),
             Some("Acrobot") => limited(Box::<Acrobot>::default()),

@@ -1,0 +1,438 @@
+//! NDPS from Python, on pirl's environments or on Python ones, imitating a Python oracle.
+//!
+//! A Python environment is reached through an adapter the package's Python half builds
+//! (`pirl._search`): `reset(seed)` and `step(action)` in plain floats, one adapter per worker
+//! thread, each made by calling the factory. The oracle is a callable from an observation
+//! (float64 array) to an action (a whole number, or a list of floats). Python's code runs
+//! under the interpreter's lock; the search itself runs without it, on a thread of its own,
+//! while the calling thread watches for Ctrl-C: a `KeyboardInterrupt` stops the search at
+//! its next safe point, and the best program so far comes back with `stop = "interrupted"`.
+//! The first Python exception raised by the environment, the oracle or the hook stops the
+//! search too, and is raised again from `search`.
+
+use crate::errors::pirl_error;
+use crate::options::env_spec;
+use crate::program::Program;
+use numpy::PyArray1;
+use pirl_core::{env_factory, stop, Action, ActionSpace, BoxSpace, Env, EnvError, EnvFactory, History, Oracle, Step};
+use pirl_lang::Sketch;
+use pirl_ndps::paper::{self, ClassicFitter};
+use pirl_ndps::{Found, Iteration, Runner, SearchConfig, StopReason, Weighting};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict, PyList};
+use std::ops::ControlFlow;
+use std::sync::{mpsc, Arc, Mutex};
+use std::time::Duration;
+
+/// The first Python exception of a search, kept to be raised again once it has stopped.
+#[derive(Clone, Default)]
+struct FirstError(Arc<Mutex<Option<PyErr>>>);
+
+impl FirstError {
+    /// Keeps `error` if it is the first, and asks the search to stop.
+    fn keep(&self, error: PyErr) -> String {
+        let message = Python::attach(|py| error.value(py).to_string());
+        if let Ok(mut first) = self.0.lock() {
+            first.get_or_insert(error);
+        }
+        stop::request();
+        message
+    }
+
+    fn take(&self) -> Option<PyErr> {
+        self.0.lock().ok().and_then(|mut first| first.take())
+    }
+}
+
+/// A Python environment behind its adapter, as a pirl environment.
+struct PyEnv {
+    id: String,
+    adapter: Option<Py<PyAny>>,
+    observations: BoxSpace,
+    actions: ActionSpace,
+    errors: FirstError,
+}
+
+impl PyEnv {
+    fn fail(&self, error: PyErr) -> EnvError {
+        EnvError::Failed {
+            env: self.id.clone(),
+            message: self.errors.keep(error),
+        }
+    }
+}
+
+impl Env for PyEnv {
+    fn id(&self) -> &str {
+        &self.id
+    }
+
+    fn observation_space(&self) -> &BoxSpace {
+        &self.observations
+    }
+
+    fn action_space(&self) -> &ActionSpace {
+        &self.actions
+    }
+
+    fn reset(&mut self, seed: Option<u64>, observation: &mut [f64]) {
+        let Some(adapter) = &self.adapter else {
+            observation.fill(0.0);
+            return;
+        };
+        let read = Python::attach(|py| -> PyResult<Vec<f64>> { adapter.call_method1(py, "reset", (seed,))?.extract(py) });
+        match read.and_then(|values| fill(observation, &values)) {
+            Ok(()) => {}
+            Err(error) => {
+                // `reset` cannot fail: the search learns of it at the next step.
+                self.errors.keep(error);
+                self.adapter = None;
+                observation.fill(0.0);
+            }
+        }
+    }
+
+    fn step(&mut self, action: &Action, observation: &mut [f64]) -> Result<Step, EnvError> {
+        let Some(adapter) = &self.adapter else {
+            return Err(EnvError::Failed {
+                env: self.id.clone(),
+                message: "its reset failed".into(),
+            });
+        };
+        let stepped = Python::attach(|py| -> PyResult<Step> {
+            let action = match action {
+                Action::Discrete(i) => i.into_pyobject(py)?.into_any(),
+                Action::Continuous(values) => PyList::new(py, values)?.into_any(),
+            };
+            let (values, reward, terminated, truncated): (Vec<f64>, f64, bool, bool) =
+                adapter.call_method1(py, "step", (action,))?.extract(py)?;
+            fill(observation, &values)?;
+            Ok(Step {
+                reward,
+                terminated,
+                truncated,
+            })
+        });
+        stepped.map_err(|e| self.fail(e))
+    }
+}
+
+/// Copies an observation from Python, checking its length.
+fn fill(observation: &mut [f64], values: &[f64]) -> PyResult<()> {
+    if values.len() != observation.len() {
+        return Err(pirl_error(format!(
+            "the environment observed {} values, but its observation space has {}",
+            values.len(),
+            observation.len()
+        )));
+    }
+    observation.copy_from_slice(values);
+    Ok(())
+}
+
+/// A Python callable as the oracle: from the latest observation to an action.
+struct PyOracle {
+    act: Py<PyAny>,
+    discrete: bool,
+    outputs: usize,
+    errors: FirstError,
+}
+
+impl Oracle for PyOracle {
+    fn act(&mut self, history: &History) -> Action {
+        let acted = Python::attach(|py| -> PyResult<Action> {
+            let observation = PyArray1::from_slice(py, history.latest());
+            let action = self.act.call1(py, (observation,))?;
+            if self.discrete {
+                let index: i64 = action.extract(py)?;
+                usize::try_from(index)
+                    .map(Action::Discrete)
+                    .map_err(|_| pirl_error(format!("the oracle chose action {index}")))
+            } else {
+                let values: Vec<f64> = action.extract(py)?;
+                if values.len() != self.outputs {
+                    return Err(pirl_error(format!(
+                        "the oracle gave {} outputs; the environment takes {}",
+                        values.len(),
+                        self.outputs
+                    )));
+                }
+                Ok(Action::Continuous(values))
+            }
+        });
+        acted.unwrap_or_else(|error| {
+            self.errors.keep(error);
+            if self.discrete {
+                Action::Discrete(0)
+            } else {
+                Action::Continuous(vec![0.0; self.outputs])
+            }
+        })
+    }
+}
+
+/// The search configuration of `budget` (`paper`: Table 6's; `quick`: a tenth of its
+/// episodes and templates, for environments stepped in Python; `smoke`: a pipeline check)
+/// over `sketch` with `fitter`, with `overrides` (field name to value) applied.
+fn config(budget: &str, sketch: Sketch, fitter: &str, seed: u64, overrides: Option<&Bound<'_, PyDict>>) -> PyResult<SearchConfig> {
+    let fitter = match fitter {
+        "smt" => ClassicFitter::MaxSmt,
+        "bayes" => ClassicFitter::Bayes,
+        _ => return Err(pirl_error(format!("unknown fitter `{fitter}`; known: smt, bayes"))),
+    };
+    let mut config = match budget {
+        "paper" => paper::classic(fitter, sketch, seed),
+        "quick" => SearchConfig {
+            create_episodes: 5,
+            update_episodes: 2,
+            reward_episodes: 30,
+            initial_templates: 60,
+            initial_simulated: 20,
+            pool_size: 20,
+            simulated_per_iteration: 5,
+            max_iterations: 5,
+            patience: 1,
+            ..paper::classic(fitter, sketch, seed)
+        },
+        "smoke" => SearchConfig {
+            sketch: sketch.with_max_size(16).with_max_ifs(1),
+            ..paper::classic_smoke(fitter, seed)
+        },
+        _ => return Err(pirl_error(format!("unknown budget `{budget}`; known: paper, quick, smoke"))),
+    };
+    if let Some(overrides) = overrides {
+        for (key, value) in overrides.iter() {
+            let key: String = key.extract()?;
+            let count: usize = value
+                .extract()
+                .map_err(|_| pirl_error(format!("override `{key}` must be a whole number, not {value}")))?;
+            let field = match key.as_str() {
+                "window" => &mut config.window,
+                "capacity" => &mut config.capacity,
+                "create_episodes" => &mut config.create_episodes,
+                "update_episodes" => &mut config.update_episodes,
+                "reward_episodes" => &mut config.reward_episodes,
+                "initial_templates" => &mut config.initial_templates,
+                "initial_simulated" => &mut config.initial_simulated,
+                "pool_size" => &mut config.pool_size,
+                "simulated_per_iteration" => &mut config.simulated_per_iteration,
+                "max_iterations" => &mut config.max_iterations,
+                "patience" => &mut config.patience,
+                _ => return Err(pirl_error(format!(
+                    "unknown override `{key}`; known: window, capacity, create_episodes, update_episodes, reward_episodes, initial_templates, initial_simulated, pool_size, simulated_per_iteration, max_iterations, patience"
+                ))),
+            };
+            *field = count;
+        }
+    }
+    if config.window == 0 || config.reward_episodes == 0 || config.create_episodes == 0 {
+        return Err(pirl_error("`window`, `reward_episodes` and `create_episodes` must be at least 1"));
+    }
+    Ok(config)
+}
+
+/// A sketch by name (`classic`, `pid`, `unrestricted`) or as a sketch file's text.
+fn sketch(sketch: &str) -> PyResult<Sketch> {
+    match sketch {
+        "classic" => Ok(Sketch::classic()),
+        "pid" => Ok(Sketch::pid()),
+        "unrestricted" => Ok(Sketch::unrestricted()),
+        text => Sketch::parse(text).map_err(|e| pirl_error(format!("the sketch: {e}"))),
+    }
+}
+
+/// A Python environment's shape, as the package's Python half reads it from its spaces.
+#[derive(FromPyObject)]
+#[pyo3(from_item_all)]
+pub struct Shape {
+    id: String,
+    max_steps: usize,
+    max_return: Option<f64>,
+    observation_names: Vec<String>,
+    observation_low: Vec<f64>,
+    observation_high: Vec<f64>,
+    action_names: Vec<String>,
+    action_low: Vec<f64>,
+    action_high: Vec<f64>,
+    continuous: bool,
+}
+
+/// What a search returns to Python: the program, the rounded program, its score, why it
+/// stopped, and every step.
+#[pyclass(module = "pirl._pirl", frozen, get_all)]
+pub struct SearchResult {
+    /// The best program, simplified.
+    program: Program,
+    /// It with its constants rounded for a reader (as good by the objective).
+    rounded: Program,
+    /// Its score by the objective on the search's reward episodes.
+    reward: f64,
+    /// Why the search ended: `budget`, `patience`, `ceiling` or `interrupted`.
+    stop: String,
+    /// Every step, as dicts of `iteration`, `histories`, `candidates`, `distance`, `program`
+    /// and `reward`.
+    log: Vec<Py<PyDict>>,
+}
+
+fn step_dict<'py>(py: Python<'py>, step: &Iteration) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("iteration", step.iteration)?;
+    d.set_item("histories", step.histories)?;
+    d.set_item("candidates", step.candidates)?;
+    d.set_item("distance", step.distance)?;
+    d.set_item("program", &step.program)?;
+    d.set_item("reward", step.reward)?;
+    Ok(d)
+}
+
+/// Runs NDPS: on pirl environment `env` (an id, with `options`), or on the Python
+/// environments `make_adapter` makes (with `shape`); imitating `oracle`; over `sketch` with
+/// `fitter` on `budget` (with `overrides`), seeded by `seed`; `on_iteration` sees every step
+/// as a dict and stops the search by returning `False`.
+#[pyfunction]
+#[pyo3(signature = (env, oracle, shape=None, options=None, sketch_name="classic", fitter="smt", budget="quick", seed=0, overrides=None, on_iteration=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn search(
+    py: Python<'_>,
+    env: &Bound<'_, PyAny>,
+    oracle: Py<PyAny>,
+    shape: Option<Shape>,
+    options: Option<&Bound<'_, PyDict>>,
+    sketch_name: &str,
+    fitter: &str,
+    budget: &str,
+    seed: u64,
+    overrides: Option<&Bound<'_, PyDict>>,
+    on_iteration: Option<Py<PyAny>>,
+) -> PyResult<SearchResult> {
+    let config = config(budget, sketch(sketch_name)?, fitter, seed, overrides)?;
+    let errors = FirstError::default();
+    let factory: Box<dyn EnvFactory + Send> = match &shape {
+        None => Box::new(env_spec(&env.extract::<String>()?, options)?),
+        Some(shape) => {
+            let observations =
+                BoxSpace::new(shape.observation_names.clone(), shape.observation_low.clone(), shape.observation_high.clone())
+                    .map_err(|e| pirl_error(format!("the observation space: {e}")))?;
+            let actions = if shape.continuous {
+                BoxSpace::new(shape.action_names.clone(), shape.action_low.clone(), shape.action_high.clone()).map(ActionSpace::Continuous)
+            } else {
+                ActionSpace::discrete(shape.action_names.clone())
+            }
+            .map_err(|e| pirl_error(format!("the action space: {e}")))?;
+            let make = env.clone().unbind();
+            let (id, errors) = (shape.id.clone(), errors.clone());
+            let factory = env_factory(shape.id.clone(), shape.max_steps, move || {
+                let adapter = Python::attach(|py| make.call0(py)).map_err(|e| errors.keep(e)).ok();
+                PyEnv {
+                    id: id.clone(),
+                    adapter,
+                    observations: observations.clone(),
+                    actions: actions.clone(),
+                    errors: errors.clone(),
+                }
+            });
+            match shape.max_return {
+                Some(max) => Box::new(factory.with_max_return(max)),
+                None => Box::new(factory),
+            }
+        }
+    };
+    let probe = factory.make();
+    let mut oracle = PyOracle {
+        act: oracle,
+        discrete: matches!(probe.action_space(), ActionSpace::Discrete { .. }),
+        outputs: probe.action_space().outputs(),
+        errors: errors.clone(),
+    };
+    drop(probe);
+    // A Python oracle has no Q-values to weigh mismatches by.
+    let config = SearchConfig {
+        weighting: Weighting::Uniform,
+        ..config
+    };
+    let (found, signal) = run_watching_signals(py, |hook_errors| {
+        let mut runner = Runner::new(config);
+        if let Some(hook) = &on_iteration {
+            runner = runner.with_hook(move |step| {
+                // `False` stops the search; anything else (`None` included) lets it go on.
+                let go_on = Python::attach(|py| -> PyResult<bool> {
+                    let answer = hook.call1(py, (step_dict(py, step)?,))?;
+                    Ok(!answer.bind(py).is(PyBool::new(py, false).as_any()))
+                });
+                match go_on {
+                    Ok(true) => ControlFlow::Continue(()),
+                    Ok(false) => ControlFlow::Break(()),
+                    Err(error) => {
+                        hook_errors.keep(error);
+                        ControlFlow::Break(())
+                    }
+                }
+            });
+        }
+        runner.run(factory.as_ref(), &mut oracle)
+    }, &errors)?;
+    if let Some(error) = errors.take() {
+        return Err(error);
+    }
+    let found: Found = match (found, signal) {
+        (Ok(found), _) => found,
+        // Interrupted before it had a program: the signal's own exception, as Python expects.
+        (Err(_), Some(signal)) => return Err(signal),
+        (Err(error), None) => return Err(pirl_error(error)),
+    };
+    let log = found
+        .log
+        .iter()
+        .map(|step| step_dict(py, step).map(Bound::unbind))
+        .collect::<PyResult<_>>()?;
+    let stop = match found.stop {
+        StopReason::Budget => "budget",
+        StopReason::Patience => "patience",
+        StopReason::Ceiling => "ceiling",
+        StopReason::Interrupted => "interrupted",
+    };
+    Ok(SearchResult {
+        program: Program::from(found.program),
+        rounded: Program::from(found.rounded.program),
+        reward: found.reward,
+        stop: stop.to_string(),
+        log,
+    })
+}
+
+/// Runs `work` on a thread of its own without the interpreter's lock, while this thread
+/// checks for signals every 100 ms: a `KeyboardInterrupt` asks the work to stop (through
+/// `pirl_core::stop`, which the search polls) and waits for it; the signal's exception comes
+/// back beside the work's result. The stop request is withdrawn once the work has returned,
+/// so the session can search again.
+fn run_watching_signals<T: Send>(
+    py: Python<'_>,
+    work: impl FnOnce(&FirstError) -> T + Send,
+    errors: &FirstError,
+) -> PyResult<(T, Option<PyErr>)> {
+    let (done, finished) = mpsc::channel();
+    let (result, signal) = std::thread::scope(|scope| {
+        scope.spawn(move || {
+            let _ = done.send(work(errors));
+        });
+        py.detach(move || {
+            let mut signal = None;
+            loop {
+                match finished.recv_timeout(Duration::from_millis(100)) {
+                    Ok(result) => return (Some(result), signal),
+                    Err(mpsc::RecvTimeoutError::Disconnected) => return (None, signal),
+                    Err(mpsc::RecvTimeoutError::Timeout) if signal.is_none() => {
+                        if let Err(raised) = Python::attach(|py| py.check_signals()) {
+                            signal = Some(raised);
+                            stop::request();
+                        }
+                    }
+                    Err(mpsc::RecvTimeoutError::Timeout) => {}
+                }
+            }
+        })
+    });
+    stop::clear();
+    let result = result.ok_or_else(|| pirl_error("the search failed inside pirl (a panic): please report it"))?;
+    Ok((result, signal))
+}
