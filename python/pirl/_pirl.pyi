@@ -1,6 +1,6 @@
 """Type stubs of ``pirl._pirl``, the package's native module (see ``crates/pirl-py``)."""
 
-from typing import Any, Optional, Sequence
+from typing import Any, Callable, Optional, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -93,3 +93,91 @@ def evaluate(
 def episode_seed(seed: int, i: int) -> int: ...
 def env_ids() -> list[str]: ...
 def catalog_json(what: str, id: Optional[str] = None) -> str: ...
+
+class SearchResult:
+    """What a search found: the program, the rounded program, its score, why it stopped, and
+    every step."""
+
+    @property
+    def program(self) -> Program: ...
+    @property
+    def rounded(self) -> Program: ...
+    @property
+    def reward(self) -> float: ...
+    @property
+    def stop(self) -> str: ...
+    @property
+    def log(self) -> list[dict[str, Any]]: ...
+
+def search(
+    env: Any,
+    oracle: Any,
+    shape: Optional[dict[str, Any]] = None,
+    options: Optional[dict[str, Any]] = None,
+    sketch_name: str = "classic",
+    fitter: str = "smt",
+    budget: str = "quick",
+    seed: int = 0,
+    overrides: Optional[dict[str, int]] = None,
+    on_iteration: Optional[Callable[[dict[str, Any]], Optional[bool]]] = None,
+) -> SearchResult: ...
+
+class NeuralOracle:
+    """A trained network, called on an observation for its greedy action."""
+
+    def __call__(self, observation: npt.ArrayLike) -> Union[int, npt.NDArray[np.float64]]: ...
+    def q_values(self, observation: npt.ArrayLike) -> Optional[npt.NDArray[np.float32]]: ...
+    @property
+    def env(self) -> str: ...
+    @property
+    def algo(self) -> str: ...
+    @property
+    def seed(self) -> int: ...
+    @property
+    def steps(self) -> int: ...
+    @property
+    def evaluation(self) -> Optional[dict[str, float]]: ...
+    @property
+    def curve(self) -> list[dict[str, float]]: ...
+    def save(self, dir: str) -> None: ...
+
+def train_oracle(
+    env: str,
+    dir: str,
+    algo: Optional[str] = None,
+    config: Optional[str] = None,
+    steps: Optional[int] = None,
+    seed: int = 0,
+    track: Optional[str] = None,
+    resume: bool = False,
+    checkpoint_every: int = 10_000,
+) -> NeuralOracle: ...
+def load_oracle(dir: str) -> NeuralOracle: ...
+
+class Verification:
+    """What verification found."""
+
+    @property
+    def proved(self) -> bool: ...
+    @property
+    def contradictory(self) -> bool: ...
+    @property
+    def sensors(self) -> list[str]: ...
+    @property
+    def window(self) -> int: ...
+    @property
+    def goals(self) -> list[dict[str, Any]]: ...
+    @property
+    def bounds(self) -> list[dict[str, Any]]: ...
+    @property
+    def smoothness(self) -> list[dict[str, Any]]: ...
+
+def verify(
+    program: Program,
+    property: Optional[str] = None,
+    env: Optional[str] = None,
+    sensors: Optional[Sequence[str]] = None,
+    bounds: bool = False,
+    smoothness: bool = False,
+    timeout: float = 10.0,
+) -> Verification: ...

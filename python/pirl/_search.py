@@ -35,10 +35,14 @@ class _Adapter:
         return values, float(reward), bool(terminated), bool(truncated)
 
 
-def _oracle(oracle: Oracle, discrete: bool, dtype: Any) -> Callable[[np.ndarray], Any]:
+def _oracle(oracle: Oracle, discrete: bool, dtype: Any) -> Any:
     """The oracle as the search calls it: a float64 observation in (cast to the
     environment's dtype), a whole number or a list of floats out. An object with ``predict``
-    (a Stable-Baselines3 model) is asked for its deterministic action."""
+    (a Stable-Baselines3 model) is asked for its deterministic action; a ``NeuralOracle``
+    goes to the search as it is."""
+    if isinstance(oracle, _pirl.NeuralOracle):
+        # pirl's own network: the search calls it in Rust, with its Q-values.
+        return oracle
     if hasattr(oracle, "predict"):
         model = oracle
 
@@ -128,8 +132,9 @@ def search(
         env: a pirl environment's id (stepped in Rust, with ``options``), a Gymnasium
             environment (copied for each worker thread: made again from its spec, or
             deep-copied), or a function that makes one.
-        oracle: a callable from an observation to an action, or a model with ``predict``
-            (Stable-Baselines3's), asked for its deterministic action.
+        oracle: a callable from an observation to an action, a model with ``predict``
+            (Stable-Baselines3's), asked for its deterministic action, or a
+            ``NeuralOracle`` (``train_oracle``, ``load_oracle``), imitated in Rust.
         sketch: ``classic`` (the paper's classic-control sketch), ``pid``, ``unrestricted``,
             or a sketch file's text.
         fitter: ``smt`` (MaxSMT with Z3, NDPS-SMT) or ``bayes`` (Bayesian optimisation).

@@ -10,10 +10,10 @@ use crate::{InputError, Interrupted};
 use anyhow::Context;
 use pirl_core::EnvFactory;
 use pirl_envs::{EnvOptions, EnvSpec};
-use pirl_lang::ast::Node;
-use pirl_lang::{parse_program, Program, SensorRef, Seq};
+use pirl_lang::{parse_program, Program};
 use pirl_smt::{
-    bounds, contradictory, prove, smoothness, Extremum, Outcome, Property, Range, Subject, Term, Verdict,
+    bounds, contradictory, prove, sensors_read, smoothness, Extremum, Outcome, Property, Range, Subject,
+    Verdict,
 };
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -186,37 +186,15 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     }
 }
 
-/// The sensors the program and the property read, in the environment's channel order where
-/// the environment is known (all of its channels if they name one by position), else in the
-/// order they are first named.
+/// The sensors the program and the property read, in the channel order of the environment
+/// (`--env`, else the header's) where pirl has it.
 fn sensors(
     env: Option<&str>,
     program: &Program,
     property: &Property,
     name: &str,
 ) -> anyhow::Result<Vec<String>> {
-    let mut named: Vec<String> = Vec::new();
-    let mut by_position = None;
-    let mut note = |sensor: &SensorRef| match sensor {
-        SensorRef::Name(n) if !named.iter().any(|m| m.eq_ignore_ascii_case(n)) => named.push(n.clone()),
-        SensorRef::Name(_) => {}
-        SensorRef::Index(i) => by_position = by_position.or(Some(*i)),
-    };
-    for output in &program.outputs {
-        output.body.visit(&mut |node| {
-            if let Node::Seq(Seq::Sensor(sensor)) = node {
-                note(sensor);
-            }
-        });
-    }
-    for statement in property.assumptions.iter().chain(&property.goals) {
-        statement.formula.visit_terms(&mut |term| {
-            if let Term::Reading { sensor, .. } = term {
-                note(sensor);
-            }
-        });
-    }
-    let known = match env.or(program.header.env.as_deref()) {
+    let channels = match env.or(program.header.env.as_deref()) {
         Some(id) => match EnvSpec::new(id, &EnvOptions::default()) {
             Ok(spec) => Some(spec.make().observation_space().names().to_vec()),
             Err(e) if env.is_some() => return Err(InputError(e.to_string()).into()),
@@ -225,18 +203,8 @@ fn sensors(
         },
         None => None,
     };
-    match (known, by_position) {
-        (Some(all), Some(_)) => Ok(all),
-        (Some(all), None) => Ok(all
-            .into_iter()
-            .filter(|s| named.iter().any(|n| n.eq_ignore_ascii_case(s)))
-            .collect()),
-        (None, Some(i)) => Err(InputError(format!(
-            "{name}: `h{i}` names a sensor by position; say which environment with --env"
-        ))
-        .into()),
-        (None, None) => Ok(named),
-    }
+    sensors_read(program, property, channels.as_deref())
+        .map_err(|e| InputError(format!("{name}: {e} with --env")).into())
 }
 
 fn save_counterexamples(dir: &Path, sensors: &[String], verdicts: &[Verdict]) -> anyhow::Result<()> {

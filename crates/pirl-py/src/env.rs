@@ -16,7 +16,7 @@ use std::sync::Mutex;
 /// Gymnasium's `info`, and every other environment behind the trait.
 pub enum Holder {
     /// `Racing-v0`.
-    Race(TimeLimit<Racing>),
+    Race(Box<TimeLimit<Racing>>),
     /// Any other environment.
     Other(Box<dyn Env>),
 }
@@ -25,7 +25,7 @@ impl Holder {
     /// A fresh environment of `spec`.
     pub fn new(spec: &EnvSpec) -> Self {
         match spec.make_race() {
-            Some(race) => Self::Race(race),
+            Some(race) => Self::Race(Box::new(race)),
             None => Self::Other(spec.make()),
         }
     }
@@ -33,7 +33,7 @@ impl Holder {
     /// The environment.
     pub fn env(&mut self) -> &mut dyn Env {
         match self {
-            Self::Race(race) => race,
+            Self::Race(race) => race.as_mut(),
             Self::Other(env) => env.as_mut(),
         }
     }
@@ -60,7 +60,10 @@ pub fn read_action(space: &ActionSpace, action: &Bound<'_, PyAny>) -> PyResult<A
     match space {
         ActionSpace::Discrete { names } => {
             let index: i64 = action.extract().map_err(|_| {
-                StepError::new_err(format!("the action must be a whole number 0..{}, not {action}", names.len()))
+                StepError::new_err(format!(
+                    "the action must be a whole number 0..{}, not {action}",
+                    names.len()
+                ))
             })?;
             usize::try_from(index)
                 .ok()
@@ -70,7 +73,11 @@ pub fn read_action(space: &ActionSpace, action: &Bound<'_, PyAny>) -> PyResult<A
         }
         ActionSpace::Continuous(bounds) => {
             let values: Vec<f64> = action.extract().map_err(|_| {
-                StepError::new_err(format!("the action must be {} floats ({}), not {action}", bounds.dim(), bounds.names().join(", ")))
+                StepError::new_err(format!(
+                    "the action must be {} floats ({}), not {action}",
+                    bounds.dim(),
+                    bounds.names().join(", ")
+                ))
             })?;
             if values.len() != bounds.dim() {
                 return Err(StepError::new_err(format!(
@@ -212,12 +219,24 @@ impl NativeEnv {
 
     /// Applies `action`: returns the observation, the reward, and whether the episode
     /// terminated or was truncated.
-    fn step<'py>(&self, py: Python<'py>, action: &Bound<'py, PyAny>) -> PyResult<(Bound<'py, PyAny>, f64, bool, bool)> {
+    fn step<'py>(
+        &self,
+        py: Python<'py>,
+        action: &Bound<'py, PyAny>,
+    ) -> PyResult<(Bound<'py, PyAny>, f64, bool, bool)> {
         let action = read_action(&self.actions, action)?;
         let mut state = self.lock()?;
         let (holder, observation) = &mut *state;
-        let step: Step = holder.env().step(&action, observation).map_err(|e| StepError::new_err(e.to_string()))?;
-        Ok((self.observation(py, observation), step.reward, step.terminated, step.truncated))
+        let step: Step = holder
+            .env()
+            .step(&action, observation)
+            .map_err(|e| StepError::new_err(e.to_string()))?;
+        Ok((
+            self.observation(py, observation),
+            step.reward,
+            step.terminated,
+            step.truncated,
+        ))
     }
 
     /// For a race, every SCR reading of the last step (SCR's names and units) and the race so
@@ -230,7 +249,9 @@ impl NativeEnv {
 
 impl NativeEnv {
     fn lock(&self) -> PyResult<std::sync::MutexGuard<'_, (Holder, Vec<f64>)>> {
-        self.state.lock().map_err(|_| pirl_error("the environment was left broken by an earlier error"))
+        self.state
+            .lock()
+            .map_err(|_| pirl_error("the environment was left broken by an earlier error"))
     }
 
     fn observation<'py>(&self, py: Python<'py>, observation: &[f64]) -> Bound<'py, PyAny> {

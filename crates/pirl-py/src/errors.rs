@@ -5,8 +5,18 @@ use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-create_exception!(pirl, PirlError, PyValueError, "Bad input to pirl: the message says what and where.");
-create_exception!(pirl, ParseError, PirlError, "A program's text does not parse: the message gives the line and column.");
+create_exception!(
+    pirl,
+    PirlError,
+    PyValueError,
+    "Bad input to pirl: the message says what and where."
+);
+create_exception!(
+    pirl,
+    ParseError,
+    PirlError,
+    "A program's text does not parse: the message gives the line and column."
+);
 create_exception!(pirl, BindError, PirlError, "A program cannot act in an environment: it reads a sensor the environment lacks, or its outputs are not the environment's actions.");
 create_exception!(pirl, StepError, PirlError, "An environment refused a step: an action outside its action space, or a step before `reset` or after the episode ended.");
 

@@ -22,7 +22,9 @@ pub fn env_options(options: Option<&Bound<'_, PyDict>>) -> PyResult<EnvOptions> 
         }
         let wrong = |kind: &str| pirl_error(format!("option `{key}` must be {kind}, not {value}"));
         match key.as_str() {
-            "max_steps" => read.max_steps = Some(value.extract().map_err(|_| wrong("a positive whole number"))?),
+            "max_steps" => {
+                read.max_steps = Some(value.extract().map_err(|_| wrong("a positive whole number"))?)
+            }
             "track" => read.track = Some(value.extract().map_err(|_| wrong("a track's name or file"))?),
             "laps" => read.laps = Some(value.extract().map_err(|_| wrong("a positive whole number"))?),
             "brake" => read.brake = Some(value.extract().map_err(|_| wrong("True or False"))?),

@@ -17,6 +17,13 @@ pub struct Program {
     program: pirl_lang::Program,
 }
 
+impl Program {
+    /// The program itself.
+    pub fn inner(&self) -> &pirl_lang::Program {
+        &self.program
+    }
+}
+
 impl From<pirl_lang::Program> for Program {
     fn from(program: pirl_lang::Program) -> Self {
         Self { program }
@@ -39,7 +46,11 @@ impl Program {
         let style = match style {
             "paper" => Style::Paper,
             "appendix" => Style::Appendix,
-            _ => return Err(pirl_error(format!("unknown style `{style}`; known: paper, appendix"))),
+            _ => {
+                return Err(pirl_error(format!(
+                    "unknown style `{style}`; known: paper, appendix"
+                )))
+            }
         };
         Ok(self.program.to_text(style))
     }
@@ -106,10 +117,16 @@ impl NativePolicy {
     /// a continuous one.
     #[new]
     #[pyo3(signature = (program, observation_names, action_names, continuous))]
-    fn new(program: &Program, observation_names: Vec<String>, action_names: Vec<String>, continuous: bool) -> PyResult<Self> {
+    fn new(
+        program: &Program,
+        observation_names: Vec<String>,
+        action_names: Vec<String>,
+        continuous: bool,
+    ) -> PyResult<Self> {
         let unbounded = |n: usize| (vec![f64::NEG_INFINITY; n], vec![f64::INFINITY; n]);
         let (low, high) = unbounded(observation_names.len());
-        let observation = BoxSpace::new(observation_names, low, high).map_err(|e| BindError::new_err(format!("observation: {e}")))?;
+        let observation = BoxSpace::new(observation_names, low, high)
+            .map_err(|e| BindError::new_err(format!("observation: {e}")))?;
         let actions = if continuous {
             let (low, high) = unbounded(action_names.len());
             BoxSpace::new(action_names, low, high).map(ActionSpace::Continuous)
@@ -117,7 +134,8 @@ impl NativePolicy {
             ActionSpace::discrete(action_names)
         }
         .map_err(|e| BindError::new_err(format!("actions: {e}")))?;
-        let policy = ProgramPolicy::new(&program.program, &observation, &actions).map_err(|e| BindError::new_err(explain(&e, observation.names())))?;
+        let policy = ProgramPolicy::new(&program.program, &observation, &actions)
+            .map_err(|e| BindError::new_err(explain(&e, observation.names())))?;
         let history = History::new(observation.dim(), policy.window());
         Ok(Self {
             sensors: observation.dim(),
@@ -174,7 +192,9 @@ impl NativePolicy {
 
 impl NativePolicy {
     fn lock(&self) -> PyResult<std::sync::MutexGuard<'_, PolicyState>> {
-        self.state.lock().map_err(|_| pirl_error("the policy was left broken by an earlier error"))
+        self.state
+            .lock()
+            .map_err(|_| pirl_error("the policy was left broken by an earlier error"))
     }
 }
 
@@ -215,7 +235,10 @@ pub fn evaluate<'py>(
     let played = played.map_err(pirl_error)?;
     let stats = ReturnStats::of(&played).expect("at least one episode");
     let result = PyDict::new(py);
-    result.set_item("returns", played.iter().map(|e| e.total_reward).collect::<Vec<_>>())?;
+    result.set_item(
+        "returns",
+        played.iter().map(|e| e.total_reward).collect::<Vec<_>>(),
+    )?;
     result.set_item("lengths", played.iter().map(|e| e.length).collect::<Vec<_>>())?;
     result.set_item("mean", stats.mean)?;
     result.set_item("std", stats.std)?;

@@ -12,37 +12,19 @@
 
 use crate::errors::pirl_error;
 use crate::options::env_spec;
+use crate::oracle::NeuralOracle;
 use crate::program::Program;
+use crate::signals::{run_watching_signals, FirstError};
 use numpy::PyArray1;
-use pirl_core::{env_factory, stop, Action, ActionSpace, BoxSpace, Env, EnvError, EnvFactory, History, Oracle, Step};
+use pirl_core::{
+    env_factory, Action, ActionSpace, BoxSpace, Env, EnvError, EnvFactory, History, Oracle, Step,
+};
 use pirl_lang::Sketch;
 use pirl_ndps::paper::{self, ClassicFitter};
 use pirl_ndps::{Found, Iteration, Runner, SearchConfig, StopReason, Weighting};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyList};
 use std::ops::ControlFlow;
-use std::sync::{mpsc, Arc, Mutex};
-use std::time::Duration;
-
-/// The first Python exception of a search, kept to be raised again once it has stopped.
-#[derive(Clone, Default)]
-struct FirstError(Arc<Mutex<Option<PyErr>>>);
-
-impl FirstError {
-    /// Keeps `error` if it is the first, and asks the search to stop.
-    fn keep(&self, error: PyErr) -> String {
-        let message = Python::attach(|py| error.value(py).to_string());
-        if let Ok(mut first) = self.0.lock() {
-            first.get_or_insert(error);
-        }
-        stop::request();
-        message
-    }
-
-    fn take(&self) -> Option<PyErr> {
-        self.0.lock().ok().and_then(|mut first| first.take())
-    }
-}
 
 /// A Python environment behind its adapter, as a pirl environment.
 struct PyEnv {
@@ -80,7 +62,9 @@ impl Env for PyEnv {
             observation.fill(0.0);
             return;
         };
-        let read = Python::attach(|py| -> PyResult<Vec<f64>> { adapter.call_method1(py, "reset", (seed,))?.extract(py) });
+        let read = Python::attach(|py| -> PyResult<Vec<f64>> {
+            adapter.call_method1(py, "reset", (seed,))?.extract(py)
+        });
         match read.and_then(|values| fill(observation, &values)) {
             Ok(()) => {}
             Err(error) => {
@@ -174,11 +158,21 @@ impl Oracle for PyOracle {
 /// The search configuration of `budget` (`paper`: Table 6's; `quick`: a tenth of its
 /// episodes and templates, for environments stepped in Python; `smoke`: a pipeline check)
 /// over `sketch` with `fitter`, with `overrides` (field name to value) applied.
-fn config(budget: &str, sketch: Sketch, fitter: &str, seed: u64, overrides: Option<&Bound<'_, PyDict>>) -> PyResult<SearchConfig> {
+fn config(
+    budget: &str,
+    sketch: Sketch,
+    fitter: &str,
+    seed: u64,
+    overrides: Option<&Bound<'_, PyDict>>,
+) -> PyResult<SearchConfig> {
     let fitter = match fitter {
         "smt" => ClassicFitter::MaxSmt,
         "bayes" => ClassicFitter::Bayes,
-        _ => return Err(pirl_error(format!("unknown fitter `{fitter}`; known: smt, bayes"))),
+        _ => {
+            return Err(pirl_error(format!(
+                "unknown fitter `{fitter}`; known: smt, bayes"
+            )))
+        }
     };
     let mut config = match budget {
         "paper" => paper::classic(fitter, sketch, seed),
@@ -198,7 +192,11 @@ fn config(budget: &str, sketch: Sketch, fitter: &str, seed: u64, overrides: Opti
             sketch: sketch.with_max_size(16).with_max_ifs(1),
             ..paper::classic_smoke(fitter, seed)
         },
-        _ => return Err(pirl_error(format!("unknown budget `{budget}`; known: paper, quick, smoke"))),
+        _ => {
+            return Err(pirl_error(format!(
+                "unknown budget `{budget}`; known: paper, quick, smoke"
+            )))
+        }
     };
     if let Some(overrides) = overrides {
         for (key, value) in overrides.iter() {
@@ -226,7 +224,9 @@ fn config(budget: &str, sketch: Sketch, fitter: &str, seed: u64, overrides: Opti
         }
     }
     if config.window == 0 || config.reward_episodes == 0 || config.create_episodes == 0 {
-        return Err(pirl_error("`window`, `reward_episodes` and `create_episodes` must be at least 1"));
+        return Err(pirl_error(
+            "`window`, `reward_episodes` and `create_episodes` must be at least 1",
+        ));
     }
     Ok(config)
 }
@@ -310,11 +310,19 @@ pub fn search(
     let factory: Box<dyn EnvFactory + Send> = match &shape {
         None => Box::new(env_spec(&env.extract::<String>()?, options)?),
         Some(shape) => {
-            let observations =
-                BoxSpace::new(shape.observation_names.clone(), shape.observation_low.clone(), shape.observation_high.clone())
-                    .map_err(|e| pirl_error(format!("the observation space: {e}")))?;
+            let observations = BoxSpace::new(
+                shape.observation_names.clone(),
+                shape.observation_low.clone(),
+                shape.observation_high.clone(),
+            )
+            .map_err(|e| pirl_error(format!("the observation space: {e}")))?;
             let actions = if shape.continuous {
-                BoxSpace::new(shape.action_names.clone(), shape.action_low.clone(), shape.action_high.clone()).map(ActionSpace::Continuous)
+                BoxSpace::new(
+                    shape.action_names.clone(),
+                    shape.action_low.clone(),
+                    shape.action_high.clone(),
+                )
+                .map(ActionSpace::Continuous)
             } else {
                 ActionSpace::discrete(shape.action_names.clone())
             }
@@ -322,7 +330,9 @@ pub fn search(
             let make = env.clone().unbind();
             let (id, errors) = (shape.id.clone(), errors.clone());
             let factory = env_factory(shape.id.clone(), shape.max_steps, move || {
-                let adapter = Python::attach(|py| make.call0(py)).map_err(|e| errors.keep(e)).ok();
+                let adapter = Python::attach(|py| make.call0(py))
+                    .map_err(|e| errors.keep(e))
+                    .ok();
                 PyEnv {
                     id: id.clone(),
                     adapter,
@@ -338,19 +348,28 @@ pub fn search(
         }
     };
     let probe = factory.make();
-    let mut oracle = PyOracle {
-        act: oracle,
-        discrete: matches!(probe.action_space(), ActionSpace::Discrete { .. }),
-        outputs: probe.action_space().outputs(),
-        errors: errors.clone(),
-    };
+    let (mut oracle, weighting): (Box<dyn Oracle + Send>, Weighting) =
+        match oracle.bind(py).cast::<NeuralOracle>() {
+            Ok(native) => {
+                let native = native.get();
+                native.fits(probe.observation_space().dim(), probe.action_space())?;
+                (Box::new(native.policy()), config.weighting)
+            }
+            // A Python oracle has no Q-values to weigh mismatches by.
+            Err(_) => (
+                Box::new(PyOracle {
+                    act: oracle,
+                    discrete: matches!(probe.action_space(), ActionSpace::Discrete { .. }),
+                    outputs: probe.action_space().outputs(),
+                    errors: errors.clone(),
+                }),
+                Weighting::Uniform,
+            ),
+        };
     drop(probe);
-    // A Python oracle has no Q-values to weigh mismatches by.
-    let config = SearchConfig {
-        weighting: Weighting::Uniform,
-        ..config
-    };
-    let (found, signal) = run_watching_signals(py, |hook_errors| {
+    let config = SearchConfig { weighting, ..config };
+    let hook_errors = errors.clone();
+    let (found, signal) = run_watching_signals(py, move || {
         let mut runner = Runner::new(config);
         if let Some(hook) = &on_iteration {
             runner = runner.with_hook(move |step| {
@@ -369,8 +388,8 @@ pub fn search(
                 }
             });
         }
-        runner.run(factory.as_ref(), &mut oracle)
-    }, &errors)?;
+        runner.run(factory.as_ref(), oracle.as_mut())
+    })?;
     if let Some(error) = errors.take() {
         return Err(error);
     }
@@ -398,41 +417,4 @@ pub fn search(
         stop: stop.to_string(),
         log,
     })
-}
-
-/// Runs `work` on a thread of its own without the interpreter's lock, while this thread
-/// checks for signals every 100 ms: a `KeyboardInterrupt` asks the work to stop (through
-/// `pirl_core::stop`, which the search polls) and waits for it; the signal's exception comes
-/// back beside the work's result. The stop request is withdrawn once the work has returned,
-/// so the session can search again.
-fn run_watching_signals<T: Send>(
-    py: Python<'_>,
-    work: impl FnOnce(&FirstError) -> T + Send,
-    errors: &FirstError,
-) -> PyResult<(T, Option<PyErr>)> {
-    let (done, finished) = mpsc::channel();
-    let (result, signal) = std::thread::scope(|scope| {
-        scope.spawn(move || {
-            let _ = done.send(work(errors));
-        });
-        py.detach(move || {
-            let mut signal = None;
-            loop {
-                match finished.recv_timeout(Duration::from_millis(100)) {
-                    Ok(result) => return (Some(result), signal),
-                    Err(mpsc::RecvTimeoutError::Disconnected) => return (None, signal),
-                    Err(mpsc::RecvTimeoutError::Timeout) if signal.is_none() => {
-                        if let Err(raised) = Python::attach(|py| py.check_signals()) {
-                            signal = Some(raised);
-                            stop::request();
-                        }
-                    }
-                    Err(mpsc::RecvTimeoutError::Timeout) => {}
-                }
-            }
-        })
-    });
-    stop::clear();
-    let result = result.ok_or_else(|| pirl_error("the search failed inside pirl (a panic): please report it"))?;
-    Ok((result, signal))
 }

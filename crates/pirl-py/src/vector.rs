@@ -137,7 +137,12 @@ impl NativeVecEnv {
         &self,
         py: Python<'py>,
         actions: &Bound<'py, PyAny>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<bool>>, Bound<'py, PyArray1<bool>>)> {
+    ) -> PyResult<(
+        Bound<'py, PyAny>,
+        Bound<'py, PyArray1<f64>>,
+        Bound<'py, PyArray1<bool>>,
+        Bound<'py, PyArray1<bool>>,
+    )> {
         let mut state = self.lock()?;
         let (slots, started) = &mut *state;
         if !*started {
@@ -147,16 +152,25 @@ impl NativeVecEnv {
         let parallel = self.parallel;
         let outcomes: Vec<Result<(f64, bool, bool), EnvError>> = py.detach(|| {
             if parallel {
-                slots.par_iter_mut().zip(&actions).map(|(slot, a)| slot.advance(a)).collect()
+                slots
+                    .par_iter_mut()
+                    .zip(&actions)
+                    .map(|(slot, a)| slot.advance(a))
+                    .collect()
             } else {
-                slots.iter_mut().zip(&actions).map(|(slot, a)| slot.advance(a)).collect()
+                slots
+                    .iter_mut()
+                    .zip(&actions)
+                    .map(|(slot, a)| slot.advance(a))
+                    .collect()
             }
         });
         let mut rewards = Vec::with_capacity(slots.len());
         let mut terminated = Vec::with_capacity(slots.len());
         let mut truncated = Vec::with_capacity(slots.len());
         for (i, outcome) in outcomes.into_iter().enumerate() {
-            let (reward, term, trunc) = outcome.map_err(|e| StepError::new_err(format!("environment {i}: {e}")))?;
+            let (reward, term, trunc) =
+                outcome.map_err(|e| StepError::new_err(format!("environment {i}: {e}")))?;
             rewards.push(reward);
             terminated.push(term);
             truncated.push(trunc);
@@ -179,7 +193,9 @@ impl NativeVecEnv {
             if n == envs {
                 Ok(())
             } else {
-                Err(StepError::new_err(format!("{n} actions for {envs} environments: give one per environment")))
+                Err(StepError::new_err(format!(
+                    "{n} actions for {envs} environments: give one per environment"
+                )))
             }
         };
         match &self.actions {
@@ -192,9 +208,16 @@ impl NativeVecEnv {
                         .iter()
                         .enumerate()
                         .map(|(i, &a)| {
-                            usize::try_from(a).ok().filter(|&a| a < names.len()).map(Action::Discrete).ok_or_else(|| {
-                                StepError::new_err(format!("environment {i}: action {a} is not one of 0..{}", names.len()))
-                            })
+                            usize::try_from(a)
+                                .ok()
+                                .filter(|&a| a < names.len())
+                                .map(Action::Discrete)
+                                .ok_or_else(|| {
+                                    StepError::new_err(format!(
+                                        "environment {i}: action {a} is not one of 0..{}",
+                                        names.len()
+                                    ))
+                                })
                         })
                         .collect();
                 }
@@ -212,7 +235,11 @@ impl NativeVecEnv {
                             view.ncols()
                         )));
                     }
-                    return Ok(view.rows().into_iter().map(|row| Action::Continuous(row.to_vec())).collect());
+                    return Ok(view
+                        .rows()
+                        .into_iter()
+                        .map(|row| Action::Continuous(row.to_vec()))
+                        .collect());
                 }
             }
         }
@@ -220,12 +247,17 @@ impl NativeVecEnv {
         count(rows.len())?;
         rows.iter()
             .enumerate()
-            .map(|(i, row)| read_action(&self.actions, row).map_err(|e| StepError::new_err(format!("environment {i}: {}", e.value(py)))))
+            .map(|(i, row)| {
+                read_action(&self.actions, row)
+                    .map_err(|e| StepError::new_err(format!("environment {i}: {}", e.value(py))))
+            })
             .collect()
     }
 
     fn lock(&self) -> PyResult<std::sync::MutexGuard<'_, (Vec<Slot>, bool)>> {
-        self.state.lock().map_err(|_| pirl_error("the environments were left broken by an earlier error"))
+        self.state
+            .lock()
+            .map_err(|_| pirl_error("the environments were left broken by an earlier error"))
     }
 
     /// The observations as one `(num_envs, dim)` array, filled where NumPy will keep it.
@@ -233,7 +265,9 @@ impl NativeVecEnv {
         let shape = [slots.len(), self.dim];
         let rows = slots.iter().flat_map(|s| s.observation.iter().copied());
         Ok(if self.float32 {
-            PyArray1::from_vec(py, rows.map(|v| v as f32).collect()).reshape(shape)?.into_any()
+            PyArray1::from_vec(py, rows.map(|v| v as f32).collect())
+                .reshape(shape)?
+                .into_any()
         } else {
             PyArray1::from_vec(py, rows.collect()).reshape(shape)?.into_any()
         })

@@ -22,6 +22,7 @@ mod maxsmt;
 mod number;
 mod optimum;
 mod property;
+mod sensors;
 mod symbolic;
 mod verify;
 
@@ -30,6 +31,7 @@ pub use interrupt::interrupt;
 pub use maxsmt::{fit_maxsmt, MaxSmtError, MaxSmtFit, MaxSmtOptions, Target};
 pub use optimum::{supremum, Extremum};
 pub use property::{Formula, Index, Property, Relation, Statement, Term};
+pub use sensors::{sensors_read, SensorsError};
 pub use symbolic::{symbolic, Reals, SolverReadings};
 pub use verify::{
     bounds, contradictory, prove, smoothness, Counterexample, Outcome, Range, Subject, Verdict, VerifyError,

@@ -1,0 +1,55 @@
+"""pirl's neural oracles from Python: trained, saved, loaded, called, and imitated."""
+
+import numpy as np
+import pytest
+
+import pirl
+
+
+@pytest.fixture(scope="module")
+def oracle():
+    return pirl.train_oracle("CartPole-v0", steps=3000, seed=1)
+
+
+def test_a_trained_oracle_acts_on_observations_and_records_its_training(oracle):
+    assert (oracle.env, oracle.algo, oracle.seed) == ("CartPole-v0", "dqn", 1)
+    assert 0 < oracle.steps <= 3000
+    assert oracle.evaluation["episodes"] == 100 and oracle.curve
+    observation = np.array([0.0, 0.1, 0.05, -0.2], dtype=np.float32)
+    action = oracle(observation)
+    q = oracle.q_values(observation)
+    assert action in (0, 1) and q.shape == (2,) and action == int(np.argmax(q))
+    with pytest.raises(pirl.PirlError, match="reads 4 observation values, not 3"):
+        oracle(np.zeros(3))
+
+
+def test_the_same_seed_trains_the_same_network_and_a_saved_one_loads_back(oracle, tmp_path):
+    again = pirl.train_oracle("CartPole-v0", steps=3000, seed=1, dir=tmp_path / "run")
+    observations = np.random.default_rng(0).normal(size=(20, 4))
+    assert all(np.array_equal(oracle.q_values(o), again.q_values(o)) for o in observations)
+    oracle.save(tmp_path / "saved")
+    loaded = pirl.load_oracle(tmp_path / "saved")
+    assert loaded.evaluation is None and loaded.steps == oracle.steps
+    assert all(np.array_equal(oracle.q_values(o), loaded.q_values(o)) for o in observations)
+
+
+def test_a_search_imitates_a_trained_oracle_in_rust(oracle):
+    result = pirl.search("CartPole-v0", oracle, budget="smoke", fitter="bayes", seed=0)
+    assert result.program.env == "CartPole-v0" and result.log
+    with pytest.raises(pirl.PirlError, match="does not fit"):
+        pirl.search("MountainCar-v0", oracle, budget="smoke", fitter="bayes")
+
+
+def test_bad_training_input_says_what(tmp_path):
+    with pytest.raises(pirl.PirlError, match="no default oracle configuration for `CartPole-v1`"):
+        pirl.train_oracle("CartPole-v1")
+    with pytest.raises(pirl.PirlError, match="unknown algo `ppo`"):
+        pirl.train_oracle("CartPole-v0", algo="ppo")
+    with pytest.raises(pirl.PirlError, match="give dir"):
+        pirl.train_oracle("CartPole-v0", resume=True)
+    with pytest.raises(pirl.PirlError, match="needs the directory of a checkpointed run"):
+        pirl.train_oracle("CartPole-v0", resume=True, dir=tmp_path)
+    with pytest.raises(pirl.PirlError, match="the configuration"):
+        pirl.train_oracle("CartPole-v0", config="algo = 3")
+    with pytest.raises(pirl.PirlError):
+        pirl.load_oracle(tmp_path / "nothing")
