@@ -125,7 +125,7 @@ pub fn verify(
             "nothing to do: give a property with `prove` goals, or bounds=True or smoothness=True",
         ));
     }
-    if !(timeout > 0.0) {
+    if timeout.is_nan() || timeout <= 0.0 {
         return Err(pirl_error("timeout must be a positive number of seconds"));
     }
     let channels = match (sensors, env.or_else(|| program.header.env.clone())) {
