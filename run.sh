@@ -66,3 +66,16 @@ echo
 "$pirl" train-oracle --env Pendulum-v1 --seed 0 --out out/oracles/Pendulum-v1
 echo
 "$pirl" bench
+echo
+# From Python: the package built into .venv, its examples, Table 6's six searches again as Ray
+# tasks (which must find the programs in out/table6.json), and steps per second against
+# Gymnasium's environments and EnvPool's (a target missed is reported, not a failure here).
+bash scripts/python-env.sh --release
+.venv/bin/python -m pip install -q --disable-pip-version-check -r python/benchmarks/requirements.txt
+for example in python/examples/*.py; do
+    [ "$example" = python/examples/ray_sweep.py ] && continue
+    echo "== $example"
+    .venv/bin/python "$example"
+done
+.venv/bin/python python/examples/ray_sweep.py --paper --compare out/table6.json
+.venv/bin/python python/benchmarks/steps_per_second.py --json out/python-steps-per-second.json || [ $? -eq 1 ]

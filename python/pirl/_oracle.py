@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import copyreg
 import os
 import tempfile
+from pathlib import Path
 from typing import Optional, Union
 
 from pirl import _pirl
@@ -58,3 +60,26 @@ def load_oracle(dir: PathLike) -> "_pirl.NeuralOracle":
     """The oracle trained into ``dir`` (by ``train_oracle`` or ``pirl train-oracle``) or saved
     there."""
     return _pirl.load_oracle(os.fspath(dir))
+
+
+def _saved_files(oracle: "_pirl.NeuralOracle") -> dict[str, bytes]:
+    with tempfile.TemporaryDirectory(prefix="pirl-oracle-") as scratch:
+        oracle.save(scratch)
+        return {path.name: path.read_bytes() for path in Path(scratch).iterdir()}
+
+
+def _from_saved_files(files: dict[str, bytes]) -> "_pirl.NeuralOracle":
+    with tempfile.TemporaryDirectory(prefix="pirl-oracle-") as scratch:
+        for name, data in files.items():
+            (Path(scratch) / name).write_bytes(data)
+        return _pirl.load_oracle(scratch)
+
+
+def _reduce(oracle: "_pirl.NeuralOracle") -> tuple:
+    return _from_saved_files, (_saved_files(oracle),)
+
+
+# An oracle pickles as its saved files (the network, and what it was trained on), so that it
+# can go to other processes: multiprocessing's, or Ray's tasks, whose pickler reads the same
+# table. Its evaluation and learning curve stay behind.
+copyreg.pickle(_pirl.NeuralOracle, _reduce)

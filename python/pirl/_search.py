@@ -63,6 +63,17 @@ def _oracle(oracle: Oracle, discrete: bool, dtype: Any) -> Any:
     return normalised
 
 
+def _time_limit(env: gymnasium.Env) -> Optional[int]:
+    """Where a Gymnasium environment's episodes end: its ``TimeLimit`` wrapper's limit, else
+    its spec's."""
+    layer: Any = env
+    while isinstance(layer, gymnasium.Wrapper):
+        if isinstance(layer, gymnasium.wrappers.TimeLimit):
+            return int(layer._max_episode_steps)
+        layer = layer.env
+    return env.spec.max_episode_steps if env.spec is not None else None
+
+
 def _shape(
     env: gymnasium.Env,
     sensors: Optional[Sequence[str]],
@@ -92,7 +103,7 @@ def _shape(
     else:
         raise _pirl.PirlError(f"a search acts in a Discrete or one-dimensional Box space, not {action}")
     if max_steps is None:
-        max_steps = env.spec.max_episode_steps if env.spec is not None else None
+        max_steps = _time_limit(env)
     if not max_steps:
         raise _pirl.PirlError("say where episodes end: search(..., max_steps=N)")
     return {
@@ -129,7 +140,8 @@ def search(
     scores well there.
 
     Args:
-        env: a pirl environment's id (stepped in Rust, with ``options``), a Gymnasium
+        env: a pirl environment's id (stepped in Rust, with ``options``; for a
+            ``NeuralOracle`` of that environment, the options it was trained with), a Gymnasium
             environment (copied for each worker thread: made again from its spec, or
             deep-copied), or a function that makes one.
         oracle: a callable from an observation to an action, a model with ``predict``
@@ -144,7 +156,8 @@ def search(
         seed: the search's seed: the same seed gives the same program, whatever the threads.
         sensors: a Gymnasium environment's observation channel names, as programs read them.
         actions: a Box action space's output names (default ``a0``, ``a1``, …).
-        max_steps: where episodes end, if the environment's spec does not say.
+        max_steps: where episodes end, if neither a ``TimeLimit`` wrapper nor the
+            environment's spec says.
         max_return: the highest return an episode can have, which stops the search.
         on_iteration: sees every step of the search as a dict; returning ``False`` stops it.
 
@@ -155,6 +168,9 @@ def search(
         best program so far, with ``stop == "interrupted"``.
     """
     if isinstance(env, str):
+        if isinstance(oracle, _pirl.NeuralOracle) and env == oracle.env:
+            # Where the oracle was trained (Acrobot's 200 steps, a racing oracle's track).
+            options = {**oracle.env_options, **options}
         probe = PirlEnv(env, **options)
         act = _oracle(oracle, isinstance(probe.action_space, spaces.Discrete), probe.observation_space.dtype)
         return _pirl.search(env, act, None, options, sketch, fitter, budget, seed, overrides, on_iteration)

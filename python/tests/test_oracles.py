@@ -53,3 +53,14 @@ def test_bad_training_input_says_what(tmp_path):
         pirl.train_oracle("CartPole-v0", config="algo = 3")
     with pytest.raises(pirl.PirlError):
         pirl.load_oracle(tmp_path / "nothing")
+
+
+def test_an_oracle_pickles_with_its_network_and_environment(oracle):
+    import pickle
+
+    copy = pickle.loads(pickle.dumps(oracle))
+    assert (copy.env, copy.algo, copy.steps, copy.env_options) == (oracle.env, oracle.algo, oracle.steps, {})
+    observation = np.array([0.01, -0.2, 0.03, 0.1])
+    assert np.array_equal(copy.q_values(observation), oracle.q_values(observation))
+    acrobot = pirl.train_oracle("Acrobot-v1", steps=500)
+    assert acrobot.env_options == {"max_steps": 200}

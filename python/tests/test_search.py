@@ -42,7 +42,6 @@ def test_a_search_on_a_users_environment_and_oracle_reaches_the_oracles_return()
         linear_oracle,
         sensors=SENSORS,
         fitter="bayes",
-        max_steps=200,
         max_return=200,
         seed=0,
         on_iteration=steps.append,
@@ -84,7 +83,9 @@ def test_the_search_stops_when_the_hook_says_so_and_raises_the_oracles_errors():
     with pytest.raises(pirl.PirlError, match="unknown fitter `z3`"):
         pirl.search("CartPole-v0", linear_oracle, fitter="z3")
     with pytest.raises(pirl.PirlError, match="name the 4 observation channels"):
-        pirl.search(long_pole, linear_oracle, max_steps=200)
+        pirl.search(long_pole, linear_oracle)
+    with pytest.raises(pirl.PirlError, match="say where episodes end"):
+        pirl.search(LongPole, linear_oracle, sensors=SENSORS)
     with pytest.raises(pirl.PirlError, match="unknown override `iterations`"):
         pirl.search("CartPole-v0", linear_oracle, overrides={"iterations": 3})
 

@@ -122,6 +122,23 @@ impl NeuralOracle {
         &self.config.env
     }
 
+    /// The options of the environment it was trained for (`max_steps`, `track`, `brake`,
+    /// where its configuration sets them): a search on `env` imitates it there.
+    #[getter]
+    fn env_options<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        if let Some(max_steps) = self.config.max_steps {
+            d.set_item("max_steps", max_steps)?;
+        }
+        if let Some(track) = &self.config.track {
+            d.set_item("track", track)?;
+        }
+        if let Some(brake) = self.config.brake {
+            d.set_item("brake", brake)?;
+        }
+        Ok(d)
+    }
+
     /// The algorithm that trained it: `dqn`, `ddpg` or `td3`.
     #[getter]
     fn algo(&self) -> &'static str {
