@@ -4,6 +4,8 @@ them stepped together in Rust, and a program of the paper driving a race.
     .venv/bin/python python/examples/environments_and_programs.py
 """
 
+from pathlib import Path
+
 import gymnasium
 import numpy as np
 
@@ -36,15 +38,7 @@ observations, rewards, terminated, truncated, _ = envs.step(np.ones(64, dtype=np
 print("64 environments:", observations.shape, rewards.sum())
 
 # %% The paper's Aalborg program races a lap of Aalborg; info holds every SCR reading.
-aalborg = """
-steer = 0.97 * (0.0 - hd(h_TrackPos)) + 0.05 * fold(+, h_TrackPos)
-        + 49.98 * (hd(tl(h_TrackPos)) - hd(h_TrackPos))
-accel = if (0.001 - peek(h_TrackPos, -1) > 0) and (0.001 + peek(h_TrackPos, -1) > 0)
-        then 3.97 * peek((0.44 - h_RPM), -1) + 0.01 * fold(+, (0.44 - h_RPM))
-             + 48.79 * (peek(h_RPM, -2) - peek(h_RPM, -1))
-        else 3.97 * peek((0.40 - h_RPM), -1) + 0.01 * fold(+, (0.40 - h_RPM))
-             + 48.79 * (peek(h_RPM, -2) - peek(h_RPM, -1))
-"""
+aalborg = (Path(__file__).resolve().parents[2] / "examples" / "policies" / "aalborg.pirl").read_text()
 race = gymnasium.make("pirl/Racing-v0", track="aalborg", laps=1, brake=False)
 driver = pirl.ProgramPolicy(aalborg, race)
 observation, info = race.reset(seed=0)

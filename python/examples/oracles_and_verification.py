@@ -4,6 +4,8 @@ imitates it, and prove what the paper's racing program does.
     .venv/bin/python python/examples/oracles_and_verification.py
 """
 
+from pathlib import Path
+
 import numpy as np
 
 import pirl
@@ -22,17 +24,7 @@ print(result.rounded.show(), "reward", result.reward)
 # oracle.save("cartpole-oracle"); pirl.load_oracle("cartpole-oracle")
 
 # %% The paper's properties of its Aalborg program (section 5.5), proved with Z3.
-aalborg = pirl.Program.parse(
-    """#! env=Racing-v0 window=5
-    steer = 0.97 * (0.0 - hd(h_TrackPos)) + 0.05 * fold(+, h_TrackPos)
-            + 49.98 * (hd(tl(h_TrackPos)) - hd(h_TrackPos))
-    accel = if (0.001 - peek(h_TrackPos, -1) > 0) and (0.001 + peek(h_TrackPos, -1) > 0)
-            then 3.97 * peek((0.44 - h_RPM), -1) + 0.01 * fold(+, (0.44 - h_RPM))
-                 + 48.79 * (peek(h_RPM, -2) - peek(h_RPM, -1))
-            else 3.97 * peek((0.40 - h_RPM), -1) + 0.01 * fold(+, (0.40 - h_RPM))
-                 + 48.79 * (peek(h_RPM, -2) - peek(h_RPM, -1))
-    """
-)
+aalborg = pirl.Program.parse((Path(__file__).resolve().parents[2] / "examples" / "policies" / "aalborg.pirl").read_text())
 bounds = pirl.verify(
     aalborg,
     """

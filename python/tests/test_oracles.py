@@ -1,5 +1,11 @@
 """pirl's neural oracles from Python: trained, saved, loaded, called, and imitated."""
 
+import pickle
+import subprocess
+import sys
+import textwrap
+import time
+
 import numpy as np
 import pytest
 
@@ -56,11 +62,35 @@ def test_bad_training_input_says_what(tmp_path):
 
 
 def test_an_oracle_pickles_with_its_network_and_environment(oracle):
-    import pickle
-
     copy = pickle.loads(pickle.dumps(oracle))
     assert (copy.env, copy.algo, copy.steps, copy.env_options) == (oracle.env, oracle.algo, oracle.steps, {})
     observation = np.array([0.01, -0.2, 0.03, 0.1])
     assert np.array_equal(copy.q_values(observation), oracle.q_values(observation))
     acrobot = pirl.train_oracle("Acrobot-v1", steps=500)
     assert acrobot.env_options == {"max_steps": 200}
+
+
+def test_ctrl_c_stops_training_after_a_checkpoint_and_resume_finishes_it(tmp_path):
+    script = textwrap.dedent(
+        f"""
+        import pirl
+        print("training", flush=True)
+        try:
+            pirl.train_oracle("MountainCar-v0", steps=10**8, dir={str(tmp_path)!r}, checkpoint_every=1000)
+        except KeyboardInterrupt:
+            print("interrupted", flush=True)
+        oracle = pirl.train_oracle("MountainCar-v0", steps=1, dir={str(tmp_path)!r}, resume=True)
+        print("resumed", oracle.evaluation["episodes"], flush=True)
+        """
+    )
+    child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+    assert child.stdout.readline().strip() == "training"
+    # Into the training run, past its first checkpoint.
+    deadline = time.monotonic() + 120
+    while not (tmp_path / "train-state.json").exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    child.send_signal(subprocess.signal.SIGINT)
+    out, _ = child.communicate(timeout=300)
+    assert child.returncode == 0, out
+    lines = out.strip().splitlines()
+    assert lines == ["interrupted", "resumed 100"], out

@@ -1,9 +1,11 @@
-//! NDPS from Python, on pirl's environments or on Python ones, imitating a Python oracle.
+//! NDPS from Python, on pirl's environments or on Python ones, imitating a Python oracle or
+//! one of pirl's networks.
 //!
 //! A Python environment is reached through an adapter the package's Python half builds
 //! (`pirl._search`): `reset(seed)` and `step(action)` in plain floats, one adapter per worker
-//! thread, each made by calling the factory. The oracle is a callable from an observation
-//! (float64 array) to an action (a whole number, or a list of floats). Python's code runs
+//! thread, each made by calling the factory. A Python oracle is a callable from an
+//! observation (float64 array) to an action (a whole number, or a list of floats); a
+//! `NeuralOracle` is imitated in Rust, its Q-values weighing the mismatches as in the paper. Python's code runs
 //! under the interpreter's lock; the search itself runs without it, on a thread of its own,
 //! while the calling thread watches for Ctrl-C: a `KeyboardInterrupt` stops the search at
 //! its next safe point, and the best program so far comes back with `stop = "interrupted"`.

@@ -32,9 +32,9 @@ impl FirstError {
 
 /// Runs `work` on a thread of its own without the interpreter's lock, while this thread
 /// checks for signals every 100 ms: a `KeyboardInterrupt` asks the work to stop (through
-/// `pirl_core::stop`, which pirl's long runs poll, and by interrupting Z3's checks under way) and waits for it; the signal's exception comes
-/// back beside the work's result. The stop request is withdrawn once the work has returned,
-/// so the session can search again.
+/// `pirl_core::stop`, which pirl's long runs poll, and by cancelling Z3's checks under way)
+/// and waits for it; the signal's exception comes back beside the work's result. The stop
+/// request is withdrawn once the work has returned, so the session can run again.
 pub fn run_watching_signals<T: Send>(
     py: Python<'_>,
     work: impl FnOnce() -> T + Send,
