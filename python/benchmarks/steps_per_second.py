@@ -61,7 +61,7 @@ def _run_single(env: gymnasium.Env, actions: np.ndarray) -> float:
 
 
 def racing_pirl(steps: int) -> Callable[[], float]:
-    env = pirl.make("Racing-v0", track="cg-speedway-1")
+    env = pirl.make("Racing-v0", track="g-track-1")
     action = np.array([0.0, 0.6, 0.0])
 
     def run() -> float:

@@ -85,7 +85,7 @@ class PirlEnv(gymnasium.Env):
 
     def _info(self) -> dict[str, Any]:
         """For a race, every SCR reading (SCR's names and units) and the race so far."""
-        return self._native.readings() if self._racing else {}
+        return (self._native.readings() or {}) if self._racing else {}
 
 
 def make(env_id: str, **options: Any) -> PirlEnv:

@@ -1,11 +1,33 @@
 """Type stubs of ``pirl._pirl``, the package's native module (see ``crates/pirl-py``)."""
 
-from typing import Any, Callable, Optional, Sequence, Union
+from typing import Any, Callable, Optional, Sequence, Union, final
 
 import numpy as np
 import numpy.typing as npt
 
 __version__: str
+__all__ = [
+    "BindError",
+    "NativeEnv",
+    "NativePolicy",
+    "NativeVecEnv",
+    "NeuralOracle",
+    "ParseError",
+    "PirlError",
+    "Program",
+    "SearchResult",
+    "StepError",
+    "Verification",
+    "__version__",
+    "catalog_json",
+    "env_ids",
+    "episode_seed",
+    "evaluate",
+    "load_oracle",
+    "search",
+    "train_oracle",
+    "verify",
+]
 
 class PirlError(ValueError):
     """Bad input to pirl: the message says what and where."""
@@ -19,10 +41,11 @@ class BindError(PirlError):
 class StepError(PirlError):
     """An environment refused a step."""
 
+@final
 class NativeEnv:
     """One of pirl's environments, stepped in Rust."""
 
-    def __init__(self, id: str, **options: Any) -> None: ...
+    def __new__(cls, id: str, **options: Any) -> NativeEnv: ...
     @property
     def id(self) -> str: ...
     @property
@@ -47,10 +70,11 @@ class NativeEnv:
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool]: ...
     def readings(self) -> Optional[dict[str, Any]]: ...
 
+@final
 class NativeVecEnv:
     """Many of pirl's environments, stepped together in Rust."""
 
-    def __init__(self, id: str, num_envs: int, **options: Any) -> None: ...
+    def __new__(cls, id: str, num_envs: int, **options: Any) -> NativeVecEnv: ...
     @property
     def num_envs(self) -> int: ...
     @property
@@ -60,6 +84,7 @@ class NativeVecEnv:
         self, actions: npt.ArrayLike
     ) -> tuple[np.ndarray, npt.NDArray[np.float64], npt.NDArray[np.bool_], npt.NDArray[np.bool_]]: ...
 
+@final
 class Program:
     """A program of pirl's policy language."""
 
@@ -74,18 +99,19 @@ class Program:
     @property
     def outputs(self) -> list[Optional[str]]: ...
 
+@final
 class NativePolicy:
     """A program bound to named sensors and actions, with its history."""
 
-    def __init__(
-        self, program: Program, observation_names: Sequence[str], action_names: Sequence[str], continuous: bool
-    ) -> None: ...
+    def __new__(
+        cls, program: Program, observation_names: Sequence[str], action_names: Sequence[str], continuous: bool
+    ) -> NativePolicy: ...
     @property
     def window(self) -> int: ...
     @property
     def discrete(self) -> bool: ...
     def reset(self) -> None: ...
-    def act(self, observation: Sequence[float]) -> Any: ...
+    def act(self, observation: npt.ArrayLike) -> Any: ...
 
 def evaluate(
     program: Program, id: Optional[str] = None, episodes: int = 100, seed: int = 0, **options: Any
@@ -94,6 +120,7 @@ def episode_seed(seed: int, i: int) -> int: ...
 def env_ids() -> list[str]: ...
 def catalog_json(what: str, id: Optional[str] = None) -> str: ...
 
+@final
 class SearchResult:
     """What a search found: the program, the rounded program, its score, why it stopped, and
     every step."""
@@ -122,6 +149,7 @@ def search(
     on_iteration: Optional[Callable[[dict[str, Any]], Optional[bool]]] = None,
 ) -> SearchResult: ...
 
+@final
 class NeuralOracle:
     """A trained network, called on an observation for its greedy action."""
 
@@ -129,6 +157,8 @@ class NeuralOracle:
     def q_values(self, observation: npt.ArrayLike) -> Optional[npt.NDArray[np.float32]]: ...
     @property
     def env(self) -> str: ...
+    @property
+    def env_options(self) -> dict[str, Any]: ...
     @property
     def algo(self) -> str: ...
     @property
@@ -154,6 +184,7 @@ def train_oracle(
 ) -> NeuralOracle: ...
 def load_oracle(dir: str) -> NeuralOracle: ...
 
+@final
 class Verification:
     """What verification found."""
 

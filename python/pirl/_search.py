@@ -43,12 +43,10 @@ def _oracle(oracle: Oracle, discrete: bool, dtype: Any) -> Any:
     if isinstance(oracle, _pirl.NeuralOracle):
         # pirl's own network: the search calls it in Rust, with its Q-values.
         return oracle
+    act: Callable[[np.ndarray], Any]
     if hasattr(oracle, "predict"):
         model = oracle
-
-        def act(observation: np.ndarray) -> Any:
-            return model.predict(observation, deterministic=True)[0]
-
+        act = lambda observation: model.predict(observation, deterministic=True)[0]  # noqa: E731
     elif callable(oracle):
         act = oracle
     else:
@@ -177,23 +175,23 @@ def search(
     if options:
         raise _pirl.PirlError(f"options {sorted(options)} are for pirl's own environments, given by id")
     if isinstance(env, gymnasium.Env):
-        original = env
+        original, spec = env, env.spec
         make: Callable[[], gymnasium.Env]
-        if original.spec is not None:
-            make = lambda: gymnasium.make(original.spec)  # noqa: E731
+        if spec is not None:
+            make = lambda: gymnasium.make(spec)  # noqa: E731
         else:
             make = lambda: copy.deepcopy(original)  # noqa: E731
     elif callable(env):
         make = env
     else:
         raise _pirl.PirlError("env must be a pirl id, a Gymnasium environment or a function that makes one")
-    probe = make()
-    inner = probe.unwrapped
+    sample = make()
+    inner = sample.unwrapped
     if isinstance(inner, PirlEnv):
         sensors = inner.sensors if sensors is None else sensors
         actions = inner.actions if actions is None else actions
-    shape = _shape(probe, sensors, actions, max_steps, max_return)
-    act = _oracle(oracle, not shape["continuous"], probe.observation_space.dtype)
+    shape = _shape(sample, sensors, actions, max_steps, max_return)
+    act = _oracle(oracle, not shape["continuous"], sample.observation_space.dtype)
     continuous = shape["continuous"]
     adapters = lambda: _Adapter(make(), continuous)  # noqa: E731
     return _pirl.search(adapters, act, shape, None, sketch, fitter, budget, seed, overrides, on_iteration)

@@ -75,7 +75,7 @@ def run_cell(cell: Cell) -> dict[str, Any]:
         "reward": found.reward,
         "stop": found.stop,
         "iterations": len(found.log),
-        "oracle_return": oracle.evaluation["mean"],
+        "oracle_return": (oracle.evaluation or {}).get("mean"),
     }
 
 

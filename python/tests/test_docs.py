@@ -1,7 +1,12 @@
-"""The package's docstring examples hold, and every public name has a docstring."""
+"""The package's docstring examples hold, every public name has a docstring, and its types
+check: the stubs against the native module, the Python half against the stubs."""
 
 import doctest
 import inspect
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 
@@ -26,3 +31,10 @@ def test_every_public_name_says_what_it_is():
     ]
     undocumented = [item for item in public if not (inspect.getdoc(item) or "").strip()]
     assert undocumented == []
+
+
+def test_the_stubs_match_the_native_module_and_the_package_type_checks():
+    package = Path(pirl.__file__).parent
+    for check in (["mypy.stubtest", "pirl._pirl"], ["mypy", "--cache-dir", os.devnull, str(package)]):
+        run = subprocess.run([sys.executable, "-m", *check], capture_output=True, text=True, timeout=600)
+        assert run.returncode == 0, run.stdout + run.stderr
