@@ -69,6 +69,26 @@ def test_the_same_seed_finds_the_same_program_on_pirls_own_environment():
     assert first.stop in ("budget", "patience", "ceiling")
 
 
+class PredictingModel:
+    """What Stable-Baselines3's models offer: `predict(observation, deterministic)` giving the
+    action and a recurrent state."""
+
+    def __init__(self):
+        self.deterministic = []
+
+    def predict(self, observation, deterministic=False):
+        self.deterministic.append(deterministic)
+        return np.array(linear_oracle(observation)), None
+
+
+def test_a_model_with_predict_is_asked_for_its_deterministic_action():
+    model = PredictingModel()
+    by_model = pirl.search("CartPole-v0", model, budget="smoke", fitter="bayes", seed=3)
+    by_callable = pirl.search("CartPole-v0", linear_oracle, budget="smoke", fitter="bayes", seed=3)
+    assert model.deterministic and all(model.deterministic)
+    assert by_model.program == by_callable.program
+
+
 def test_the_search_stops_when_the_hook_says_so_and_raises_the_oracles_errors():
     result = pirl.search(
         "CartPole-v0", linear_oracle, budget="smoke", fitter="bayes", on_iteration=lambda step: False
