@@ -73,7 +73,11 @@ def test_an_oracle_pickles_with_its_network_and_environment(oracle):
 def test_ctrl_c_stops_training_after_a_checkpoint_and_resume_finishes_it(tmp_path):
     script = textwrap.dedent(
         f"""
+        import signal
         import pirl
+
+        # Python leaves SIGINT ignored if it started so (a background job of a shell).
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         print("training", flush=True)
         try:
             pirl.train_oracle("MountainCar-v0", steps=10**8, dir={str(tmp_path)!r}, checkpoint_every=1000)

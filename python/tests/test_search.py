@@ -113,9 +113,12 @@ def test_the_search_stops_when_the_hook_says_so_and_raises_the_oracles_errors():
 def test_ctrl_c_stops_a_search_and_the_session_searches_again():
     script = textwrap.dedent(
         """
-        import sys
+        import signal
         import numpy as np
         import pirl
+
+        # Python leaves SIGINT ignored if it started so (a background job of a shell).
+        signal.signal(signal.SIGINT, signal.default_int_handler)
 
         started = False
 
