@@ -18,6 +18,8 @@ import gymnasium
 import numpy as np
 
 assert gymnasium.__version__ == "1.4.0", gymnasium.__version__
+# MountainCarContinuous computes in float32 by NumPy 2's promotion rules (NEP 50).
+assert int(np.__version__.split(".")[0]) >= 2, np.__version__
 
 OUT = pathlib.Path(__file__).resolve().parent.parent / "crates/pirl-envs/tests/fixtures"
 
@@ -38,6 +40,20 @@ def random_discrete(n):
     return lambda obs, rng: rng.randrange(n)
 
 
+def random_force(obs, rng):
+    # float32, as the action space samples it; beyond [-1, 1] now and then, to exercise the clip.
+    return np.array([rng.uniform(-1.5, 1.5)], dtype=np.float32)
+
+
+def bang_bang_force(obs, rng):
+    # Full throttle along the velocity: reaches the flag, and the left wall on the way.
+    return np.array([1.0 if obs[1] >= 0 else -1.0], dtype=np.float32)
+
+
+def proportional_force(obs, rng):
+    return np.array([60.0 * obs[1] + rng.uniform(-0.2, 0.2)], dtype=np.float32)
+
+
 def random_torque(obs, rng):
     # Beyond the [-2, 2] bound now and then, to exercise the clipping.
     return np.array([rng.uniform(-2.5, 2.5)], dtype=np.float64)
@@ -48,6 +64,7 @@ CASES = {
     "CartPole-v1": [cartpole_controller, random_discrete(2)],
     "Acrobot-v1": [acrobot_controller, random_discrete(3)],
     "MountainCar-v0": [mountain_car_controller, random_discrete(3), mountain_car_controller],
+    "MountainCarContinuous-v0": [bang_bang_force, random_force, proportional_force, bang_bang_force],
     "Pendulum-v1": [random_torque, random_torque],
 }
 

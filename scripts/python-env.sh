@@ -21,4 +21,5 @@ if [ ! -x .venv/bin/python ]; then
     fi
 fi
 .venv/bin/python -m pip install -q --disable-pip-version-check -r python/requirements.txt
-VIRTUAL_ENV="$PWD/.venv" .venv/bin/maturin develop --locked -q "$@"
+# maturin finds patchelf (a requirement) on the PATH.
+PATH="$PWD/.venv/bin:$PATH" VIRTUAL_ENV="$PWD/.venv" .venv/bin/maturin develop --locked -q "$@"

@@ -13,7 +13,15 @@ IDS = [entry["id"] for entry in pirl.envs()]
 
 
 def test_every_environment_is_registered_with_gymnasium():
-    assert IDS == ["CartPole-v0", "CartPole-v1", "Acrobot-v1", "MountainCar-v0", "Pendulum-v1", "Racing-v0"]
+    assert IDS == [
+        "CartPole-v0",
+        "CartPole-v1",
+        "Acrobot-v1",
+        "MountainCar-v0",
+        "MountainCarContinuous-v0",
+        "Pendulum-v1",
+        "Racing-v0",
+    ]
     for env_id in IDS:
         assert f"pirl/{env_id}" in gymnasium.registry
 

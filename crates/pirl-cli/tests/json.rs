@@ -17,7 +17,7 @@ fn has_fields(value: &serde_json::Value, fields: &[&str]) -> bool {
 fn the_listings_list_every_env_sensor_and_track() {
     let envs = json(&pirl(&["envs", "--json"], ""));
     let envs = envs.as_array().unwrap();
-    assert_eq!(envs.len(), 6);
+    assert_eq!(envs.len(), 7);
     assert!(envs
         .iter()
         .all(|e| has_fields(e, &["id", "summary", "max_steps", "observations", "actions"])));

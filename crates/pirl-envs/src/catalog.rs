@@ -112,6 +112,9 @@ fn summary(id: &str) -> &'static str {
         Some("CartPole") => "keep a pole upright on a cart by pushing it left or right",
         Some("Acrobot") => "swing a two-link pendulum's tip above the bar",
         Some("MountainCar") => "drive an underpowered car up a hill by rocking it",
+        Some("MountainCarContinuous") => {
+            "drive an underpowered car up a hill with a continuous, costly throttle"
+        }
         Some("Pendulum") => "swing a pendulum up and hold it with a bounded torque",
         _ => "race the SCR car on a TORCS track, through the SCR sensors",
     }
@@ -127,8 +130,8 @@ fn meaning(id: &str, name: &str) -> String {
         (_, "cos1" | "sin1") => "cosine or sine of the first link's angle",
         (_, "cos2" | "sin2") => "cosine or sine of the second link's angle, relative to the first",
         (_, "dtheta1" | "dtheta2") => "the link's angular velocity (rad/s)",
-        ("MountainCar", "position") => "car position along the valley",
-        ("MountainCar", "velocity") => "car velocity",
+        ("MountainCar" | "MountainCarContinuous", "position") => "car position along the valley",
+        ("MountainCar" | "MountainCarContinuous", "velocity") => "car velocity",
         (_, "cos_theta" | "sin_theta") => "cosine or sine of the pendulum's angle from upright",
         ("Pendulum", "theta_dot") => "pendulum's angular velocity (rad/s)",
         _ => "",

@@ -1,4 +1,4 @@
-use crate::classic::{Acrobot, CartPole, MountainCar, Pendulum};
+use crate::classic::{Acrobot, CartPole, MountainCar, MountainCarContinuous, Pendulum};
 use crate::racing::env::{Racing, RacingOptions};
 use crate::racing::race_on;
 use pirl_core::{Env, EnvFactory, TimeLimit};
@@ -11,6 +11,7 @@ pub const ENV_IDS: &[(&str, usize)] = &[
     ("CartPole-v1", 500),
     ("Acrobot-v1", 500),
     ("MountainCar-v0", 200),
+    ("MountainCarContinuous-v0", 999),
     ("Pendulum-v1", 200),
     // Ten simulated minutes: three laps of any of the paper's tracks, and more.
     ("Racing-v0", 30_000),
@@ -150,6 +151,7 @@ impl EnvFactory for EnvSpec {
             Some("CartPole") => limited(Box::<CartPole>::default()),
             Some("Acrobot") => limited(Box::<Acrobot>::default()),
             Some("MountainCar") => limited(Box::<MountainCar>::default()),
+            Some("MountainCarContinuous") => limited(Box::<MountainCarContinuous>::default()),
             _ => limited(Box::<Pendulum>::default()),
         }
     }

@@ -1,8 +1,9 @@
 //! Replays trajectories recorded from Gymnasium 1.4.0 (scripts/gymnasium_fixtures.py): every
-//! state, observation and reward within 1e-9, every flag equal.
+//! state, observation and reward within 1e-9 (below float32's precision, so a float32 state
+//! must agree to the bit), every flag equal.
 
 use pirl_core::{Action, Env};
-use pirl_envs::classic::{Acrobot, CartPole, Classic, MountainCar, Pendulum, Physics};
+use pirl_envs::classic::{Acrobot, CartPole, Classic, MountainCar, MountainCarContinuous, Pendulum, Physics};
 use pirl_envs::{make, EnvOptions};
 use serde::Deserialize;
 
@@ -125,6 +126,11 @@ fn acrobot_v1_matches_gymnasium() {
 #[test]
 fn mountain_car_v0_matches_gymnasium() {
     replay("MountainCar-v0", MountainCar::new());
+}
+
+#[test]
+fn mountain_car_continuous_v0_matches_gymnasium() {
+    replay("MountainCarContinuous-v0", MountainCarContinuous::new());
 }
 
 #[test]

@@ -7,11 +7,13 @@
 mod acrobot;
 mod cartpole;
 mod mountain_car;
+mod mountain_car_continuous;
 mod pendulum;
 
 pub use acrobot::{Acrobot, AcrobotPhysics};
 pub use cartpole::{CartPole, CartPolePhysics};
 pub use mountain_car::{MountainCar, MountainCarPhysics};
+pub use mountain_car_continuous::{ContinuousCarState, MountainCarContinuous, MountainCarContinuousPhysics};
 pub use pendulum::{Pendulum, PendulumPhysics};
 
 use pirl_core::{Action, ActionSpace, BoxSpace, Env, EnvError, SplitMix64, Step};
