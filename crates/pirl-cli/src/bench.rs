@@ -117,7 +117,13 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
 fn oracles(report: &mut Report) -> anyhow::Result<()> {
     let one_core = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
     report.group("oracle training, default configurations, seed 0, one core")?;
-    for env in ["CartPole-v0", "Acrobot-v1", "MountainCar-v0", "Pendulum-v1"] {
+    for env in [
+        "CartPole-v0",
+        "Acrobot-v1",
+        "MountainCar-v0",
+        "MountainCarContinuous-v0",
+        "Pendulum-v1",
+    ] {
         let config = OracleConfig::default_for(env)?;
         let dir = std::env::temp_dir().join(format!("pirl-bench-oracle-{}-{env}", std::process::id()));
         let started = Instant::now();

@@ -11,6 +11,10 @@ const DEFAULTS: &[(&str, &str)] = &[
     ("CartPole-v0", include_str!("../configs/CartPole-v0.toml")),
     ("Acrobot-v1", include_str!("../configs/Acrobot-v1.toml")),
     ("MountainCar-v0", include_str!("../configs/MountainCar-v0.toml")),
+    (
+        "MountainCarContinuous-v0",
+        include_str!("../configs/MountainCarContinuous-v0.toml"),
+    ),
     ("Pendulum-v1", include_str!("../configs/Pendulum-v1.toml")),
     ("Racing-v0", include_str!("../configs/Racing-v0.toml")),
 ];
