@@ -96,8 +96,8 @@ def evaluate(
     program = _program(program)
     if env is None or isinstance(env, str):
         return _pirl.evaluate(program, env, episodes, seed, **options)
-    if episodes < 1:
-        raise _pirl.PirlError("`episodes` must be at least 1")
+    if not 1 <= episodes <= 1_000_000:
+        raise _pirl.PirlError("`episodes` must be a whole number from 1 to 1000000")
     policy = ProgramPolicy(program, env, **options)
     returns, lengths = [], []
     for i in range(episodes):

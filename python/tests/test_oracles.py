@@ -51,6 +51,8 @@ def test_bad_training_input_says_what(tmp_path):
         pirl.train_oracle("CartPole-v1")
     with pytest.raises(pirl.PirlError, match="unknown algo `ppo`"):
         pirl.train_oracle("CartPole-v0", algo="ppo")
+    with pytest.raises(pirl.PirlError, match="steps and checkpoint_every must be at least 1"):
+        pirl.train_oracle("CartPole-v0", steps=0)
     with pytest.raises(pirl.PirlError, match="give dir"):
         pirl.train_oracle("CartPole-v0", resume=True)
     with pytest.raises(pirl.PirlError, match="needs the directory of a checkpointed run"):

@@ -2,6 +2,12 @@
 
 import json
 import pickle
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
 
 import gymnasium
 import numpy as np
@@ -82,3 +88,29 @@ def test_a_program_drives_a_gymnasium_environment_pirl_does_not_ship(example):
     ours = pirl.evaluate(example("cartpole.pirl"), "CartPole-v1", episodes=100)
     assert len(result["returns"]) == 5 and min(result["returns"]) > 0
     assert result["mean"] == pytest.approx(ours["mean"], rel=0.5)
+
+
+def test_ctrl_c_stops_a_long_evaluation_within_seconds():
+    script = textwrap.dedent(
+        """
+        import signal
+        import pirl
+
+        # Python leaves SIGINT ignored if it started so (a background job of a shell).
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        program = pirl.Program.parse(open("examples/policies/aalborg.pirl").read())
+        print("evaluating", flush=True)
+        try:
+            pirl.evaluate(program, episodes=100_000, track="aalborg")
+        except KeyboardInterrupt:
+            print("interrupted", flush=True)
+        print(pirl.evaluate("if peek(h_theta, -1) > 0 then 1 else 0", "CartPole-v1", episodes=3)["mean"] > 0)
+        """
+    )
+    root = Path(__file__).resolve().parents[2]
+    child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True, cwd=root)
+    assert child.stdout.readline().strip() == "evaluating"
+    time.sleep(0.5)
+    child.send_signal(signal.SIGINT)
+    out, _ = child.communicate(timeout=120)
+    assert child.returncode == 0 and out.split() == ["interrupted", "True"], out

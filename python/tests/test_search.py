@@ -108,6 +108,10 @@ def test_the_search_stops_when_the_hook_says_so_and_raises_the_oracles_errors():
         pirl.search(LongPole, linear_oracle, sensors=SENSORS)
     with pytest.raises(pirl.PirlError, match="unknown override `iterations`"):
         pirl.search("CartPole-v0", linear_oracle, overrides={"iterations": 3})
+    with pytest.raises(pirl.PirlError, match="override `window` must be a whole number up to"):
+        pirl.search("CartPole-v0", linear_oracle, overrides={"window": 10**12})
+    with pytest.raises(pirl.PirlError, match="`window` must be at most 10000"):
+        pirl.search("CartPole-v0", linear_oracle, overrides={"window": 10**6})
 
 
 def test_ctrl_c_stops_a_search_and_the_session_searches_again():

@@ -35,6 +35,6 @@ pub use history::{History, DEFAULT_WINDOW};
 pub use objective::{MeanReturn, Objective};
 pub use oracle::Oracle;
 pub use policy::Policy;
-pub use rollout::{rollout, run_episode, Episode, ReturnStats};
+pub use rollout::{rollout, rollout_range, run_episode, Episode, ReturnStats};
 pub use seed::{episode_seed, SplitMix64};
 pub use space::{ActionSpace, BoxSpace, SpaceError};

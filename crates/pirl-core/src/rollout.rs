@@ -67,7 +67,22 @@ where
     E: Env,
     P: Policy + Clone + Send + Sync,
 {
-    (0..episodes)
+    rollout_range(make_env, policy, 0..episodes, seed)
+}
+
+/// Plays episodes `range` of the [`rollout`] of `seed`: a long evaluation taken a part at a
+/// time, with the episodes and results the whole would have.
+pub fn rollout_range<E, P>(
+    make_env: impl Fn() -> E + Sync,
+    policy: &P,
+    range: std::ops::Range<usize>,
+    seed: u64,
+) -> Result<Vec<Episode>, EnvError>
+where
+    E: Env,
+    P: Policy + Clone + Send + Sync,
+{
+    range
         .into_par_iter()
         .map_init(
             || (make_env(), policy.clone()),

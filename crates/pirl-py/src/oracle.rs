@@ -290,8 +290,8 @@ pub fn train_oracle(
     resume: bool,
     checkpoint_every: usize,
 ) -> PyResult<NeuralOracle> {
-    if checkpoint_every == 0 {
-        return Err(pirl_error("checkpoint_every must be at least 1"));
+    if checkpoint_every == 0 || steps == Some(0) {
+        return Err(pirl_error("steps and checkpoint_every must be at least 1"));
     }
     let fresh = if resume {
         if config.is_some() || algo.is_some() || track.is_some() {

@@ -3,8 +3,11 @@
 
 use crate::errors::{pirl_error, BindError, ParseError};
 use crate::options::env_spec;
+use crate::signals::run_watching_signals;
 use numpy::PyArray1;
-use pirl_core::{rollout, Action, ActionSpace, BoxSpace, EnvFactory, History, Policy, ReturnStats};
+use pirl_core::{
+    rollout_range, stop, Action, ActionSpace, BoxSpace, EnvFactory, History, Policy, ReturnStats,
+};
 use pirl_lang::{parse_program, ProgramPolicy, Style};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
@@ -208,6 +211,10 @@ fn explain(error: &pirl_lang::BindError, sensors: &[String]) -> String {
     }
 }
 
+/// Episodes an evaluation may ask for, as `pirl eval --episodes` allows: beyond a million, an
+/// evaluation takes days.
+const MAX_EPISODES: usize = 1_000_000;
+
 /// `program`'s returns over `episodes` episodes of environment `id` with `options`, episode
 /// `i` seeded from `seed` and `i` as `pirl eval` seeds it, played in parallel: a dict of
 /// `returns`, `lengths`, `mean`, `std`, `min` and `max`.
@@ -224,15 +231,36 @@ pub fn evaluate<'py>(
     let id = id
         .or_else(|| program.program.header.env.clone())
         .ok_or_else(|| pirl_error("say which environment: the program has no `#! env=` header"))?;
-    if episodes == 0 {
-        return Err(pirl_error("`episodes` must be at least 1"));
+    if !(1..=MAX_EPISODES).contains(&episodes) {
+        return Err(pirl_error(format!(
+            "`episodes` must be a whole number from 1 to {MAX_EPISODES}"
+        )));
     }
     let spec = env_spec(&id, options)?;
     let probe = spec.make();
     let policy = ProgramPolicy::new(&program.program, probe.observation_space(), probe.action_space())
         .map_err(|e| BindError::new_err(explain(&e, probe.observation_space().names())))?;
-    let played = py.detach(|| rollout(|| spec.make(), &policy, episodes, seed));
-    let played = played.map_err(pirl_error)?;
+    // A few episodes per thread at a time, so that Ctrl-C stops a long evaluation within
+    // seconds; the episodes and their seeds are the whole rollout's.
+    let part = 8 * rayon::current_num_threads();
+    let (played, signal) = run_watching_signals(py, || {
+        let mut played = Vec::with_capacity(episodes.min(part));
+        for start in (0..episodes).step_by(part) {
+            if stop::requested() {
+                return Ok(None);
+            }
+            let range = start..(start + part).min(episodes);
+            played.extend(rollout_range(|| spec.make(), &policy, range, seed)?);
+        }
+        Ok(Some(played))
+    })?;
+    if let Some(signal) = signal {
+        return Err(signal);
+    }
+    let played = match played.map_err(|e: pirl_core::EnvError| pirl_error(e))? {
+        Some(played) => played,
+        None => return Err(pirl_error("the evaluation was stopped")),
+    };
     let stats = ReturnStats::of(&played).expect("at least one episode");
     let result = PyDict::new(py);
     result.set_item(

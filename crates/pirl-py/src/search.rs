@@ -21,7 +21,7 @@ use numpy::PyArray1;
 use pirl_core::{
     env_factory, Action, ActionSpace, BoxSpace, Env, EnvError, EnvFactory, History, Oracle, Step,
 };
-use pirl_lang::Sketch;
+use pirl_lang::{Sketch, MAX_WINDOW};
 use pirl_ndps::paper::{self, ClassicFitter};
 use pirl_ndps::{Found, Iteration, Runner, SearchConfig, StopReason, Weighting};
 use pyo3::prelude::*;
@@ -157,6 +157,10 @@ impl Oracle for PyOracle {
     }
 }
 
+/// The largest count an override may set, as the command line bounds its counts: beyond it, a
+/// search runs for days.
+const MAX_OVERRIDE: usize = 1_000_000_000;
+
 /// The search configuration of `budget` (`paper`: Table 6's; `quick`: a tenth of its
 /// episodes and templates, for environments stepped in Python; `smoke`: a pipeline check)
 /// over `sketch` with `fitter`, with `overrides` (field name to value) applied.
@@ -205,7 +209,13 @@ fn config(
             let key: String = key.extract()?;
             let count: usize = value
                 .extract()
-                .map_err(|_| pirl_error(format!("override `{key}` must be a whole number, not {value}")))?;
+                .ok()
+                .filter(|&n| n <= MAX_OVERRIDE)
+                .ok_or_else(|| {
+                    pirl_error(format!(
+                        "override `{key}` must be a whole number up to {MAX_OVERRIDE}, not {value}"
+                    ))
+                })?;
             let field = match key.as_str() {
                 "window" => &mut config.window,
                 "capacity" => &mut config.capacity,
@@ -229,6 +239,11 @@ fn config(
         return Err(pirl_error(
             "`window`, `reward_episodes` and `create_episodes` must be at least 1",
         ));
+    }
+    if config.window > MAX_WINDOW {
+        return Err(pirl_error(format!(
+            "`window` must be at most {MAX_WINDOW}, as a program's header's"
+        )));
     }
     Ok(config)
 }

@@ -24,6 +24,10 @@ fn step_cost_ns(id: &str) -> usize {
     }
 }
 
+/// The most environments one vector holds: far past what a machine steps usefully, and short
+/// of exhausting its memory.
+const MAX_ENVS: usize = 100_000;
+
 /// Below this much work per step (ns), handing environments to threads costs more than it saves.
 const PARALLEL_WORK_NS: usize = 50_000;
 
@@ -67,8 +71,10 @@ impl NativeVecEnv {
     #[new]
     #[pyo3(signature = (id, num_envs, **options))]
     fn new(id: &str, num_envs: usize, options: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        if num_envs == 0 {
-            return Err(pirl_error("`num_envs` must be at least 1"));
+        if !(1..=MAX_ENVS).contains(&num_envs) {
+            return Err(pirl_error(format!(
+                "`num_envs` must be a whole number from 1 to {MAX_ENVS}"
+            )));
         }
         let spec = env_spec(id, options)?;
         let slots: Vec<Slot> = (0..num_envs)
