@@ -1,8 +1,10 @@
 """NDPS from Python, on an environment pirl does not ship and an oracle written with NumPy."""
 
+import os
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import gymnasium
 import numpy as np
@@ -58,6 +60,27 @@ def test_a_search_on_a_users_environment_and_oracle_reaches_the_oracles_return()
     assert oracle == 200
     assert program >= 0.95 * oracle, result.program
     assert pirl.evaluate(result.rounded, long_pole(), **unseen)["mean"] >= 0.95 * oracle
+
+
+def test_a_python_environments_search_finds_the_same_program_on_one_thread():
+    script = textwrap.dedent(
+        f"""
+        import sys
+        sys.path.insert(0, {str(Path(__file__).resolve().parent)!r})
+        import test_search
+        print(repr(test_search.search_once()))
+        """
+    )
+    env = {**os.environ, "RAYON_NUM_THREADS": "1"}
+    one = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env, timeout=600)
+    assert one.returncode == 0, one.stderr
+    assert one.stdout.strip() == repr(search_once())
+
+
+def search_once():
+    """The smoke search on the long pole, as a one-thread process runs it."""
+    found = pirl.search(long_pole, linear_oracle, sensors=SENSORS, budget="smoke", fitter="bayes", seed=5)
+    return found.program.show(), found.reward
 
 
 def test_the_same_seed_finds_the_same_program_on_pirls_own_environment():
