@@ -1,9 +1,10 @@
 use super::{discrete, observe, observe_all, uniform, Classic, Physics};
 use pirl_core::{Action, ActionSpace, BoxSpace, SplitMix64};
 
-const MIN_POSITION: f64 = -1.2;
-const MAX_POSITION: f64 = 0.6;
-const MAX_SPEED: f64 = 0.07;
+/// The valley's bounds, which both mountain cars share.
+pub(super) const MIN_POSITION: f64 = -1.2;
+pub(super) const MAX_POSITION: f64 = 0.6;
+pub(super) const MAX_SPEED: f64 = 0.07;
 const GOAL_POSITION: f64 = 0.5;
 const FORCE: f64 = 0.001;
 const GRAVITY: f64 = 0.0025;
@@ -24,14 +25,8 @@ impl Physics for MountainCarPhysics {
     const NAME: &'static str = "MountainCar";
 
     fn spaces() -> (BoxSpace, ActionSpace) {
-        let observation = BoxSpace::new(
-            ["position", "velocity"],
-            vec![observe(MIN_POSITION), observe(-MAX_SPEED)],
-            vec![observe(MAX_POSITION), observe(MAX_SPEED)],
-        )
-        .expect("valid space");
         let actions = ActionSpace::discrete(["left", "coast", "right"]).expect("valid space");
-        (observation, actions)
+        (valley_observations(), actions)
     }
 
     fn initial_state(rng: &mut SplitMix64) -> [f64; 2] {
@@ -58,4 +53,14 @@ impl Physics for MountainCarPhysics {
         let terminated = position >= GOAL_POSITION && velocity >= 0.0;
         ([position, velocity], -1.0, terminated)
     }
+}
+
+/// What both mountain cars observe: `position` and `velocity`, within the valley's bounds.
+pub(super) fn valley_observations() -> BoxSpace {
+    BoxSpace::new(
+        ["position", "velocity"],
+        vec![observe(MIN_POSITION), observe(-MAX_SPEED)],
+        vec![observe(MAX_POSITION), observe(MAX_SPEED)],
+    )
+    .expect("valid space")
 }

@@ -1,11 +1,9 @@
+use super::mountain_car::{valley_observations, MAX_POSITION, MAX_SPEED, MIN_POSITION};
 use super::{observe, uniform, Classic, Physics};
 use pirl_core::{Action, ActionSpace, BoxSpace, SplitMix64};
 
 const MIN_ACTION: f64 = -1.0;
 const MAX_ACTION: f64 = 1.0;
-const MIN_POSITION: f64 = -1.2;
-const MAX_POSITION: f64 = 0.6;
-const MAX_SPEED: f64 = 0.07;
 const GOAL_POSITION: f64 = 0.45;
 const POWER: f64 = 0.0015;
 
@@ -139,14 +137,8 @@ impl Physics for MountainCarContinuousPhysics {
     const NAME: &'static str = "MountainCarContinuous";
 
     fn spaces() -> (BoxSpace, ActionSpace) {
-        let observation = BoxSpace::new(
-            ["position", "velocity"],
-            vec![observe(MIN_POSITION), observe(-MAX_SPEED)],
-            vec![observe(MAX_POSITION), observe(MAX_SPEED)],
-        )
-        .expect("valid space");
         let force = BoxSpace::new(["force"], vec![MIN_ACTION], vec![MAX_ACTION]).expect("valid space");
-        (observation, ActionSpace::Continuous(force))
+        (valley_observations(), ActionSpace::Continuous(force))
     }
 
     fn initial_state(rng: &mut SplitMix64) -> ContinuousCarState {
