@@ -100,3 +100,12 @@ def test_ctrl_c_stops_training_after_a_checkpoint_and_resume_finishes_it(tmp_pat
     assert child.returncode == 0, out
     lines = out.strip().splitlines()
     assert lines == ["interrupted", "resumed 100"], out
+
+
+def test_a_directory_another_run_is_training_into_is_refused(tmp_path):
+    fcntl = pytest.importorskip("fcntl")
+    with open(tmp_path / ".pirl.lock", "w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        with pytest.raises(pirl.PirlError, match="another run is writing into"):
+            pirl.train_oracle("CartPole-v0", steps=500, dir=tmp_path)
+    assert pirl.train_oracle("CartPole-v0", steps=500, dir=tmp_path).env == "CartPole-v0"

@@ -5,7 +5,7 @@
 use crate::errors::pirl_error;
 use crate::signals::run_watching_signals;
 use numpy::{AllowTypeChange, PyArray1, PyArrayLike1};
-use pirl_core::{stop, Action, ActionSpace, History, Oracle, Policy, ReturnStats};
+use pirl_core::{lock_dir, stop, Action, ActionSpace, History, Oracle, Policy, ReturnStats};
 use pirl_neural::{
     load_oracle, resume_oracle, save_oracle, train_oracle as train, Algo, CurvePoint, Network, NeuralPolicy,
     OracleConfig, RunOptions, TrainError, TrainingOutcome,
@@ -310,7 +310,8 @@ pub fn train_oracle(
     } else {
         Some(configuration(env, config, algo, steps, track)?)
     };
-    std::fs::create_dir_all(&dir).map_err(|e| pirl_error(format!("creating {}: {e}", dir.display())))?;
+    // One run at a time in a directory, as the command line keeps its `--out`.
+    let _lock = lock_dir(&dir).map_err(|e| pirl_error(format!("{}: {e}", dir.display())))?;
     let (outcome, signal) = run_watching_signals(py, || {
         let mut progress = |_: &pirl_neural::Progress| !stop::requested();
         let options = RunOptions {
