@@ -8,7 +8,10 @@
 use crate::progress::Reporter;
 use crate::{experiment_error, InputError, Interrupted};
 use pirl_experiments::record::{train_into, Trained};
-use pirl_neural::{resume_oracle, train_oracle, Algo, OracleConfig, RunOptions, TrainingOutcome};
+use pirl_neural::{
+    checkpointed_config, resume_oracle, train_oracle, Algo, CheckpointError, OracleConfig, RunOptions,
+    TrainingOutcome,
+};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -155,20 +158,16 @@ fn train_with_progress(
 
 /// The configuration of the run in `dir`.
 fn resumed_config(dir: &Path) -> anyhow::Result<OracleConfig> {
-    #[derive(serde::Deserialize)]
-    struct Head {
-        config: OracleConfig,
-    }
-    let path = dir.join(format!("{}.json", pirl_neural::TRAIN_STATE_FILE));
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        InputError(format!(
-            "{}: cannot read it ({e}): --resume needs the directory of a checkpointed run",
-            path.display()
-        ))
-    })?;
-    let head: Head =
-        serde_json::from_str(&text).map_err(|e| InputError(format!("{}: {e}", path.display())))?;
-    Ok(head.config)
+    checkpointed_config(dir).map_err(|e| {
+        match e {
+            CheckpointError::Io { path, source } => InputError(format!(
+                "{}: cannot read it ({source}): --resume needs the directory of a checkpointed run",
+                path.display()
+            )),
+            e => InputError(e.to_string()),
+        }
+        .into()
+    })
 }
 
 /// The configuration a fresh run uses: the file or the default, with the overrides.

@@ -31,8 +31,8 @@ pub use mlp::{Activations, Mlp, OutputActivation};
 pub use normalize::Normalizer;
 pub use nstep::NStep;
 pub use oracle::{
-    env_spec, load_oracle, resume_oracle, save_oracle, train_oracle, OracleManifest, RunOptions,
-    TrainedOracle, TrainingOutcome, ORACLE_FILE, TRAIN_STATE_FILE,
+    checkpointed_config, env_spec, load_oracle, resume_oracle, save_oracle, train_oracle, OracleManifest,
+    RunOptions, TrainedOracle, TrainingOutcome, ORACLE_FILE, TRAIN_STATE_FILE,
 };
 pub use policy::{Network, NeuralPolicy};
 pub use replay::{Batch, Replay};

@@ -316,17 +316,8 @@ pub fn load_oracle(dir: &Path) -> Result<(OracleManifest, Network), TrainError> 
     let network = Network::load(&manifest.network, &mut store, "params")?;
     let spec = env_spec(&manifest.config)?;
     let env = spec.make();
-    let (inputs, outputs) = match &network {
-        Network::Q(q) => (q.net.inputs(), q.actions()),
-        Network::Actor(actor) => (actor.net.inputs(), actor.net.outputs()),
-    };
-    let fits = inputs == env.observation_space().dim()
-        && match (env.action_space(), &network) {
-            (ActionSpace::Discrete { names }, Network::Q(_)) => names.len() == outputs,
-            (ActionSpace::Continuous(bounds), Network::Actor(_)) => bounds.dim() == outputs,
-            _ => false,
-        };
-    if !fits {
+    let (inputs, outputs) = (network.inputs(), network.outputs());
+    if !network.fits(env.observation_space().dim(), env.action_space()) {
         return Err(CheckpointError::Manifest {
             path: dir.join(format!("{ORACLE_FILE}.json")),
             message: format!(
@@ -337,4 +328,23 @@ pub fn load_oracle(dir: &Path) -> Result<(OracleManifest, Network), TrainError> 
         .into());
     }
     Ok((manifest, network))
+}
+
+/// The configuration of the run checkpointed in `dir`, read from its `train-state.json` alone
+/// (not its tensors): what a resumed run will train, for a caller to check before resuming.
+pub fn checkpointed_config(dir: &Path) -> Result<OracleConfig, CheckpointError> {
+    #[derive(Deserialize)]
+    struct Head {
+        config: OracleConfig,
+    }
+    let path = dir.join(format!("{TRAIN_STATE_FILE}.json"));
+    let text = std::fs::read_to_string(&path).map_err(|source| CheckpointError::Io {
+        path: path.clone(),
+        source,
+    })?;
+    let head: Head = serde_json::from_str(&text).map_err(|e| CheckpointError::Manifest {
+        path,
+        message: e.to_string(),
+    })?;
+    Ok(head.config)
 }

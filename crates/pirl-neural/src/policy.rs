@@ -4,7 +4,7 @@
 use crate::dqn::{greedy, QNetwork};
 use crate::mlp::Activations;
 use crate::td3::Actor;
-use pirl_core::{Action, History, Oracle, Policy};
+use pirl_core::{Action, ActionSpace, History, Oracle, Policy};
 
 /// A trained network and the scratch memory it acts with.
 #[derive(Clone, Debug)]
@@ -22,6 +22,35 @@ pub enum Network {
     Q(QNetwork),
     /// A deterministic actor (TD3, DDPG).
     Actor(Actor),
+}
+
+impl Network {
+    /// How many observation values it reads.
+    pub fn inputs(&self) -> usize {
+        match self {
+            Network::Q(q) => q.net.inputs(),
+            Network::Actor(actor) => actor.net.inputs(),
+        }
+    }
+
+    /// How many numbers it gives: a Q-network's actions, an actor's outputs.
+    pub fn outputs(&self) -> usize {
+        match self {
+            Network::Q(q) => q.actions(),
+            Network::Actor(actor) => actor.net.outputs(),
+        }
+    }
+
+    /// Whether it acts in an environment of `observations` values and `actions`: a Q-network
+    /// over discrete actions, an actor over continuous ones, of the right sizes.
+    pub fn fits(&self, observations: usize, actions: &ActionSpace) -> bool {
+        self.inputs() == observations
+            && match (actions, self) {
+                (ActionSpace::Discrete { names }, Network::Q(_)) => names.len() == self.outputs(),
+                (ActionSpace::Continuous(bounds), Network::Actor(_)) => bounds.dim() == self.outputs(),
+                _ => false,
+            }
+    }
 }
 
 impl From<QNetwork> for NeuralPolicy {

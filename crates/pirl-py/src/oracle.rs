@@ -7,8 +7,9 @@ use crate::signals::run_watching_signals;
 use numpy::{AllowTypeChange, PyArray1, PyArrayLike1};
 use pirl_core::{lock_dir, stop, Action, ActionSpace, History, Oracle, Policy, ReturnStats};
 use pirl_neural::{
-    load_oracle, resume_oracle, save_oracle, train_oracle as train, Algo, CurvePoint, Network, NeuralPolicy,
-    OracleConfig, RunOptions, TrainError, TrainingOutcome,
+    checkpointed_config, load_oracle, resume_oracle, save_oracle, train_oracle as train, Algo,
+    CheckpointError, CurvePoint, Network, NeuralPolicy, OracleConfig, RunOptions, TrainError,
+    TrainingOutcome,
 };
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -50,13 +51,7 @@ impl NeuralOracle {
 
     /// Checks that it reads `observations` values and acts in `actions`.
     pub fn fits(&self, observations: usize, actions: &ActionSpace) -> PyResult<()> {
-        let fits = self.inputs() == observations
-            && match (actions, &self.network) {
-                (ActionSpace::Discrete { names }, Network::Q(q)) => names.len() == q.actions(),
-                (ActionSpace::Continuous(space), Network::Actor(actor)) => space.dim() == actor.net.outputs(),
-                _ => false,
-            };
-        if fits {
+        if self.network.fits(observations, actions) {
             Ok(())
         } else {
             Err(pirl_error(format!(
@@ -66,20 +61,13 @@ impl NeuralOracle {
         }
     }
 
-    fn inputs(&self) -> usize {
-        match &self.network {
-            Network::Q(q) => q.net.inputs(),
-            Network::Actor(actor) => actor.net.inputs(),
-        }
-    }
-
     /// A one-step history holding `observation`, checked against the network's inputs.
     fn history(&self, observation: &PyArrayLike1<'_, f64, AllowTypeChange>) -> PyResult<History> {
         let values = observation.as_slice()?;
-        if values.len() != self.inputs() {
+        if values.len() != self.network.inputs() {
             return Err(pirl_error(format!(
                 "the oracle reads {} observation values, not {}",
-                self.inputs(),
+                self.network.inputs(),
                 values.len()
             )));
         }
@@ -344,17 +332,12 @@ pub fn train_oracle(
 
 /// The environment of the run checkpointed in `dir`.
 fn saved_env(dir: &Path) -> PyResult<String> {
-    let path = dir.join(format!("{}.json", pirl_neural::TRAIN_STATE_FILE));
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        pirl_error(format!(
-            "{}: cannot read it ({e}): resume=True needs the directory of a checkpointed run",
+    match checkpointed_config(dir) {
+        Ok(config) => Ok(config.env),
+        Err(CheckpointError::Io { path, source }) => Err(pirl_error(format!(
+            "{}: cannot read it ({source}): resume=True needs the directory of a checkpointed run",
             path.display()
-        ))
-    })?;
-    let manifest: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| pirl_error(format!("{}: {e}", path.display())))?;
-    manifest["config"]["env"]
-        .as_str()
-        .map(str::to_string)
-        .ok_or_else(|| pirl_error(format!("{}: it names no environment", path.display())))
+        ))),
+        Err(e) => Err(pirl_error(e)),
+    }
 }

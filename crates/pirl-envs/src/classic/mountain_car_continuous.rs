@@ -81,36 +81,45 @@ impl Num {
         }
     }
 
-    /// `a ∘ b` in the type NumPy computes it in.
-    fn combine(a: Num, b: Num, op: impl Fn(f64, f64) -> f64, op32: impl Fn(f32, f32) -> f32) -> Num {
+    /// Whether NumPy computes `self ∘ other` in float32: a float32 met by a float32 or a
+    /// Python float.
+    fn single_with(self, other: Num) -> bool {
         use Num::*;
-        match (a, b) {
-            (Single(x), Single(y)) => Single(op32(x, y)),
-            (Single(x), Python(y)) => Single(op32(x, y as f32)),
-            (Python(x), Single(y)) => Single(op32(x as f32, y)),
-            (Python(x), Python(y)) => Python(op(x, y)),
-            (x, y) => Double(op(x.value(), y.value())),
+        matches!(
+            (self, other),
+            (Single(_), Single(_) | Python(_)) | (Python(_), Single(_))
+        )
+    }
+
+    /// `self ∘ other` in the type NumPy computes it in.
+    fn combine(self, other: Num, op: impl Fn(f64, f64) -> f64, op32: impl Fn(f32, f32) -> f32) -> Num {
+        let (a, b) = (self.value(), other.value());
+        match (self, other) {
+            _ if self.single_with(other) => Num::Single(op32(a as f32, b as f32)),
+            (Num::Python(_), Num::Python(_)) => Num::Python(op(a, b)),
+            _ => Num::Double(op(a, b)),
         }
     }
 
     fn add(self, other: Num) -> Num {
-        Self::combine(self, other, |x, y| x + y, |x, y| x + y)
+        self.combine(other, |x, y| x + y, |x, y| x + y)
     }
 
     fn sub(self, other: Num) -> Num {
-        Self::combine(self, other, |x, y| x - y, |x, y| x - y)
+        self.combine(other, |x, y| x - y, |x, y| x - y)
     }
 
     fn mul(self, other: Num) -> Num {
-        Self::combine(self, other, |x, y| x * y, |x, y| x * y)
+        self.combine(other, |x, y| x * y, |x, y| x * y)
     }
 
-    /// `self` and `other` in the type NumPy compares them in: float32 if either is a float32
-    /// and neither a float64.
+    /// `self` and `other` in the type NumPy compares them in.
     fn compared(self, other: Num) -> (f64, f64) {
-        match Self::combine(self, other, |_, _| 0.0, |_, _| 0.0) {
-            Num::Single(_) => (f64::from(self.value() as f32), f64::from(other.value() as f32)),
-            _ => (self.value(), other.value()),
+        let (a, b) = (self.value(), other.value());
+        if self.single_with(other) {
+            (f64::from(a as f32), f64::from(b as f32))
+        } else {
+            (a, b)
         }
     }
 
