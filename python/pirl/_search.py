@@ -145,8 +145,9 @@ def search(
         oracle: a callable from an observation to an action, a model with ``predict``
             (Stable-Baselines3's), asked for its deterministic action, or a
             ``NeuralOracle`` (``train_oracle``, ``load_oracle``), imitated in Rust.
-        sketch: ``classic`` (the paper's classic-control sketch), ``pid``, ``unrestricted``,
-            or a sketch file's text.
+        sketch: ``classic`` (the paper's classic-control sketch), ``control`` (constants and
+            PID terms, for continuous actions), ``pid``, ``unrestricted``, or a sketch file's
+            text.
         fitter: ``smt`` (MaxSMT with Z3, NDPS-SMT) or ``bayes`` (Bayesian optimisation).
         budget: ``paper`` (Table 6's search), ``quick`` (a tenth of its episodes and
             templates, for environments stepped in Python) or ``smoke`` (a pipeline check);

@@ -16,6 +16,7 @@ mod fidelity;
 mod interrupt;
 mod list;
 mod progress;
+mod propel;
 mod race;
 mod render;
 mod reproduce;
@@ -49,6 +50,8 @@ enum Command {
     TrainOracle(train::Args),
     /// Search for a program that imitates a trained oracle (NDPS).
     Search(search::Args),
+    /// Improve a program by lift and project (PROPEL): a neural residual on it, projected back.
+    Propel(propel::Args),
     /// Re-run one of the paper's tables and print our numbers beside the paper's.
     Reproduce(reproduce::Args),
     /// Race on a TORCS track with the reference driver or a program, and report lap times.
@@ -138,6 +141,7 @@ fn main() -> ExitCode {
         Command::Eval(args) => eval::run(&args),
         Command::TrainOracle(args) => train::run(&args),
         Command::Search(args) => search::run(&args),
+        Command::Propel(args) => propel::run(&args),
         Command::Reproduce(args) => reproduce::run(&args),
         Command::Race(args) => race::run(&args),
         Command::Render(args) => render::run(&args),

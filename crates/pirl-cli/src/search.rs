@@ -8,6 +8,7 @@
 use crate::progress::Reporter;
 use crate::show::read_source;
 use crate::{experiment_error, InputError, Interrupted};
+use pirl_core::{ActionSpace, EnvFactory};
 use pirl_envs::DEFAULT_TRACK;
 use pirl_experiments::racing::{grip_perturbations, race_search, race_spec};
 use pirl_experiments::record::search_into;
@@ -25,8 +26,9 @@ pub struct Args {
     /// The directory of a trained oracle (`pirl train-oracle --out`).
     #[arg(long)]
     oracle: PathBuf,
-    /// How template parameters are fitted (default: smt; a race's steering and throttle are
-    /// fitted by Bayesian optimisation, as the racing tables fit them).
+    /// How template parameters are fitted (default: smt for discrete actions; continuous ones,
+    /// a race's steering and throttle among them, by Bayesian optimisation, as the racing
+    /// tables fit them).
     #[arg(long, value_enum)]
     fitter: Option<FitterArg>,
     /// The search's seed.
@@ -35,8 +37,8 @@ pub struct Args {
     /// Where the program and the record go.
     #[arg(long)]
     out: PathBuf,
-    /// A sketch file (default: the classic-control sketch for discrete actions, the PID sketch
-    /// for a race).
+    /// A sketch file (default: the classic-control sketch for discrete actions, the
+    /// continuous-control sketch for continuous ones, the PID sketch for a race).
     #[arg(long)]
     sketch: Option<PathBuf>,
     /// Iterations at most (default: the paper's budget, 10 for Table 6's tasks, 20 for a race).
@@ -125,10 +127,16 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
                 InputError("--grip-margin is for a race; this oracle's env is not one".into()).into(),
             );
         }
-        let sketch = sketch.unwrap_or_else(Sketch::classic);
-        let fitter = args.fitter.unwrap_or(FitterArg::Smt);
+        let spec = env_spec(&manifest.config)?;
+        let actions = spec.make().action_space().clone();
+        let sketch = sketch.unwrap_or_else(|| Sketch::for_actions(&actions));
+        // MaxSMT fits decision trees; PID gains are fitted best by least squares.
+        let fitter = args.fitter.unwrap_or(match actions {
+            ActionSpace::Discrete { .. } => FitterArg::Smt,
+            ActionSpace::Continuous(_) => FitterArg::Bayes,
+        });
         let config = paper::classic(fitter.into(), sketch, args.seed);
-        (env_spec(&manifest.config)?, config)
+        (spec, config)
     };
     let config = SearchConfig {
         max_iterations: args.iterations.unwrap_or(paper_config.max_iterations),

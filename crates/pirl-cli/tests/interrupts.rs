@@ -186,6 +186,52 @@ fn training_stops_on_sigint_and_resumes() {
 }
 
 #[test]
+fn lift_and_project_stops_on_sigint_and_resumes() {
+    let dir = scratch("propel");
+    let out = dir.join("run");
+    let out_text = out.display().to_string();
+    let start = dir.join("bang.pirl");
+    std::fs::write(&start, "if hd(h_velocity) > 0 then 1.0 else -1.0\n").unwrap();
+    let start = start.display().to_string();
+    let run = |rounds: &str, lift: &str, resume: bool| {
+        let mut args = vec![
+            "propel",
+            "--env",
+            "MountainCarContinuous-v0",
+            "--from",
+            &start,
+            "--smoke",
+            "--out",
+            &out_text,
+        ];
+        args.extend(["--rounds", rounds, "--lift-steps", lift]);
+        if resume {
+            args.push("--resume");
+        }
+        args.into_iter().map(str::to_string).collect::<Vec<_>>()
+    };
+    // SIGINT in the first lift, a long one: the start's round stands.
+    let long = run("3", "100000000", false);
+    let long: Vec<&str> = long.iter().map(String::as_str).collect();
+    let (code, log) = interrupted(&long, |log| log.contains("round 0:"));
+    assert_eq!(code, Some(130), "{log}");
+    assert!(log.contains("--resume"), "{log}");
+    no_partial_files(&dir);
+    let rounds = std::fs::read_to_string(out.join("rounds.jsonl")).unwrap();
+    assert_eq!(rounds.lines().count(), 1, "{rounds}");
+    let resumed = run("1", "0", true);
+    let resumed = common::pirl(&resumed.iter().map(String::as_str).collect::<Vec<_>>(), "");
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
+    let rounds = std::fs::read_to_string(out.join("rounds.jsonl")).unwrap();
+    assert_eq!(rounds.lines().count(), 2, "{rounds}");
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
 fn a_reproduction_stops_on_sigint_in_a_bayesian_search_after_an_smt_one() {
     let dir = scratch("table6");
     let out = dir.join("out");

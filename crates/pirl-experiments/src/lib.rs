@@ -10,6 +10,7 @@
 //! - [`plot`]: the charts of those records and of the paper's figures.
 //! - [`track_map`]: a track from above with a race's trajectory coloured by speed.
 //! - [`fidelity`]: the racing simulator against the recordings of real TORCS.
+//! - [`propel`]: lift and project (`pirl_propel`) run into a folder, resumable, with its chart.
 //!
 //! `examples/table6_quick.rs` runs Table 6 on its smoke budget from code.
 
@@ -19,6 +20,7 @@ mod error;
 pub mod fidelity;
 pub mod pipeline;
 pub mod plot;
+pub mod propel;
 pub mod racing;
 pub mod record;
 pub mod table;

@@ -50,4 +50,6 @@ pub use policy::{BindError, ProgramPolicy};
 pub use print::Style;
 pub use shape::Shape;
 pub use simplify::{simplify, Fate, Simplified};
-pub use sketch::{Sketch, Template, TemplateError, CLASSIC_SKETCH, PID_SKETCH, UNRESTRICTED_SKETCH};
+pub use sketch::{
+    Sketch, Template, TemplateError, CLASSIC_SKETCH, CONTROL_SKETCH, PID_SKETCH, UNRESTRICTED_SKETCH,
+};

@@ -58,6 +58,36 @@ fn inherit(to: &Shape, from: &Shape, theta: &[f64], into: &mut [f64]) {
     }
 }
 
+/// Walks a template's indexed shape and a program's together, binding each parameter `?i` of
+/// the template to the constant at its place in the program; `None` where they part.
+fn bind(template: &Shape, program: &Shape, theta: &mut [Option<f64>]) -> Option<()> {
+    if let Some(i) = template
+        .label
+        .strip_prefix('?')
+        .and_then(|i| i.parse::<usize>().ok())
+    {
+        let value: f64 = program
+            .label
+            .parse()
+            .ok()
+            .filter(|_| program.children.is_empty())?;
+        let slot = theta.get_mut(i)?;
+        if slot.is_some_and(|bound| bound.to_bits() != value.to_bits()) {
+            return None;
+        }
+        *slot = Some(value);
+        return Some(());
+    }
+    if template.label != program.label || template.children.len() != program.children.len() {
+        return None;
+    }
+    template
+        .children
+        .iter()
+        .zip(&program.children)
+        .try_for_each(|(t, p)| bind(t, p, theta))
+}
+
 fn node(label: impl Into<String>, children: Vec<Shape>) -> Shape {
     Shape {
         label: label.into(),
@@ -94,6 +124,20 @@ impl Expr {
             &mut inherited,
         );
         inherited
+    }
+
+    /// θ with which `template` instantiates to this expression, if it does: each parameter of
+    /// the template stands where this expression has a constant (the same constant wherever
+    /// the template repeats a parameter), and everything else agrees. This is how a program
+    /// written elsewhere finds its place among a sketch's templates, to be searched from.
+    pub fn theta_in(&self, template: &Expr) -> Option<Vec<f64>> {
+        let mut theta = vec![None; template.param_count()];
+        bind(
+            &template.shape_with(indexed),
+            &self.shape_with(indexed),
+            &mut theta,
+        )?;
+        theta.into_iter().collect()
     }
 
     fn shape_with(&self, param: ParamLabel) -> Shape {
@@ -338,6 +382,30 @@ mod tests {
         assert_eq!(expr("if hd(h0) > 0 then 2 else 2").without_idle_ifs(), expr("2"));
         let busy = expr("if hd(h0) > 0 then 1 else 0");
         assert_eq!(busy.without_idle_ifs(), busy);
+    }
+
+    #[test]
+    fn a_program_finds_its_parameters_in_a_template() {
+        let template = expr("?0 * peek((?1 - h_RPM), -1) + ?2 * fold(+, (?1 - h_RPM))");
+        let program = template.instantiate(&[2.0, 0.5, -1.5]);
+        assert_eq!(program.theta_in(&template), Some(vec![2.0, 0.5, -1.5]));
+        // A repeated parameter must be one constant.
+        let apart = expr("2.0 * peek((0.5 - h_RPM), -1) + -1.5 * fold(+, (0.25 - h_RPM))");
+        assert_eq!(apart.theta_in(&template), None);
+        // Another structure, or another sensor, is not this template.
+        assert_eq!(expr("2.0 * peek((0.5 - h_RPM), -1)").theta_in(&template), None);
+        let other = expr("2.0 * peek((0.5 - h_Speed), -1) + -1.5 * fold(+, (0.5 - h_Speed))");
+        assert_eq!(other.theta_in(&template), None);
+        // A template's own constants must be the program's.
+        let fixed = expr("if ?0 + ?1 * hd(h0) > 0 then 0 else 1");
+        assert_eq!(
+            expr("if 0.1 + 2.0 * hd(h0) > 0 then 0 else 1").theta_in(&fixed),
+            Some(vec![0.1, 2.0])
+        );
+        assert_eq!(
+            expr("if 0.1 + 2.0 * hd(h0) > 0.5 then 0 else 1").theta_in(&fixed),
+            None
+        );
     }
 
     #[test]

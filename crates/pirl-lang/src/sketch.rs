@@ -42,6 +42,10 @@ pub const PID_SKETCH: &str = include_str!("../sketches/pid.sketch");
 /// The classic-control sketch: decision trees over the discrete actions.
 pub const CLASSIC_SKETCH: &str = include_str!("../sketches/classic.sketch");
 
+/// The continuous-control sketch: constants and PID terms on any reading, chosen between by
+/// linear conditions, for classic tasks with continuous actions.
+pub const CONTROL_SKETCH: &str = include_str!("../sketches/control.sketch");
+
 /// The unrestricted grammar, size-bounded, for searches without a sketch's guidance.
 pub const UNRESTRICTED_SKETCH: &str = include_str!("../sketches/unrestricted.sketch");
 
@@ -68,6 +72,20 @@ impl Sketch {
     /// The built-in classic-control sketch.
     pub fn classic() -> Self {
         Self::parse(CLASSIC_SKETCH).expect("the built-in classic-control sketch parses")
+    }
+
+    /// The built-in continuous-control sketch.
+    pub fn control() -> Self {
+        Self::parse(CONTROL_SKETCH).expect("the built-in continuous-control sketch parses")
+    }
+
+    /// The built-in sketch for a classic task's actions: the classic sketch's decision trees
+    /// for discrete actions, the continuous-control sketch for continuous ones.
+    pub fn for_actions(actions: &pirl_core::ActionSpace) -> Self {
+        match actions {
+            pirl_core::ActionSpace::Discrete { .. } => Self::classic(),
+            pirl_core::ActionSpace::Continuous(_) => Self::control(),
+        }
     }
 
     /// The built-in unrestricted grammar (SPEC section 2), bounded in size.

@@ -269,7 +269,7 @@ impl MaxSmtFitter {
 }
 
 /// The imitation distance of the problem's template under `theta` over its whole set.
-fn distance_on_set(problem: &FitProblem<'_>, theta: &[f64]) -> Result<f64, EvalError> {
+pub(crate) fn distance_on_set(problem: &FitProblem<'_>, theta: &[f64]) -> Result<f64, EvalError> {
     let set = problem.set;
     let compiled = CompiledExpr::new(problem.template, problem.sensors, set.batch.window())?;
     let mut outputs = vec![0.0; set.len()];

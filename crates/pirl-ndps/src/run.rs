@@ -26,6 +26,7 @@ use crate::progress::{Watcher, Work};
 use crate::round::Rounding;
 use crate::search::{search, Found, Iteration, SearchConfig, SearchError};
 use pirl_core::{EnvFactory, Objective, Oracle};
+use pirl_lang::Program;
 use std::ops::ControlFlow;
 use std::sync::Arc;
 
@@ -38,6 +39,7 @@ pub type Hook<'h> = Box<dyn FnMut(&Iteration) -> ControlFlow<()> + 'h>;
 pub struct Runner<'h> {
     config: SearchConfig,
     rounding: Rounding,
+    start: Option<Program>,
     hooks: Vec<Hook<'h>>,
     watchers: Vec<Watcher<'h>>,
 }
@@ -48,6 +50,7 @@ impl<'h> Runner<'h> {
         Self {
             config,
             rounding: Rounding::default(),
+            start: None,
             hooks: Vec::new(),
             watchers: Vec::new(),
         }
@@ -90,6 +93,15 @@ impl<'h> Runner<'h> {
         self
     }
 
+    /// Starts from `program` instead of the sketch's smallest templates: its own rollouts,
+    /// labelled by the oracle, are the first histories, and it is the program iteration 0
+    /// reports, its neighbours those of the sketch's templates one subtree away from it. This
+    /// is a search that improves a program it is given (lift-and-project's projection).
+    pub fn with_start(mut self, program: Program) -> Self {
+        self.start = Some(program);
+        self
+    }
+
     /// Adds a hook, called after initialisation and after every iteration, after the hooks
     /// added before it. Any hook that breaks ends the search (the others still see the step).
     pub fn with_hook(mut self, hook: impl FnMut(&Iteration) -> ControlFlow<()> + 'h) -> Self {
@@ -112,12 +124,14 @@ impl<'h> Runner<'h> {
     pub fn run(mut self, env: &dyn EnvFactory, oracle: &mut dyn Oracle) -> Result<Found, SearchError> {
         let config = self.config.clone();
         let rounding = self.rounding;
+        let start = self.start.take();
         let watchers = std::mem::take(&mut self.watchers);
         let watch = |work: &Work| watchers.iter().for_each(|w| w(work));
         search(
             env,
             oracle,
             &config,
+            start.as_ref(),
             &rounding,
             &mut |step| self.call_hooks(step),
             &watch,

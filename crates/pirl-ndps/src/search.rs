@@ -31,7 +31,7 @@
 //! do well only on the one environment it was searched in.
 
 use crate::distance::Weighting;
-use crate::fit::{FitError, FitProblem, Fitter};
+use crate::fit::{distance_on_set, FitError, FitProblem, Fitter};
 use crate::histories::{HistoryError, LabelledHistories};
 use crate::progress::{Phase, Tally, Work};
 use crate::round::{round_program, Rounded, Rounding};
@@ -67,6 +67,14 @@ pub enum SearchError {
     /// The sketch derives no template within its bounds.
     #[error("the sketch derives no template within its bounds")]
     NoTemplates,
+    /// The program a search was asked to start from does not fit the environment.
+    #[error("the start program does not fit {env}: {reason}")]
+    Start {
+        /// The environment.
+        env: String,
+        /// What does not fit.
+        reason: String,
+    },
     /// The caller's report, or a stop request of the process (`pirl_core::stop`, Ctrl-C),
     /// ended the search before it had a program to return (a later stop returns the best so
     /// far, [`StopReason::Interrupted`]).
@@ -275,6 +283,7 @@ pub(crate) fn search(
     spec: &dyn EnvFactory,
     oracle: &mut dyn Oracle,
     config: &SearchConfig,
+    start: Option<&Program>,
     rounding: &Rounding,
     report: &mut dyn FnMut(&Iteration) -> ControlFlow<()>,
     watch: &(dyn Fn(&Work) + Sync),
@@ -282,10 +291,6 @@ pub(crate) fn search(
     let (sensors, outputs, templates) = templates_for(spec, config)?;
     let shapes: Vec<Shape> = templates.iter().map(|t| t.expr.shape()).collect();
     let mut set = LabelledHistories::new(spec, config.window, config.capacity);
-    let collecting = Tally::start(watch, 0, Phase::Histories, 1);
-    set.create(spec, oracle, config.create_episodes, config.seed)?;
-    collecting.tick();
-
     let stopped_in = |iteration| {
         move |e: SearchError| {
             if pirl_core::stop::requested() {
@@ -295,17 +300,33 @@ pub(crate) fn search(
             }
         }
     };
-    let initial =
-        initial_candidates(&templates, outputs, &sensors, &set, config, watch).map_err(stopped_in(0))?;
-    let (mut best, mut best_reward) =
-        best_by_score(spec, initial, config.initial_simulated, config, (watch, 0)).map_err(stopped_in(0))?;
-    let mut log = vec![step_log(
-        0,
-        &set,
-        config.initial_templates.min(templates.len()) * outputs,
-        &best,
-        best_reward,
-    )];
+    let collecting = Tally::start(watch, 0, Phase::Histories, 1);
+    let (mut best, mut best_reward, fitted) = match start {
+        None => {
+            set.create(spec, oracle, config.create_episodes, config.seed)?;
+            collecting.tick();
+            let initial = initial_candidates(&templates, outputs, &sensors, &set, config, watch)
+                .map_err(stopped_in(0))?;
+            let (best, reward) = best_by_score(spec, initial, config.initial_simulated, config, (watch, 0))
+                .map_err(stopped_in(0))?;
+            (
+                best,
+                reward,
+                config.initial_templates.min(templates.len()) * outputs,
+            )
+        }
+        Some(program) => {
+            let placed = place_start(spec, program, &templates, outputs)?;
+            let mut policy = policy_of(spec, &placed, config)?;
+            set.update(spec, &mut policy, oracle, config.create_episodes, config.seed)?;
+            collecting.tick();
+            let placed = with_distances(placed, &sensors, &set, config)?;
+            stop_point().map_err(stopped_in(0))?;
+            let reward = score(spec, &placed, config).map_err(stopped_in(0))?;
+            (placed, reward, 0)
+        }
+    };
+    let mut log = vec![step_log(0, &set, fitted, &best, best_reward)];
     // From here on a stop returns the best program so far.
     let mut stop = report(&log[0]).is_break().then_some(StopReason::Interrupted);
     // A program at the environment's maximum return cannot be bettered.
@@ -420,6 +441,77 @@ pub(crate) fn templates_for(
         return Err(SearchError::NoTemplates);
     }
     Ok((sensors, outputs, templates))
+}
+
+/// `program` as a candidate among `templates`: each output's body as the first template it
+/// instantiates (its θ the program's constants), or, if none does, as a template of its own
+/// with every constant a parameter, whose neighbours are the sketch's templates one subtree
+/// away. Distances are left at 0 for [`with_distances`].
+fn place_start(
+    spec: &dyn EnvFactory,
+    program: &Program,
+    templates: &[Template],
+    outputs: usize,
+) -> Result<Candidate, SearchError> {
+    if program.outputs.len() != outputs {
+        return Err(SearchError::Start {
+            env: spec.id().to_string(),
+            reason: format!(
+                "it has {} outputs, and programs for this environment have {outputs}",
+                program.outputs.len()
+            ),
+        });
+    }
+    let parts = program
+        .outputs
+        .iter()
+        .map(|output| {
+            let sketched = templates
+                .iter()
+                .find_map(|t| output.body.theta_in(&t.expr).map(|theta| (t.clone(), theta)));
+            let (template, theta) = sketched.unwrap_or_else(|| {
+                let mut theta = Vec::new();
+                let expr = output.body.abstract_constants(&mut theta);
+                let params = theta.len();
+                (Template { expr, params }, theta)
+            });
+            Part {
+                template,
+                theta,
+                distance: 0.0,
+            }
+        })
+        .collect();
+    Ok(Candidate { parts })
+}
+
+/// The candidate with each part's imitation distance on `set` at its own θ.
+fn with_distances(
+    mut candidate: Candidate,
+    sensors: &[String],
+    set: &LabelledHistories,
+    config: &SearchConfig,
+) -> Result<Candidate, SearchError> {
+    for (output, part) in candidate.parts.iter_mut().enumerate() {
+        part.distance = distance_on_set(
+            &FitProblem {
+                template: &part.template.expr,
+                sensors,
+                set,
+                start: &part.theta,
+                low: &part.theta,
+                high: &part.theta,
+                bound: config.bound,
+                output,
+                weighting: config.weighting,
+                ridge: config.ridge,
+                seed: config.seed,
+            },
+            &part.theta,
+        )
+        .map_err(FitError::from)?;
+    }
+    Ok(candidate)
 }
 
 /// The smallest templates fitted for each output, combined closest first: every output's `k`

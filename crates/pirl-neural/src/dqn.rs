@@ -182,6 +182,20 @@ impl DqnAgent {
     }
 }
 
+impl DqnAgent {
+    /// The agent with `q` as its online and target network and its normaliser kept (learning
+    /// goes on from `q` instead of from random weights), exploring as a run ends: a trained
+    /// network is fine-tuned, not trained again from random actions.
+    pub(crate) fn starting_from(mut self, q: &QNetwork) -> Self {
+        self.config.normalize = false;
+        self.config.epsilon_start = self.config.epsilon_end;
+        self.target = q.net.clone();
+        self.adam = Adam::new(q.net.params.len(), self.config.lr);
+        self.online = q.clone();
+        self
+    }
+}
+
 impl Agent for DqnAgent {
     type Model = QNetwork;
 

@@ -18,6 +18,7 @@ mod mlp;
 mod normalize;
 mod nstep;
 mod oracle;
+mod own_env;
 mod policy;
 mod replay;
 pub mod td3;
@@ -34,8 +35,11 @@ pub use oracle::{
     checkpointed_config, env_spec, load_oracle, resume_oracle, save_oracle, train_oracle, OracleManifest,
     RunOptions, TrainedOracle, TrainingOutcome, ORACLE_FILE, TRAIN_STATE_FILE,
 };
+pub use own_env::{train_actor, train_q, Trained};
 pub use policy::{Network, NeuralPolicy};
 pub use replay::{Batch, Replay};
 pub use td3::{Actor, ActorCriticConfig, Noise};
 pub use train::Finish;
-pub use train::{CurvePoint, EvalConfig, Evaluator, EvaluatorMeta, LoopMeta, Model, Progress, TrainError};
+pub use train::{
+    CurvePoint, EvalConfig, Evaluator, EvaluatorMeta, LoopMeta, Model, Progress, Snapshot, TrainError,
+};

@@ -85,6 +85,10 @@ pub struct ActorCriticConfig {
     /// a racing oracle with a brake starts with it released instead of half on.
     #[serde(default)]
     pub output_bias: Vec<f32>,
+    /// Whether the actor's output layer starts at zero, so that its first actions are the
+    /// middle of the action space: a residual on a program starts as no change to it.
+    #[serde(default)]
+    pub zero_output: bool,
 }
 
 fn one() -> usize {
@@ -182,6 +186,10 @@ impl Td3Agent {
             rng,
         );
         let biases = net.params.len() - act_dim;
+        if config.zero_output {
+            let last_layer = biases - act_dim * config.actor_hidden.last().copied().unwrap_or(obs_dim);
+            net.params[last_layer..].iter_mut().for_each(|w| *w = 0.0);
+        }
         for (b, shift) in net.params[biases..].iter_mut().zip(&config.output_bias) {
             *b += shift;
         }

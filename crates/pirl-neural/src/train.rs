@@ -13,9 +13,9 @@ use crate::nstep::NStep;
 use crate::policy::{Network, NeuralPolicy};
 use crate::replay::{Replay, ReplayMeta};
 use pirl_core::{episode_seed, rollout, Action, Env, EnvError, EnvFactory, ReturnStats, SplitMix64};
-use pirl_envs::EnvSpec;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
+use std::sync::Arc;
 use thiserror::Error;
 
 /// Why training failed.
@@ -176,7 +176,7 @@ pub struct Control<'a> {
 /// Runs `agent` on `spec` from `seed`, or from `resume`, until its budget is spent, the
 /// evaluation target is reached, or `control` asks it to stop.
 pub(crate) fn run<A: Agent>(
-    spec: &EnvSpec,
+    spec: &dyn EnvFactory,
     agent: &mut A,
     seed: u64,
     evaluator: &mut Evaluator<A::Model>,
@@ -269,7 +269,7 @@ pub(crate) fn to_f32(raw: &[f64], out: &mut [f32]) {
 
 /// Evaluates a run's model now and then, keeps the best one, and records the curve.
 pub struct Evaluator<M> {
-    spec: EnvSpec,
+    spec: Arc<dyn EnvFactory + Send>,
     config: EvalConfig,
     seed: u64,
     recent: VecDeque<f64>,
@@ -294,9 +294,9 @@ pub struct EvaluatorMeta {
 impl<M: Model> Evaluator<M> {
     /// Evaluations of `spec` per `config`, on episodes seeded from `seed` (the same episodes at
     /// every evaluation, so that they compare like with like).
-    pub fn new(spec: EnvSpec, config: EvalConfig, seed: u64) -> Self {
+    pub fn new(spec: impl EnvFactory + Send + 'static, config: EvalConfig, seed: u64) -> Self {
         Self {
-            spec,
+            spec: Arc::new(spec),
             config,
             seed,
             recent: VecDeque::new(),

@@ -248,11 +248,12 @@ fn config(
     Ok(config)
 }
 
-/// A sketch by name (`classic`, `pid`, `unrestricted`) or as a sketch file's text.
+/// A sketch by name (`classic`, `control`, `pid`, `unrestricted`) or as a sketch file's text.
 fn sketch(sketch: &str) -> PyResult<Sketch> {
     match sketch {
         "classic" => Ok(Sketch::classic()),
         "pid" => Ok(Sketch::pid()),
+        "control" => Ok(Sketch::control()),
         "unrestricted" => Ok(Sketch::unrestricted()),
         text => Sketch::parse(text).map_err(|e| pirl_error(format!("the sketch: {e}"))),
     }

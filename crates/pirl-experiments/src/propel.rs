@@ -1,0 +1,140 @@
+//! Lift and project as a run with a folder: the loop's budgets per environment, and a loop run
+//! into a directory that holds its rounds (`pirl_propel::store`), a chart of them, and resumes.
+
+use crate::error::{ExperimentError, Result};
+use crate::plot::{LineChart, Series};
+use crate::racing::race_search;
+use pirl_core::{ActionSpace, EnvFactory};
+use pirl_envs::EnvSpec;
+use pirl_lang::{Program, Sketch};
+use pirl_ndps::paper::{self, ClassicFitter};
+use pirl_neural::{OracleConfig, QNetwork};
+use pirl_propel::store::{self, LoopIdentity, StoreError};
+use pirl_propel::{Propel, PropelConfig, PropelError, Propelled};
+use std::ops::ControlFlow;
+use std::path::Path;
+use std::sync::Arc;
+
+/// The chart of a loop's rounds, beside its round log.
+pub const ROUNDS_CHART: &str = "rounds.png";
+
+/// The loop `pirl propel` runs on `spec`: `rounds` rounds with lifts of `lift_steps`, the
+/// environment's shipped oracle configuration as the residual's learner, and as projection
+/// the search `pirl search` runs there (the racing tables' for a race; Table 6's otherwise,
+/// by MaxSMT over the classic sketch for discrete actions and by Bayesian optimisation over
+/// the continuous-control sketch for continuous ones), or its smoke budget if `smoke`.
+pub fn propel_config(
+    spec: &EnvSpec,
+    rounds: usize,
+    lift_steps: usize,
+    seed: u64,
+    smoke: bool,
+) -> Result<PropelConfig> {
+    let learner = OracleConfig::default_for(spec.id())?;
+    let projection = if spec.make_race().is_some() {
+        race_search(spec, Sketch::pid(), seed, smoke)
+    } else {
+        let actions = spec.make().action_space().clone();
+        let fitter = match actions {
+            ActionSpace::Discrete { .. } => ClassicFitter::MaxSmt,
+            ActionSpace::Continuous(_) => ClassicFitter::Bayes,
+        };
+        let sketch = Sketch::for_actions(&actions);
+        if smoke {
+            pirl_ndps::SearchConfig {
+                sketch: sketch.with_max_size(16).with_max_ifs(1),
+                ..paper::classic_smoke(fitter, seed)
+            }
+        } else {
+            paper::classic(fitter, sketch, seed)
+        }
+    };
+    Ok(PropelConfig {
+        lift_steps,
+        ..PropelConfig::new(learner, projection, rounds, seed)
+    })
+}
+
+/// Runs `propel` on `env` into `dir`: from `start` (and the oracle's `q`), or, with `resume`,
+/// from the rounds `dir` holds. After every round the directory holds the round log, the best
+/// program and the chart; a stop (Ctrl-C) leaves them as the last round left them, and a run
+/// with `resume` goes on from there. A directory that holds rounds is resumed, never
+/// overwritten: without `resume` it is refused.
+pub fn propel_into(
+    dir: &Path,
+    identity: &LoopIdentity,
+    propel: Propel<'_>,
+    env: Arc<dyn EnvFactory + Send>,
+    (start, q): (Program, Option<QNetwork>),
+    resume: bool,
+) -> Result<Propelled> {
+    std::fs::create_dir_all(dir).map_err(ExperimentError::io(dir))?;
+    let saved = store::load(dir, identity).map_err(stored)?;
+    if saved.is_some() && !resume {
+        return Err(ExperimentError::Input(format!(
+            "{} holds a loop's rounds: pass --resume to go on with them, or give another --out",
+            dir.display()
+        )));
+    }
+    let propel = propel.with_hook(|state| {
+        let _landing = pirl_core::stop::hold();
+        store::save(dir, identity, state)?;
+        chart(state).write_png(&dir.join(ROUNDS_CHART)).map_err(|e| {
+            PropelError::Store(StoreError::Malformed {
+                path: dir.join(ROUNDS_CHART),
+                message: e.to_string(),
+            })
+        })?;
+        Ok(ControlFlow::Continue(()))
+    });
+    let done = match saved {
+        Some(state) => propel.resume(env, state),
+        None => propel.run(env, start, q),
+    };
+    done.map_err(propelled)
+}
+
+fn chart(state: &pirl_propel::PropelState) -> LineChart<'static> {
+    let points = |value: fn(&pirl_propel::Round) -> f64| -> Vec<(f64, f64)> {
+        state.rounds.iter().map(|r| (r.round as f64, value(r))).collect()
+    };
+    LineChart {
+        title: "Lift and project",
+        x_label: "round",
+        y_label: "score (the projection's objective)",
+        series: vec![
+            Series {
+                label: "the round's program",
+                color: [31, 119, 180],
+                points: points(|r| r.reward),
+            },
+            Series {
+                label: "the best program",
+                color: [214, 39, 40],
+                points: points(|r| r.best_reward),
+            },
+            Series {
+                label: "the mixed policy (its lift's evaluation)",
+                color: [44, 160, 44],
+                points: points(|r| r.lift_return.unwrap_or(f64::NAN)),
+            },
+        ],
+    }
+}
+
+fn stored(error: StoreError) -> ExperimentError {
+    match error {
+        StoreError::Io { path, source } => ExperimentError::Io { path, source },
+        other => ExperimentError::Input(other.to_string()),
+    }
+}
+
+fn propelled(error: PropelError) -> ExperimentError {
+    match error {
+        PropelError::Train(e) => ExperimentError::Train(e),
+        PropelError::Search(e) => ExperimentError::Search(e),
+        PropelError::Stopped => ExperimentError::Interrupted,
+        PropelError::Store(e) => stored(e),
+        e @ (PropelError::Bind(_) | PropelError::Unsuitable(_)) => ExperimentError::Input(e.to_string()),
+    }
+}

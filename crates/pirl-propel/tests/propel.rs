@@ -1,0 +1,213 @@
+//! The mixed policy, the residual's environment, and the loop end to end on tiny budgets.
+
+use pirl_core::{rollout, run_episode, Action, EnvFactory, Policy};
+use pirl_envs::{EnvOptions, EnvSpec};
+use pirl_lang::{parse_program, Program, ProgramPolicy, Sketch};
+use pirl_ndps::paper::{classic_smoke, ClassicFitter};
+use pirl_neural::{train_actor, OracleConfig};
+use pirl_propel::store::{self, LoopIdentity};
+use pirl_propel::{MixedPolicy, Propel, PropelConfig, PropelState, PropelStop, Residual, ResidualFactory};
+use std::ops::ControlFlow;
+use std::sync::Arc;
+
+fn spec(id: &str) -> Arc<dyn EnvFactory + Send> {
+    Arc::new(EnvSpec::new(id, &EnvOptions::default()).unwrap())
+}
+
+const CARTPOLE: &str = "if hd(h2) + hd(h3) > 0 then 1 else 0";
+const BANG_BANG: &str = "if hd(h_velocity) > 0 then 1.0 else -1.0";
+
+/// Every action `a` takes on `b`'s trajectory, episode by episode, and `b`'s own.
+fn actions_along(
+    env: &dyn EnvFactory,
+    a: &mut dyn Policy,
+    b: &mut dyn Policy,
+    episodes: u64,
+) -> (Vec<Action>, Vec<Action>) {
+    let (mut theirs, mut ours) = (Vec::new(), Vec::new());
+    let mut e = env.make();
+    for seed in 0..episodes {
+        a.reset();
+        run_episode(&mut e, b, seed, |history, action, _| {
+            theirs.push(a.act(history));
+            ours.push(action.clone());
+        })
+        .unwrap();
+    }
+    (theirs, ours)
+}
+
+#[test]
+fn a_mixed_policy_with_no_residual_acts_exactly_as_its_program() {
+    for (id, text) in [("CartPole-v0", CARTPOLE), ("MountainCarContinuous-v0", BANG_BANG)] {
+        let env = spec(id);
+        let probe = env.make();
+        let program = parse_program(text).unwrap();
+        let (observation, actions) = (probe.observation_space(), probe.action_space());
+        let mut mixed = MixedPolicy::new(&program, Residual::Zero, observation, actions).unwrap();
+        let mut own = ProgramPolicy::new(&program, observation, actions).unwrap();
+        let (mixed_actions, own_actions) = actions_along(&*env, &mut mixed, &mut own, 3);
+        assert!(own_actions.len() > 100, "{id}");
+        assert_eq!(mixed_actions, own_actions, "{id}");
+        let returns = |p: &MixedPolicy| rollout(|| env.make(), p, 5, 7).unwrap();
+        let own_returns = rollout(|| env.make(), &own, 5, 7).unwrap();
+        assert_eq!(returns(&mixed), own_returns, "{id}");
+    }
+}
+
+#[test]
+fn a_residual_actor_starts_at_the_program_and_stays_within_its_bound() {
+    let env = spec("MountainCarContinuous-v0");
+    let program = parse_program(BANG_BANG).unwrap();
+    let residuals = ResidualFactory::new(env.clone(), program.clone(), vec![0.3], 0.1).unwrap();
+    let mut learner = OracleConfig::default_for("MountainCarContinuous-v0").unwrap();
+    // Before it learns, a residual whose output layer starts at zero changes nothing.
+    learner.set_total_steps(0);
+    let untrained = train_actor(
+        &residuals,
+        residuals.unpenalised(),
+        learner.actor_critic().unwrap().clone(),
+        learner.eval.clone(),
+        0,
+        &mut |_| true,
+    );
+    // total_steps 0 runs no step; the zero output comes with the residual's own setting.
+    let actor = untrained.unwrap().model;
+    let probe = env.make();
+    let at_zero = |zeroed: pirl_neural::Actor| {
+        MixedPolicy::new(
+            &program,
+            Residual::Actor {
+                actor: zeroed,
+                bound: vec![0.3],
+            },
+            probe.observation_space(),
+            probe.action_space(),
+        )
+        .unwrap()
+    };
+    let mut zeroed = actor.clone();
+    zeroed.net.params.iter_mut().for_each(|w| *w = 0.0);
+    let mut own = ProgramPolicy::new(&program, probe.observation_space(), probe.action_space()).unwrap();
+    let (mixed_actions, own_actions) = actions_along(&*env, &mut at_zero(zeroed), &mut own, 2);
+    assert_eq!(mixed_actions, own_actions);
+    // Any actor moves the program's action by at most its bound.
+    let mut random = at_zero(actor);
+    let (mixed_actions, own_actions) = actions_along(&*env, &mut random, &mut own, 2);
+    for (m, o) in mixed_actions.iter().zip(&own_actions) {
+        let (Action::Continuous(m), Action::Continuous(o)) = (m, o) else {
+            panic!()
+        };
+        assert!(
+            (m[0] - o[0]).abs() <= 0.3 + 1e-12 && m[0].abs() <= 1.0,
+            "{m:?} {o:?}"
+        );
+    }
+}
+
+fn tiny(id: &str, rounds: usize, lift_steps: usize) -> PropelConfig {
+    let mut learner = OracleConfig::default_for(id).unwrap();
+    learner.eval.every = 250;
+    learner.eval.episodes = 3;
+    if let Some(dqn) = learner.dqn.as_mut() {
+        dqn.learning_starts = 200;
+    }
+    if let Some(td3) = learner.td3.as_mut() {
+        td3.learning_starts = 200;
+    }
+    let env = spec(id);
+    let projection = pirl_ndps::SearchConfig {
+        sketch: Sketch::for_actions(env.make().action_space())
+            .with_max_size(16)
+            .with_max_ifs(1),
+        ..classic_smoke(ClassicFitter::Bayes, 0)
+    };
+    PropelConfig {
+        lift_steps,
+        ..PropelConfig::new(learner, projection, rounds, 0)
+    }
+}
+
+#[test]
+fn a_round_whose_lift_has_no_steps_leaves_the_program_unchanged() {
+    for (id, text) in [("CartPole-v0", CARTPOLE), ("MountainCarContinuous-v0", BANG_BANG)] {
+        let start = parse_program(text).unwrap();
+        let done = Propel::new(tiny(id, 1, 0))
+            .run(spec(id), start.clone(), None)
+            .unwrap();
+        assert_eq!(done.stop, PropelStop::Rounds);
+        let rounds = &done.state.rounds;
+        assert_eq!(rounds.len(), 2, "{id}: the start and one round");
+        assert!(!rounds[1].improved, "{id}: {rounds:?}");
+        assert_eq!(done.state.best.outputs, start.outputs, "{id}");
+        assert_eq!(rounds[1].best_reward, rounds[0].reward, "{id}");
+    }
+}
+
+fn run_tiny(rounds: usize, saving: Option<&std::path::Path>) -> PropelState {
+    let identity = LoopIdentity::new("CartPole-v0", 0);
+    let mut propel = Propel::new(tiny("CartPole-v0", rounds, 600));
+    if let Some(dir) = saving {
+        propel = propel.with_hook(move |state| {
+            store::save(dir, &identity, state)?;
+            Ok(ControlFlow::Continue(()))
+        });
+    }
+    propel
+        .run(spec("CartPole-v0"), parse_program(CARTPOLE).unwrap(), None)
+        .unwrap()
+        .state
+}
+
+#[test]
+fn the_loop_runs_on_cartpole_end_to_end_and_resumes_where_it_stopped() {
+    let dir = std::env::temp_dir().join(format!("pirl-propel-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let whole = run_tiny(2, None);
+    assert_eq!(whole.rounds.len(), 3);
+    assert!(whole.q.is_some(), "the lifts trained a Q-network");
+    assert!(whole.rounds[1].lift_return.is_some());
+    for pair in whole.rounds.windows(2) {
+        assert!(pair[1].best_reward >= pair[0].best_reward, "{:?}", whole.rounds);
+    }
+    let best: Program = whole.best.clone();
+    assert_eq!(
+        whole.rounds.last().unwrap().best_reward,
+        whole
+            .rounds
+            .iter()
+            .map(|r| r.reward)
+            .fold(f64::NEG_INFINITY, f64::max)
+    );
+
+    // One round saved, then resumed for the second: the same rounds as the whole run.
+    run_tiny(1, Some(&dir));
+    let identity = LoopIdentity::new("CartPole-v0", 0);
+    let saved = store::load(&dir, &identity).unwrap().unwrap();
+    assert_eq!(saved.rounds.len(), 2);
+    let resumed = Propel::new(tiny("CartPole-v0", 2, 600))
+        .resume(spec("CartPole-v0"), saved)
+        .unwrap()
+        .state;
+    assert_eq!(resumed.rounds, whole.rounds);
+    assert_eq!(resumed.best.outputs, best.outputs);
+    // Another loop's directory is refused.
+    let other = LoopIdentity::new("CartPole-v0", 1);
+    assert!(store::load(&dir, &other)
+        .unwrap_err()
+        .to_string()
+        .contains("not of this one"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_loop_gives_the_same_rounds_on_one_thread_as_on_all() {
+    let all = run_tiny(1, None);
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| run_tiny(1, None));
+    assert_eq!(one.rounds, all.rounds);
+    assert_eq!(one.best.outputs, all.best.outputs);
+}
