@@ -69,6 +69,14 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         Some(dir) => Some(load_oracle(dir).map_err(|e| InputError(e.to_string()))?),
         None => None,
     };
+    let start_text = match &args.from {
+        Some(path) => {
+            let (name, text) = read_source(path)?;
+            let program = parse_program(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
+            Some((name, program))
+        }
+        None => None,
+    };
     let spec = match (&oracle, &args.env) {
         (Some((manifest, _)), env) => {
             if env.as_ref().is_some_and(|env| *env != manifest.config.env) {
@@ -91,7 +99,16 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             }
         }
         (None, Some(env)) if env == "Racing-v0" => {
-            race_spec(args.track.as_deref().unwrap_or(DEFAULT_TRACK), true).map_err(experiment_error)?
+            // The brake is an action of the race if the program drives it, as the paper's
+            // printed programs do not.
+            let brake = match &start_text {
+                Some((_, program)) => program
+                    .outputs
+                    .iter()
+                    .any(|o| o.name.as_deref().is_some_and(|n| n.eq_ignore_ascii_case("brake"))),
+                None => true,
+            };
+            race_spec(args.track.as_deref().unwrap_or(DEFAULT_TRACK), brake).map_err(experiment_error)?
         }
         (None, Some(env)) => {
             EnvSpec::new(env, &EnvOptions::default()).map_err(|e| InputError(e.to_string()))?
@@ -108,10 +125,8 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         Some((_, Network::Q(q))) => Some(q.clone()),
         _ => None,
     };
-    let start: Program = match (&args.from, &oracle) {
-        (Some(path), _) => {
-            let (name, text) = read_source(path)?;
-            let program = parse_program(&text).map_err(|e| InputError(format!("{name}:{e}")))?;
+    let start: Program = match (start_text, &oracle) {
+        (Some((name, program)), _) => {
             let probe = spec.make();
             ProgramPolicy::new(&program, probe.observation_space(), probe.action_space())
                 .map_err(|e| InputError(format!("{name}: {e}")))?;
