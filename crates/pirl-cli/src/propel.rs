@@ -1,9 +1,9 @@
 //! `pirl propel`: lift and project from a program or a trained oracle, writing its rounds.
 //!
 //! DIR receives `program.pirl` (the best program so far), `rounds.jsonl` (one JSON line per
-//! round, the start's first), `rounds.png` (each round's score, the best so far and the mixed
-//! policy's), `propel.json` (the loop's environment and seed) and, for discrete actions, the
-//! last round's Q-network (`q.json`, `q.safetensors`). All are rewritten after every round;
+//! round, the start's first), `propel.json` (the loop's environment and seed) and, for discrete
+//! actions, the last round's Q-network (`q.json`, `q.safetensors`), all rewritten after every
+//! round, and `rounds.png` (each round's score and the best so far) when the run ends;
 //! `--resume` goes on from them.
 
 use crate::show::read_source;

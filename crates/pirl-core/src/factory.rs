@@ -2,6 +2,7 @@
 //! searches need one per worker.
 
 use crate::{Env, TimeLimit};
+use std::sync::Arc;
 
 /// A source of fresh environments of one kind, each already truncating its episodes at the
 /// step limit (Gymnasium's registered `max_episode_steps`). A registry entry is one; so is
@@ -100,5 +101,25 @@ where
 
     fn max_return(&self) -> Option<f64> {
         self.max_return
+    }
+}
+
+/// Shared environments are environments: a search, a trainer and an evaluator can hold one
+/// source between them.
+impl<F: EnvFactory + Send + ?Sized> EnvFactory for Arc<F> {
+    fn id(&self) -> &str {
+        (**self).id()
+    }
+
+    fn make(&self) -> Box<dyn Env> {
+        (**self).make()
+    }
+
+    fn max_steps(&self) -> usize {
+        (**self).max_steps()
+    }
+
+    fn max_return(&self) -> Option<f64> {
+        (**self).max_return()
     }
 }

@@ -56,9 +56,11 @@ pub fn propel_config(
 }
 
 /// Runs `propel` on `env` into `dir`: from `start` (and the oracle's `q`), or, with `resume`,
-/// from the rounds `dir` holds. After every round the directory holds the round log, the best
-/// program and the chart; a stop (Ctrl-C) leaves them as the last round left them, and a run
-/// with `resume` goes on from there. A directory that holds rounds is resumed, never
+/// from the rounds `dir` holds. After every round the directory holds the round log and the
+/// best program; a stop (Ctrl-C) leaves them as the last round left them, and a run with
+/// `resume` goes on from there. The chart of the rounds' scores is drawn when the run ends,
+/// stopped or not (the mixed policies' returns, in the environment's units rather than the
+/// objective's, are in the log only). A directory that holds rounds is resumed, never
 /// overwritten: without `resume` it is refused.
 pub fn propel_into(
     dir: &Path,
@@ -79,19 +81,15 @@ pub fn propel_into(
     let propel = propel.with_hook(|state| {
         let _landing = pirl_core::stop::hold();
         store::save(dir, identity, state)?;
-        chart(state).write_png(&dir.join(ROUNDS_CHART)).map_err(|e| {
-            PropelError::Store(StoreError::Malformed {
-                path: dir.join(ROUNDS_CHART),
-                message: e.to_string(),
-            })
-        })?;
         Ok(ControlFlow::Continue(()))
     });
     let done = match saved {
         Some(state) => propel.resume(env, state),
         None => propel.run(env, start, q),
-    };
-    done.map_err(propelled)
+    }
+    .map_err(propelled)?;
+    chart(&done.state).write_png(&dir.join(ROUNDS_CHART))?;
+    Ok(done)
 }
 
 fn chart(state: &pirl_propel::PropelState) -> LineChart<'static> {
@@ -112,11 +110,6 @@ fn chart(state: &pirl_propel::PropelState) -> LineChart<'static> {
                 label: "the best program",
                 color: [214, 39, 40],
                 points: points(|r| r.best_reward),
-            },
-            Series {
-                label: "the mixed policy (its lift's evaluation)",
-                color: [44, 160, 44],
-                points: points(|r| r.lift_return.unwrap_or(f64::NAN)),
             },
         ],
     }

@@ -76,16 +76,14 @@ impl MixedPolicy {
     }
 }
 
-/// The program's action clipped to `space`, after the observation: what a residual actor reads.
-pub(crate) fn residual_input(
-    observation: &[f64],
-    program_action: &[f64],
-    space: &BoxSpace,
-    out: &mut Vec<f64>,
-) {
-    out.clear();
-    out.extend_from_slice(observation);
-    out.extend(clipped(program_action, space));
+/// The observation followed by the program's action clipped to `space`, into `out` (as long
+/// as both): what a residual actor reads.
+pub(crate) fn residual_input(observation: &[f64], program_action: &[f64], space: &BoxSpace, out: &mut [f64]) {
+    let (head, tail) = out.split_at_mut(observation.len());
+    head.copy_from_slice(observation);
+    tail.iter_mut()
+        .zip(clipped(program_action, space))
+        .for_each(|(o, a)| *o = a);
 }
 
 /// The program's action moved by `unit * bound`, each output clipped to `space` before and after.
@@ -114,6 +112,7 @@ impl Policy for MixedPolicy {
         match (&self.residual, own, &self.actions) {
             (Residual::Zero, own, _) => own,
             (Residual::Actor { actor, bound }, Action::Continuous(own), ActionSpace::Continuous(space)) => {
+                self.input.resize(history.latest().len() + own.len(), 0.0);
                 residual_input(history.latest(), &own, space, &mut self.input);
                 self.unit_input.resize(actor.net.inputs(), 0.0);
                 actor.normalizer.apply(&self.input, &mut self.unit_input);

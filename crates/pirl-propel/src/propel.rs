@@ -338,7 +338,7 @@ fn lift(
                 };
                 let trained = train_q(
                     &**env,
-                    Shared(Arc::clone(env)),
+                    Arc::clone(env),
                     learner,
                     state.q.as_ref(),
                     config.learner.eval.clone(),
@@ -407,26 +407,4 @@ fn project(
         return Ok((found.reward, None));
     }
     Ok((found.reward, Some(found)))
-}
-
-/// The environments a round's lift trains a Q-network on are the task's own; an `Arc` of them
-/// is itself a source of environments.
-struct Shared(Arc<dyn EnvFactory + Send>);
-
-impl EnvFactory for Shared {
-    fn id(&self) -> &str {
-        self.0.id()
-    }
-
-    fn make(&self) -> Box<dyn pirl_core::Env> {
-        self.0.make()
-    }
-
-    fn max_steps(&self) -> usize {
-        self.0.max_steps()
-    }
-
-    fn max_return(&self) -> Option<f64> {
-        self.0.max_return()
-    }
 }

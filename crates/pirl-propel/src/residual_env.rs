@@ -138,14 +138,12 @@ impl ResidualEnv {
             unreachable!("a program bound to continuous actions gives continuous ones");
         };
         self.program_action = own;
-        let mut input = Vec::with_capacity(observation.len());
         residual_input(
             &self.task_observation,
             &self.program_action,
             &self.actions,
-            &mut input,
+            observation,
         );
-        observation.copy_from_slice(&input);
     }
 }
 

@@ -61,39 +61,44 @@ fn a_residual_actor_starts_at_the_program_and_stays_within_its_bound() {
     let program = parse_program(BANG_BANG).unwrap();
     let residuals = ResidualFactory::new(env.clone(), program.clone(), vec![0.3], 0.1).unwrap();
     let mut learner = OracleConfig::default_for("MountainCarContinuous-v0").unwrap();
-    // Before it learns, a residual whose output layer starts at zero changes nothing.
     learner.set_total_steps(0);
-    let untrained = train_actor(
-        &residuals,
-        residuals.unpenalised(),
-        learner.actor_critic().unwrap().clone(),
-        learner.eval.clone(),
-        0,
-        &mut |_| true,
-    );
-    // total_steps 0 runs no step; the zero output comes with the residual's own setting.
-    let actor = untrained.unwrap().model;
-    let probe = env.make();
-    let at_zero = |zeroed: pirl_neural::Actor| {
+    // The actor as a lift of no steps leaves it: as initialised, its output layer at zero or not.
+    let untrained = |zero_output: bool| {
+        let config = pirl_neural::ActorCriticConfig {
+            zero_output,
+            ..learner.actor_critic().unwrap().clone()
+        };
+        let actor = train_actor(
+            &residuals,
+            residuals.unpenalised(),
+            config,
+            learner.eval.clone(),
+            0,
+            &mut |_| true,
+        )
+        .unwrap()
+        .model;
+        let probe = env.make();
+        let residual = Residual::Actor {
+            actor,
+            bound: vec![0.3],
+        };
         MixedPolicy::new(
             &program,
-            Residual::Actor {
-                actor: zeroed,
-                bound: vec![0.3],
-            },
+            residual,
             probe.observation_space(),
             probe.action_space(),
         )
         .unwrap()
     };
-    let mut zeroed = actor.clone();
-    zeroed.net.params.iter_mut().for_each(|w| *w = 0.0);
+    let probe = env.make();
     let mut own = ProgramPolicy::new(&program, probe.observation_space(), probe.action_space()).unwrap();
-    let (mixed_actions, own_actions) = actions_along(&*env, &mut at_zero(zeroed), &mut own, 2);
+    // A residual whose output layer starts at zero changes nothing before it learns.
+    let (mixed_actions, own_actions) = actions_along(&*env, &mut untrained(true), &mut own, 2);
     assert_eq!(mixed_actions, own_actions);
-    // Any actor moves the program's action by at most its bound.
-    let mut random = at_zero(actor);
-    let (mixed_actions, own_actions) = actions_along(&*env, &mut random, &mut own, 2);
+    // Any other actor moves the program's action, by at most its bound.
+    let (mixed_actions, own_actions) = actions_along(&*env, &mut untrained(false), &mut own, 2);
+    assert_ne!(mixed_actions, own_actions);
     for (m, o) in mixed_actions.iter().zip(&own_actions) {
         let (Action::Continuous(m), Action::Continuous(o)) = (m, o) else {
             panic!()
