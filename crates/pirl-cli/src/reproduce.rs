@@ -3,6 +3,7 @@
 //! progress and prints the tables.
 
 use crate::progress::Reporter;
+use crate::search::ObjectiveArg;
 use crate::show::read_source;
 use pirl_experiments::pipeline::Pipeline;
 use pirl_experiments::racing::RacingTables;
@@ -62,6 +63,9 @@ enum Table {
         /// the car as it is, as the paper's search).
         #[arg(long, default_value_t = 0.0, value_parser = crate::args::fraction)]
         grip_margin: f64,
+        /// What the searches maximise over the races they must finish.
+        #[arg(long, value_enum, default_value_t)]
+        objective: ObjectiveArg,
     },
 }
 
@@ -87,6 +91,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             track,
             sketch,
             grip_margin,
+            objective,
             ..
         } => {
             let tables = RacingTables {
@@ -95,6 +100,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
                 track: track.clone(),
                 sketch: sketch.as_ref().map(read_source).transpose()?,
                 grip_margin: *grip_margin,
+                objective: (*objective).into(),
             };
             let report = tables.run(&mut pipeline).map_err(crate::experiment_error)?;
             let json = serde_json::to_string(&report)?;

@@ -10,7 +10,7 @@ use crate::show::read_source;
 use crate::{experiment_error, InputError, Interrupted};
 use pirl_core::{ActionSpace, EnvFactory};
 use pirl_envs::DEFAULT_TRACK;
-use pirl_experiments::racing::{grip_perturbations, race_search, race_spec};
+use pirl_experiments::racing::{grip_perturbations, race_search, race_spec, RaceObjective};
 use pirl_experiments::record::search_into;
 use pirl_lang::{Sketch, Style};
 use pirl_ndps::paper::{self, ClassicFitter};
@@ -53,6 +53,10 @@ pub struct Args {
     /// the racing tables).
     #[arg(long, value_parser = crate::args::fraction)]
     grip_margin: Option<f64>,
+    /// For a race: what the search maximises over the races it must finish (default:
+    /// lap-time, as the racing tables).
+    #[arg(long, value_enum)]
+    objective: Option<ObjectiveArg>,
     /// Every template parameter is searched within ±this (default: 2).
     #[arg(long, value_parser = crate::args::positive)]
     bound: Option<f64>,
@@ -69,6 +73,26 @@ pub enum FitterArg {
     Smt,
     /// Bayesian optimisation (the paper's NDPS-BOPT).
     Bayes,
+}
+
+/// What a racing search maximises, as the command line names it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum ObjectiveArg {
+    /// The average lap.
+    #[default]
+    LapTime,
+    /// The reward per step: speed along the track's axis, less its part across the axis and
+    /// off it.
+    RewardPerStep,
+}
+
+impl From<ObjectiveArg> for RaceObjective {
+    fn from(objective: ObjectiveArg) -> Self {
+        match objective {
+            ObjectiveArg::LapTime => RaceObjective::LapTime,
+            ObjectiveArg::RewardPerStep => RaceObjective::RewardPerStep,
+        }
+    }
 }
 
 impl From<FitterArg> for ClassicFitter {
@@ -118,14 +142,21 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         let margin = args.grip_margin.unwrap_or(0.0);
         let config = SearchConfig {
             perturbations: grip_perturbations(track, brake, margin).map_err(experiment_error)?,
-            ..race_search(&spec, sketch, args.seed, false)
+            ..race_search(
+                &spec,
+                args.objective.unwrap_or_default().into(),
+                sketch,
+                args.seed,
+                false,
+            )
         };
         (spec, config)
     } else {
-        if args.grip_margin.is_some() {
-            return Err(
-                InputError("--grip-margin is for a race; this oracle's env is not one".into()).into(),
-            );
+        if args.grip_margin.is_some() || args.objective.is_some() {
+            return Err(InputError(
+                "--grip-margin and --objective are for a race; this oracle's env is not one".into(),
+            )
+            .into());
         }
         let spec = env_spec(&manifest.config)?;
         let actions = spec.make().action_space().clone();

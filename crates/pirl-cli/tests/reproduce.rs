@@ -111,6 +111,7 @@ fn racing_runs_end_to_end_and_its_ablations_search_differently() {
         "| NoSketch |",
         "| NoIF |",
         "| NDPS |",
+        "| PROPEL |",
         "(1:01.56 / 115.32)",
         "(0.2483)",
     ] {
@@ -125,7 +126,7 @@ fn racing_runs_end_to_end_and_its_ablations_search_differently() {
         for figure in ["figure3", "figure4"] {
             assert!(dir.join(format!("{figure}-{track}.png")).is_file());
         }
-        for variant in ["naive", "noaug", "nosketch", "noif", "ndps"] {
+        for variant in ["naive", "noaug", "nosketch", "noif", "ndps", "propel"] {
             let text = std::fs::read_to_string(dir.join("programs").join(format!("{track}-{variant}.pirl")))
                 .unwrap();
             assert!(text.starts_with("#! env=Racing-v0 window=5\nsteer = "), "{text}");
@@ -153,13 +154,29 @@ fn racing_runs_end_to_end_and_its_ablations_search_differently() {
         let nosketch =
             std::fs::read_to_string(dir.join("programs").join(format!("{track}-nosketch.pirl"))).unwrap();
         assert!(!nosketch.contains(" - "), "{nosketch}");
+        // PROPEL starts from NDPS's program: its round 0 is that program, as NDPS answered it.
+        let rounds = std::fs::read_to_string(dir.join("propel").join(track).join("rounds.jsonl")).unwrap();
+        let start: serde_json::Value = serde_json::from_str(rounds.lines().next().unwrap()).unwrap();
+        let ndps = pirl_lang::parse_program(
+            &std::fs::read_to_string(dir.join("programs").join(format!("{track}-ndps.pirl"))).unwrap(),
+        )
+        .unwrap();
+        let ndps_text: Vec<String> = ndps
+            .outputs
+            .iter()
+            .map(|o| o.body.to_text(pirl_lang::Style::Paper))
+            .collect();
+        assert_eq!(start["program"], ndps_text.join("; "), "{rounds}");
+        assert_eq!(rounds.lines().count(), 2, "the start and one round: {rounds}");
     }
     let report: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("racing.json")).unwrap()).unwrap();
-    // Six drivers and the paper's printed program on each training track; DRL, NDPS and the
-    // paper's program on each transfer track.
+    // Seven drivers and the paper's printed program on each training track; DRL, NDPS, PROPEL
+    // and the paper's program on each transfer track.
     let table1 = report["table1"].as_array().unwrap();
-    assert_eq!(table1.len(), 14);
+    assert_eq!(table1.len(), 16);
+    let propel = table1.iter().find(|e| e["driver"] == "PROPEL").unwrap();
+    assert_eq!(propel["paper"], "absent", "{propel}");
     assert_eq!(
         table1
             .iter()
@@ -167,14 +184,14 @@ fn racing_runs_end_to_end_and_its_ablations_search_differently() {
             .count(),
         2
     );
-    // Table 3: DRL, NDPS and the paper's program, p = 50% and 90%, blocked readings read 0 or
-    // held.
-    assert_eq!(report["table3"].as_array().unwrap().len(), 24);
-    assert_eq!(report["transfer"].as_array().unwrap().len(), 12);
+    // Table 3: DRL, NDPS, PROPEL and the paper's program, p = 50% and 90%, blocked readings
+    // read 0 or held.
+    assert_eq!(report["table3"].as_array().unwrap().len(), 32);
+    assert_eq!(report["transfer"].as_array().unwrap().len(), 16);
     assert!(printed.contains("NDPS (paper's program)"), "{printed}");
     // Every program's fidelity to its oracle: an R² is at most 1 (a perfect copy).
     let imitation = report["imitation"].as_array().unwrap();
-    assert_eq!(imitation.len(), 10);
+    assert_eq!(imitation.len(), 12);
     for entry in imitation {
         for r2 in ["steer_r2", "accel_r2"] {
             assert!(entry[r2].as_f64().is_some_and(|v| v <= 1.0), "{entry}");
@@ -197,7 +214,10 @@ fn racing_runs_end_to_end_and_its_ablations_search_differently() {
         .iter()
         .filter(|s| s["reused"] == true)
         .count();
-    assert_eq!(reused, 12, "2 oracles and 10 searches are reused");
+    assert_eq!(
+        reused, 14,
+        "2 oracles, 10 searches and 2 loops of PROPEL are reused"
+    );
     for blocked in report["table3"].as_array().unwrap() {
         assert_eq!(blocked["distances"].as_array().unwrap().len(), 5, "{blocked}");
     }

@@ -70,7 +70,8 @@ fn a_search_writes_a_program_that_eval_runs() {
     // Input that does not suit the oracle: another env, a race's option.
     for (option, value, says) in [
         ("--env", "Acrobot-v1", "trained on CartPole-v0"),
-        ("--grip-margin", "0.03", "--grip-margin is for a race"),
+        ("--grip-margin", "0.03", "are for a race"),
+        ("--objective", "reward-per-step", "are for a race"),
     ] {
         let oracle = oracle.to_str().unwrap();
         let args = [

@@ -3,7 +3,7 @@
 
 use crate::error::{ExperimentError, Result};
 use crate::plot::{LineChart, Series};
-use crate::racing::race_search;
+use crate::racing::{race_search, RaceObjective};
 use pirl_core::{ActionSpace, EnvFactory};
 use pirl_envs::EnvSpec;
 use pirl_lang::{Program, Sketch};
@@ -32,7 +32,7 @@ pub fn propel_config(
 ) -> Result<PropelConfig> {
     let learner = OracleConfig::default_for(spec.id())?;
     let projection = if spec.make_race().is_some() {
-        race_search(spec, Sketch::pid(), seed, smoke)
+        race_search(spec, RaceObjective::LapTime, Sketch::pid(), seed, smoke)
     } else {
         let actions = spec.make().action_space().clone();
         let fitter = match actions {

@@ -116,6 +116,9 @@ pub struct PropelState {
     pub rounds: Vec<Round>,
     /// The best program so far.
     pub best: Program,
+    /// The best program with its constants rounded for a reader, as its projection rounded
+    /// them (within the projection's tolerance of its score).
+    pub rounded: Program,
     /// The last round's Q-network, for discrete actions (the oracle's before the first lift).
     pub q: Option<QNetwork>,
 }
@@ -172,14 +175,15 @@ impl<'h> Propel<'h> {
         start: Program,
         q: Option<QNetwork>,
     ) -> Result<Propelled, PropelError> {
-        let mut state = PropelState {
-            rounds: Vec::new(),
-            best: start,
-            q,
-        };
-        let (reward, found) = project(&self.config, &*env, &state.best, Residual::Zero, Some(0))?;
+        let (reward, found) = project(&self.config, &*env, &start, Residual::Zero, Some(0))?;
         let Some(found) = found else {
             return Err(PropelError::Stopped);
+        };
+        let mut state = PropelState {
+            rounds: Vec::new(),
+            rounded: found.rounded.program.clone(),
+            best: start,
+            q,
         };
         state.rounds.push(Round {
             round: 0,
@@ -220,6 +224,7 @@ impl<'h> Propel<'h> {
             let improved = reward > state.best_reward();
             if improved {
                 state.best = found.program.clone();
+                state.rounded = found.rounded.program.clone();
             }
             state.q = q.or(state.q);
             state.rounds.push(Round {

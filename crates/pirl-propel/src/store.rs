@@ -3,7 +3,8 @@
 //! - `propel.json`: what the loop is (the environment and its seed), so that a directory is
 //!   resumed only by the run that wrote it;
 //! - `rounds.jsonl`: the round log, one [`Round`] per line, the start's first;
-//! - `program.pirl`: the best program;
+//! - `program.pirl`: the best program, and `program-rounded.pirl`, the same with its constants
+//!   rounded;
 //! - `q.{json,safetensors}`: for discrete actions, the last round's Q-network.
 //!
 //! Each file is written whole through a temporary one, so an interrupted write leaves the
@@ -21,6 +22,8 @@ use thiserror::Error;
 pub const ROUNDS_FILE: &str = "rounds.jsonl";
 /// The best program's file.
 pub const PROGRAM_FILE: &str = "program.pirl";
+/// The best program's file, its constants rounded.
+pub const ROUNDED_FILE: &str = "program-rounded.pirl";
 /// The loop's description.
 pub const MANIFEST_FILE: &str = "propel.json";
 /// The stem of the Q-network's files.
@@ -111,8 +114,10 @@ pub fn save(dir: &Path, identity: &LoopIdentity, state: &PropelState) -> Result<
         let network = Network::Q(q.clone()).save(&mut store, "q");
         store.write(dir, Q_FILE, &QManifest { network })?;
     }
-    let program = dir.join(PROGRAM_FILE);
-    write_atomically(&program, state.best.to_text(Style::Paper).as_bytes()).map_err(io(&program))?;
+    for (file, program) in [(PROGRAM_FILE, &state.best), (ROUNDED_FILE, &state.rounded)] {
+        let path = dir.join(file);
+        write_atomically(&path, program.to_text(Style::Paper).as_bytes()).map_err(io(&path))?;
+    }
     // The log last: a round counts once its log line is in.
     let mut log = String::new();
     for round in &state.rounds {
@@ -156,12 +161,15 @@ pub fn load(dir: &Path, identity: &LoopIdentity) -> Result<Option<PropelState>, 
     if rounds.is_empty() {
         return Ok(None);
     }
-    let program_path = dir.join(PROGRAM_FILE);
-    let text = std::fs::read_to_string(&program_path).map_err(io(&program_path))?;
-    let best = parse_program(&text).map_err(|e| StoreError::Malformed {
-        path: program_path.clone(),
-        message: e.to_string(),
-    })?;
+    let read_program = |file: &str| {
+        let path = dir.join(file);
+        let text = std::fs::read_to_string(&path).map_err(io(&path))?;
+        parse_program(&text).map_err(|e| StoreError::Malformed {
+            path: path.clone(),
+            message: e.to_string(),
+        })
+    };
+    let (best, rounded) = (read_program(PROGRAM_FILE)?, read_program(ROUNDED_FILE)?);
     let q = if dir.join(format!("{Q_FILE}.json")).exists() {
         let (manifest, mut store): (QManifest, Store) = Store::read(dir, Q_FILE)?;
         match Network::load(&manifest.network, &mut store, "q")? {
@@ -176,5 +184,10 @@ pub fn load(dir: &Path, identity: &LoopIdentity) -> Result<Option<PropelState>, 
     } else {
         None
     };
-    Ok(Some(PropelState { rounds, best, q }))
+    Ok(Some(PropelState {
+        rounds,
+        best,
+        rounded,
+        q,
+    }))
 }

@@ -177,6 +177,55 @@ impl Tally {
     }
 }
 
+/// Under the racing objectives, a crash scores this plus a little for each metre's reward.
+const CRASHED: f64 = -1e5;
+/// Under the racing objectives, a race cut off by the step limit scores this plus a little for
+/// each metre's reward: it has no lap time.
+const UNFINISHED: f64 = -5e4;
+
+/// A race's score if it was not finished (it crashed, or the step limit cut it off), from
+/// which a longer drive scores more; `None` for a finished race.
+fn unfinished_score(race: &Episode, max_steps: usize) -> Option<f64> {
+    let drive = race.total_reward.max(0.0) * 1e-6;
+    if race.terminated {
+        Some(CRASHED + drive)
+    } else if race.length >= max_steps {
+        Some(UNFINISHED + drive)
+    } else {
+        None
+    }
+}
+
+/// Whether a score is a finished race's: unfinished and crashed races score far below any a
+/// finished race could.
+fn finished(score: f64) -> bool {
+    score > UNFINISHED / 2.0
+}
+
+/// How a score's race ended (0 a finish, 1 a race cut off by the step limit, 2 a crash), and
+/// what decides between races that ended alike: the finished race's score, or the reward driven.
+fn outcome(score: f64) -> (u8, f64) {
+    if finished(score) {
+        (0, score)
+    } else if score > (UNFINISHED + CRASHED) / 2.0 {
+        (1, (score - UNFINISHED) * 1e6)
+    } else {
+        (2, (score - CRASHED) * 1e6)
+    }
+}
+
+/// Whether `a` and `b` are races that ended alike, with finished scores (or rewards driven,
+/// for the others, which the tables report by distance) within `margin` of each other.
+fn races_agree(a: f64, b: f64, margin: f64) -> bool {
+    let ((end_a, a), (end_b, b)) = (outcome(a), outcome(b));
+    end_a == end_b && (a - b).abs() <= margin * b.abs().max(1e-9)
+}
+
+/// The worst of the races' scores (a crash's with no races).
+fn worst_race(episodes: &[Episode], score: impl Fn(&Episode) -> f64) -> f64 {
+    episodes.iter().map(score).reduce(f64::min).unwrap_or(CRASHED)
+}
+
 /// A search's objective for races of `laps` laps from the grid, truncated at `max_steps`
 /// steps (the race's own limit, `EnvFactory::max_steps`): a finished race scores minus its
 /// average lap in seconds; a race still running at the limit (a program that crawls) scores
@@ -193,65 +242,92 @@ pub struct LapTime {
 }
 
 impl LapTime {
-    /// Under this objective, a crash scores this plus a little for each metre's reward.
-    const CRASHED: f64 = -1e5;
-    /// A race cut off by the step limit scores this plus a little for each metre's reward:
-    /// it has no lap time.
-    const UNFINISHED: f64 = -5e4;
-
     /// The average lap (s) a score stands for, if the race was finished.
     pub fn average_lap(&self, score: f64) -> Option<f64> {
-        // Unfinished and crashed races score far below any lap a race could take.
-        (score > Self::UNFINISHED / 2.0).then_some(-score)
-    }
-
-    /// How a score's race ended (a finish, a race cut off by the step limit, a crash), and
-    /// what decides between races that ended alike: the lap, or the reward driven.
-    fn outcome(&self, score: f64) -> (u8, f64) {
-        match self.average_lap(score) {
-            Some(lap) => (0, lap),
-            None if score > (Self::UNFINISHED + Self::CRASHED) / 2.0 => (1, (score - Self::UNFINISHED) * 1e6),
-            None => (2, (score - Self::CRASHED) * 1e6),
-        }
+        finished(score).then_some(-score)
     }
 
     /// One race's score.
     fn race_score(&self, race: &Episode) -> f64 {
-        let drive = race.total_reward.max(0.0) * 1e-6;
-        if race.terminated {
-            Self::CRASHED + drive
-        } else if race.length >= self.max_steps {
-            Self::UNFINISHED + drive
-        } else {
-            -(race.length as f64) / CONTROL_HZ / self.laps.max(1) as f64
-        }
+        unfinished_score(race, self.max_steps)
+            .unwrap_or_else(|| -(race.length as f64) / CONTROL_HZ / self.laps.max(1) as f64)
     }
 }
 
 impl Objective for LapTime {
     /// The worst race's score (a crash's with no races).
     fn score(&self, episodes: &[Episode]) -> f64 {
-        episodes
-            .iter()
-            .map(|race| self.race_score(race))
-            .reduce(f64::min)
-            .unwrap_or(Self::CRASHED)
+        worst_race(episodes, |race| self.race_score(race))
     }
 
     fn close(&self, a: f64, b: f64) -> bool {
-        self.average_lap(a).is_some() && self.average_lap(b).is_some() && (a - b).abs() < 1.0
+        finished(a) && finished(b) && (a - b).abs() < 1.0
     }
 
     /// Races that ended alike, with laps (for finishes) or rewards driven (for the others,
     /// which the tables report by distance) within `margin` of each other.
     fn agrees(&self, a: f64, b: f64, margin: f64) -> bool {
-        let ((end_a, a), (end_b, b)) = (self.outcome(a), self.outcome(b));
-        end_a == end_b && (a - b).abs() <= margin * b.abs().max(1e-9)
+        races_agree(a, b, margin)
     }
 
     fn describe(&self, score: f64) -> String {
         match self.average_lap(score) {
             Some(lap) => format!("average lap {lap:.2} s"),
+            None => "the race was not finished".to_string(),
+        }
+    }
+}
+
+/// A search's objective for races truncated at `max_steps` steps that scores a finished race
+/// by its reward per step, the paper's reward column (`speedX · (cos θ − |sin θ| − |trackPos|)`
+/// in the racing environment): fast, and near the track's axis. Races that were not finished
+/// score as under [`LapTime`], below any finish. Of several races the worst counts. Of two
+/// finished races within 1 of reward per step of each other (about 1% of a good race's), the
+/// simpler program is preferred.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RewardPerStep {
+    /// The step limit races are truncated at (countdown included).
+    pub max_steps: usize,
+}
+
+impl RewardPerStep {
+    /// The reward per step a score stands for, if the race was finished.
+    pub fn reward_per_step(&self, score: f64) -> Option<f64> {
+        finished(score).then_some(score)
+    }
+
+    /// One race's score.
+    fn race_score(&self, race: &Episode) -> f64 {
+        // A finished race's reward per step lies far above the unfinished scores, and below
+        // them only if its car drove backwards all the way: then it is scored as cut off.
+        unfinished_score(race, self.max_steps).unwrap_or_else(|| {
+            let per_step = race.total_reward / race.length.max(1) as f64;
+            if finished(per_step) {
+                per_step
+            } else {
+                UNFINISHED
+            }
+        })
+    }
+}
+
+impl Objective for RewardPerStep {
+    /// The worst race's score (a crash's with no races).
+    fn score(&self, episodes: &[Episode]) -> f64 {
+        worst_race(episodes, |race| self.race_score(race))
+    }
+
+    fn close(&self, a: f64, b: f64) -> bool {
+        finished(a) && finished(b) && (a - b).abs() < 1.0
+    }
+
+    fn agrees(&self, a: f64, b: f64, margin: f64) -> bool {
+        races_agree(a, b, margin)
+    }
+
+    fn describe(&self, score: f64) -> String {
+        match self.reward_per_step(score) {
+            Some(reward) => format!("reward per step {reward:.2}"),
             None => "the race was not finished".to_string(),
         }
     }
@@ -329,5 +405,31 @@ mod tests {
             !objective.close(cut_off, cut_off_sooner),
             "only finished races tie"
         );
+    }
+
+    #[test]
+    fn by_reward_per_step_any_finish_beats_any_race_not_finished() {
+        let objective = RewardPerStep { max_steps: 30_000 };
+        let score = |length, terminated, reward| objective.score(&[race(length, terminated, reward)]);
+        let centred = score(9_000, false, 9_000.0 * 110.0);
+        let wide = score(8_000, false, 8_000.0 * 60.0);
+        let slow = score(20_000, false, 20_000.0 * 5.0);
+        let backwards = score(20_000, false, -1e9);
+        let cut_off = score(30_000, false, 1e7);
+        let crashed = score(5_000, true, 5_000.0 * 130.0);
+        assert_eq!(objective.reward_per_step(centred), Some(110.0));
+        assert!(centred > wide && wide > slow && slow > backwards);
+        assert!(backwards > crashed && cut_off > crashed && objective.reward_per_step(backwards).is_none());
+        assert_eq!(
+            objective.score(&[race(9_000, false, 9e5), race(5_000, true, 6.5e5)]),
+            crashed
+        );
+        assert!(
+            objective.close(110.0, 109.5)
+                && !objective.close(110.0, 108.0)
+                && !objective.close(cut_off, cut_off)
+        );
+        assert!(objective.agrees(110.0, 109.0, 0.01) && !objective.agrees(110.0, 105.0, 0.01));
+        assert_eq!(objective.describe(centred), "reward per step 110.00");
     }
 }

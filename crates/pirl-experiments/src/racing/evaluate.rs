@@ -1,7 +1,7 @@
 //! The races the tables report: every driver on its training track, with blocked sensors and on
 //! the transfer tracks, and how closely each program copies the oracle.
 
-use super::report::{figure3, figure4, Blocked, Entry, Imitation, RacingReport, Transfer};
+use super::report::{figure3, figure4, Blocked, Entry, Imitation, PaperRow, RacingReport, Transfer};
 use super::{Trained, Variant, BLOCKED, FAULT_SEEDS, LAPS, MAX_SECONDS};
 use crate::error::{ExperimentError, Result};
 use crate::{Programs, EVALUATION_SEED};
@@ -106,13 +106,15 @@ pub(super) const PAPER_PROGRAM: &str = "NDPS (paper's program)";
 /// (Figure 4 on one probability only if `quick`).
 pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut RacingReport) -> Result<()> {
     let track = t.track;
-    let ndps = &t
-        .programs
-        .iter()
-        .find(|(v, _)| *v == Variant::Ndps)
-        .expect("NDPS ran")
-        .1
-        .program;
+    let program_of = |variant| {
+        &t.programs
+            .iter()
+            .find(|(v, _)| *v == variant)
+            .expect("every variant ran")
+            .1
+            .program
+    };
+    let (ndps, propel) = (program_of(Variant::Ndps), program_of(Variant::Propel));
     let printed = parse_program(track.paper_program).unwrap_or_else(|e| {
         panic!(
             "the paper's program for {} is shipped and parses: {e}",
@@ -121,6 +123,11 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
     });
     // Table 1 (and 2): every driver on its training track, the paper's printed program after
     // ours (with the paper's NDPS figure); Figure 3 from the same races.
+    let paper_row = |k: usize| match track.table1.get(k) {
+        Some(Some((lap, reward))) => PaperRow::Lap(*lap, *reward),
+        Some(None) => PaperRow::Timeout,
+        None => PaperRow::Absent,
+    };
     let mut steering: Vec<(&str, Vec<(f64, f64)>)> = Vec::new();
     // Each search's program is raced as it answered and with its constants rounded.
     let drivers: Vec<(&'static str, Who, Option<&Programs>)> =
@@ -133,13 +140,19 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
             .chain(std::iter::once((PAPER_PROGRAM, Who::Program(&printed), None)))
             .collect();
     for (k, (label, who, programs)) in drivers.into_iter().enumerate() {
+        // The rows after the oracle are the searches' in the paper's order, then PROPEL's,
+        // which the paper has not, then the printed program's, beside NDPS's figure.
+        let paper = match label {
+            PAPER_PROGRAM => paper_row(track.table1.len() - 1),
+            _ => paper_row(k),
+        };
         let mut trace = Vec::new();
         let result = race_of(track.name, who, &Faults::default(), EVALUATION_SEED, &mut |r| {
             if r.record().laps.is_empty() {
                 trace.push((r.record().distance, r.controls().steer));
             }
         })?;
-        if label == "DRL" || label == "NDPS" {
+        if matches!(label, "DRL" | "NDPS" | "PROPEL") {
             steering.push((label, trace));
         }
         let rounded_race = programs
@@ -167,7 +180,7 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
             ifs: printed_program.map(|p| p.outputs.iter().map(|o| o.body.if_count()).sum()),
             race: result,
             rounded_race,
-            paper: track.table1[k.min(track.table1.len() - 1)],
+            paper,
         });
     }
     figure3(out, track.name, &steering)?;
@@ -186,13 +199,18 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
     let blocked = [
         ("DRL", Who::Oracle(&t.oracle)),
         ("NDPS", Who::Program(ndps)),
+        ("PROPEL", Who::Program(propel)),
         (PAPER_PROGRAM, Who::Program(&printed)),
     ];
     for mode in FaultMode::ALL {
-        for (d, (label, who)) in blocked.into_iter().enumerate() {
+        for (label, who) in blocked {
             for (i, p) in [0.5, 0.9].into_iter().enumerate() {
                 let faults = Faults::new(&BLOCKED, p).reading(mode);
-                let paper = Some(track.table3[d.min(1)][i]);
+                let paper = match label {
+                    "DRL" => Some(track.table3[0][i]),
+                    "PROPEL" => None,
+                    _ => Some(track.table3[1][i]),
+                };
                 report
                     .table3
                     .push(Blocked::race(track.name, label, who, faults, paper)?);
@@ -219,21 +237,17 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
 
     // Tables 4–5: the tracks neither saw.
     for (transfer, paper) in track.transfer.iter().zip(track.transfer_paper) {
-        for (label, who) in [
-            ("DRL", Who::Oracle(&t.oracle)),
-            ("NDPS", Who::Program(ndps)),
-            (PAPER_PROGRAM, Who::Program(&printed)),
-        ] {
+        for (label, who) in blocked {
             let result = race_of(transfer, who, &Faults::default(), EVALUATION_SEED, &mut |_| {})?;
             report.transfer.push(Transfer {
                 trained_on: track.name.to_string(),
                 track: transfer.to_string(),
                 driver: label,
                 race: result,
-                paper: if label == "DRL" {
-                    (Some(paper.0), None)
-                } else {
-                    (None, Some((paper.1, paper.2)))
+                paper: match label {
+                    "DRL" => (Some(paper.0), None),
+                    "PROPEL" => (None, None),
+                    _ => (None, Some((paper.1, paper.2))),
                 },
             });
         }

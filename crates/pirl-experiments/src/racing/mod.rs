@@ -4,13 +4,16 @@
 //! `Racing-v0` from the 29 sensors, and five searches find programs: NDPS over the PID sketch,
 //! and the ablations NoIF (the sketch without conditionals), NoAug (no history augmentation),
 //! NoSketch (the unrestricted grammar, same budget) and Naive (no oracle: θ chosen for the lap
-//! time directly). Every driver races 3 laps from a standing start; the oracle and NDPS also race
-//! with RPM and TrackPos blocked (Table 3, Figure 4) and on two tracks they never saw (Tables
-//! 4–5).
+//! time directly). Beyond the paper, lift and project (PROPEL, `pirl_propel`) starts from the
+//! NDPS program and improves it. Every driver races 3 laps from a standing start; the oracle,
+//! NDPS and PROPEL also race with RPM and TrackPos blocked (Table 3, Figure 4 for the first two)
+//! and on two tracks they never saw (Tables 4–5).
 //!
 //! The pipeline's directory receives:
 //! - `oracles/Racing-<track>/`: each oracle, as `pirl train-oracle` writes it;
 //! - `search/<track>-<variant>/`: each search's record, as `pirl search` writes it;
+//! - `propel/<track>/`: the rounds of lift and project from the NDPS program, as `pirl propel`
+//!   writes them;
 //! - `programs/<track>-<variant>.pirl`: the programs found, and `<track>-<variant>-rounded.pirl`
 //!   the same with their constants rounded;
 //! - `figure3-<track>.png`, `figure4-<track>.png`: steering against distance, oracle and program;
@@ -21,23 +24,25 @@ mod evaluate;
 mod report;
 
 use crate::error::{ExperimentError, Result};
-use crate::pipeline::{oracle_stage, search_key, Pipeline};
+use crate::pipeline::{key_of, oracle_stage, search_key, Pipeline};
 use crate::record::{finished_programs, search_into, write, write_program};
 use crate::{budget_name, read_programs, shipped_oracle_config, Programs, EVALUATION_SEED};
 use evaluate::evaluate_track;
-use pirl_core::EnvFactory;
-use pirl_envs::racing::race::LapTime;
+use pirl_core::{EnvFactory, Objective};
+use pirl_envs::racing::race::{LapTime, RewardPerStep};
 use pirl_envs::{EnvOptions, EnvSpec};
-use pirl_lang::{Sketch, PID_SKETCH, UNRESTRICTED_SKETCH};
+use pirl_lang::{Program, Sketch, Style, PID_SKETCH, UNRESTRICTED_SKETCH};
 use pirl_ndps::{paper, Perturbation, Runner, SearchConfig};
 use pirl_neural::{NeuralPolicy, OracleConfig};
-pub use report::{Blocked, Entry, Imitation, RacingReport, Transfer};
+use pirl_propel::store::{LoopIdentity, ROUNDS_FILE};
+use pirl_propel::{Propel, PropelConfig, PropelStop};
+pub use report::{Blocked, Entry, Imitation, PaperRow, RacingReport, Transfer};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
 
 /// A run of the racing tables: the seed, the budget, which training tracks, which sketch, and
-/// the grip margin of its searches.
+/// the objective and grip margin of its searches.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RacingTables {
     /// The seed of oracle training and of the searches.
@@ -53,6 +58,34 @@ pub struct RacingTables {
     /// above the car's too, and score it by the slowest race ([`grip_perturbations`]; 0, the
     /// tables': the paper's search, on the car as it is).
     pub grip_margin: f64,
+    /// What the searches maximise.
+    pub objective: RaceObjective,
+}
+
+/// What a racing search maximises over a program's races, all of which it must finish.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum RaceObjective {
+    /// The average lap ([`LapTime`]): the paper's tables' first column.
+    #[default]
+    LapTime,
+    /// The reward per step ([`RewardPerStep`]): the paper's tables' second column, the
+    /// reward of its Algorithm 1's `collect_reward`, which pays for speed along the track's
+    /// axis less the speed's part across it and off it.
+    RewardPerStep,
+}
+
+impl RaceObjective {
+    /// The objective for races in `spec`.
+    pub fn for_race(self, spec: &EnvSpec) -> Arc<dyn Objective> {
+        let max_steps = spec.max_steps();
+        match self {
+            RaceObjective::LapTime => Arc::new(LapTime {
+                laps: LAPS,
+                max_steps,
+            }),
+            RaceObjective::RewardPerStep => Arc::new(RewardPerStep { max_steps }),
+        }
+    }
 }
 
 /// A training track, its two transfer tracks, and the paper's figures for it.
@@ -107,7 +140,7 @@ const TRACKS: [TrainingTrack; 2] = [
     },
 ];
 
-/// The searches, in Table 1's order after DRL.
+/// The searches, in Table 1's order after DRL, and PROPEL.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Variant {
     Naive,
@@ -115,8 +148,11 @@ enum Variant {
     NoSketch,
     NoIf,
     Ndps,
+    /// Not a search of the paper's: lift and project from the NDPS program.
+    Propel,
 }
 
+/// The searches, in Table 1's order (PROPEL, after them, starts from NDPS's program).
 const VARIANTS: [Variant; 5] = [
     Variant::Naive,
     Variant::NoAug,
@@ -133,6 +169,7 @@ impl Variant {
             Variant::NoSketch => "nosketch",
             Variant::NoIf => "noif",
             Variant::Ndps => "ndps",
+            Variant::Propel => "propel",
         }
     }
 
@@ -143,6 +180,7 @@ impl Variant {
             Variant::NoSketch => "NoSketch",
             Variant::NoIf => "NoIF",
             Variant::Ndps => "NDPS",
+            Variant::Propel => "PROPEL",
         }
     }
 }
@@ -156,17 +194,24 @@ const FAULT_SEEDS: u64 = 5;
 const BLOCKED: [&str; 2] = ["rpm", "trackPos"];
 /// A race is given up after this long (s), far beyond any finished one.
 const MAX_SECONDS: f64 = 900.0;
+/// PROPEL's rounds of lift and project, and each lift's environment steps (a fifth of an
+/// oracle's training), on the default budget and on the smoke budget.
+const PROPEL_BUDGET: (usize, usize) = (3, 30_000);
+const PROPEL_SMOKE_BUDGET: (usize, usize) = (1, 500);
 
 /// The tables' search over `sketch` (on the smoke budget if `quick`) in the race `spec`, by
-/// its average lap: the oracle's race creates the histories, the program's race augments them
+/// `objective`: the oracle's race creates the histories, the program's race augments them
 /// at each iteration and scores it. (The paper drives one lap for each; a lap from a standing
 /// start is not the laps that follow it, and programs that finish the first crashed in the
 /// second.)
-pub fn race_search(spec: &EnvSpec, sketch: Sketch, seed: u64, quick: bool) -> SearchConfig {
-    let objective = Arc::new(LapTime {
-        laps: LAPS,
-        max_steps: spec.max_steps(),
-    });
+pub fn race_search(
+    spec: &EnvSpec,
+    objective: RaceObjective,
+    sketch: Sketch,
+    seed: u64,
+    quick: bool,
+) -> SearchConfig {
+    let objective = objective.for_race(spec);
     if quick {
         paper::racing_smoke(sketch, objective, seed)
     } else {
@@ -271,7 +316,7 @@ impl RacingTables {
         guide: &Guide,
     ) -> Result<SearchConfig> {
         let (sketch, _) = guide.for_variant(variant);
-        let search = race_search(spec, sketch, self.seed, self.quick);
+        let search = race_search(spec, self.objective, sketch, self.seed, self.quick);
         let initial_simulated = match variant {
             Variant::Naive if !self.quick => paper::RACING_NAIVE_COMBINATIONS,
             _ => search.initial_simulated,
@@ -301,8 +346,8 @@ impl RacingTables {
             .iter()
             .filter(|t| self.track.as_ref().is_none_or(|only| only == t.name))
             .collect();
-        // An oracle and a search per variant on each track, then the evaluation.
-        pipeline.plan(tracks.len() * (1 + VARIANTS.len()) + 1);
+        // An oracle, a search per variant and PROPEL on each track, then the evaluation.
+        pipeline.plan(tracks.len() * (2 + VARIANTS.len()) + 1);
         let mut trained = Vec::new();
         for track in tracks {
             let (oracle, oracle_key) = self.oracle(pipeline, track.name)?;
@@ -314,10 +359,13 @@ impl RacingTables {
                 oracle: &oracle,
                 oracle_key: &oracle_key,
             };
-            let programs = VARIANTS
+            let mut programs = VARIANTS
                 .into_iter()
                 .map(|variant| Ok((variant, searches.program(pipeline, variant)?)))
                 .collect::<Result<Vec<_>>>()?;
+            let ndps = &programs.last().expect("NDPS is the last search").1.program;
+            let propelled = searches.propel(pipeline, ndps)?;
+            programs.push((Variant::Propel, propelled));
             trained.push(Trained {
                 track,
                 oracle,
@@ -421,6 +469,80 @@ impl Searches<'_> {
             &program_path(pipeline.out(), track, variant, "-rounded"),
             &program.rounded,
         )?;
+        Ok(program)
+    }
+}
+
+impl Searches<'_> {
+    /// PROPEL from `start` (the NDPS program): lifts by TD3 from the oracle's configuration,
+    /// projections by NDPS's search (reused if an earlier run with the same start and budget
+    /// finished it), its programs also written to `programs/`.
+    fn propel(&self, pipeline: &mut Pipeline, start: &Program) -> Result<Programs> {
+        let track = self.track;
+        let dir = pipeline.out().join("propel").join(track);
+        let stage = format!("propel {track} from NDPS");
+        let (rounds, lift_steps) = if self.run.quick {
+            PROPEL_SMOKE_BUDGET
+        } else {
+            PROPEL_BUDGET
+        };
+        let projection = self
+            .run
+            .search_config(track, &self.spec, Variant::Propel, self.guide)?;
+        let (_, sketch_text) = self.guide.for_variant(Variant::Propel);
+        let config = PropelConfig {
+            lift_steps,
+            ..PropelConfig::new(
+                self.run.oracle_config(track)?,
+                projection.clone(),
+                rounds,
+                self.run.seed,
+            )
+        };
+        let key = serde_json::json!({
+            "start": start.to_text(Style::Paper),
+            "rounds": config.rounds,
+            "lift_steps": config.lift_steps,
+            "residual_bound": config.residual_bound,
+            "penalty": config.penalty,
+            "learner": key_of(&config.learner)?,
+            "projection": search_key(&projection, sketch_text, &serde_json::Value::Null, &self.spec),
+            "seed": config.seed,
+        });
+        let identity = LoopIdentity::new(format!("Racing-v0 on {track}"), config.seed);
+        let env: Arc<dyn EnvFactory + Send> = Arc::new(self.spec.clone());
+        let (program, _) = pipeline.stage(stage, &dir, &key, read_programs, |dir, _| {
+            // An earlier loop of another start or budget goes (a folder without a round log
+            // holds no loop): this one starts afresh.
+            let log = dir.join(ROUNDS_FILE);
+            match std::fs::remove_file(&log) {
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                    return Err(ExperimentError::io(&log)(e));
+                }
+                _ => {}
+            }
+            let done = crate::propel::propel_into(
+                dir,
+                &identity,
+                Propel::new(config),
+                env,
+                (start.clone(), None),
+                false,
+            )?;
+            match done.stop {
+                PropelStop::Interrupted => Err(ExperimentError::Interrupted),
+                PropelStop::Rounds => Ok(Programs {
+                    program: done.state.best,
+                    rounded: done.state.rounded,
+                }),
+            }
+        })?;
+        for (suffix, written) in [("", &program.program), ("-rounded", &program.rounded)] {
+            write_program(
+                &program_path(pipeline.out(), track, Variant::Propel, suffix),
+                written,
+            )?;
+        }
         Ok(program)
     }
 }

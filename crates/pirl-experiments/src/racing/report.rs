@@ -29,8 +29,20 @@ pub struct Entry {
     pub race: RaceReport,
     /// The same race of the rounded program.
     pub rounded_race: Option<RaceReport>,
-    /// The paper's lap time and reward per step, if it gives them (absent: its timeout).
-    pub paper: Option<(f64, f64)>,
+    /// What the paper reports for this row.
+    pub paper: PaperRow,
+}
+
+/// What the paper's Table 1 reports for a row.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PaperRow {
+    /// A lap time (s) and reward per step.
+    Lap(f64, f64),
+    /// Its search ran out of time.
+    Timeout,
+    /// A row the paper does not have (PROPEL came after it).
+    Absent,
 }
 
 /// Races with `sensors` blocked with probability `p`, one per fault seed.
@@ -38,7 +50,7 @@ pub struct Entry {
 pub struct Blocked {
     /// The training track, raced on.
     pub track: String,
-    /// DRL or NDPS.
+    /// DRL, NDPS, PROPEL or the paper's printed program.
     pub driver: &'static str,
     /// The sensors blocked.
     pub sensors: Vec<String>,
@@ -65,7 +77,7 @@ pub struct Transfer {
     pub trained_on: String,
     /// The track raced.
     pub track: String,
-    /// DRL, NDPS, or the paper's printed program.
+    /// DRL, NDPS, PROPEL, or the paper's printed program.
     pub driver: &'static str,
     /// The race.
     pub race: RaceReport,
@@ -118,9 +130,10 @@ pub struct RacingReport {
     pub document: Document,
 }
 
-/// Figure 3: the steering of the oracle and of the NDPS program over their first lap.
+/// Figure 3: the steering of the oracle and of the NDPS and PROPEL programs over their first
+/// lap.
 pub(super) fn figure3(out: &Path, track: &str, steering: &[(&str, Vec<(f64, f64)>)]) -> Result<()> {
-    let colors = [[214, 39, 40], [31, 119, 180]];
+    let colors = [[214, 39, 40], [31, 119, 180], [44, 160, 44]];
     let title = format!("Figure 3: steering on {track}, first lap");
     LineChart {
         title: &title,
@@ -249,7 +262,16 @@ impl RacingReport {
 
     fn table1(&self) -> Table {
         let mut table = self.by_track().titled("Table 1: lap time / reward per step");
-        let drivers = ["DRL", "Naive", "NoAug", "NoSketch", "NoIF", "NDPS", PAPER_PROGRAM];
+        let drivers = [
+            "DRL",
+            "Naive",
+            "NoAug",
+            "NoSketch",
+            "NoIF",
+            "NDPS",
+            "PROPEL",
+            PAPER_PROGRAM,
+        ];
         for driver in drivers {
             let mut row = vec![driver.to_string()];
             row.extend(self.tracks().into_iter().map(|track| {
@@ -265,11 +287,11 @@ impl RacingReport {
                 } else {
                     race_cell(&entry.race)
                 };
-                let paper = match entry.paper {
-                    Some((t, r)) => format!("{} / {r:.2}", lap(t)),
-                    None => "timeout".into(),
-                };
-                format!("{ours} ({paper})")
+                match entry.paper {
+                    PaperRow::Lap(t, r) => format!("{ours} ({} / {r:.2})", lap(t)),
+                    PaperRow::Timeout => format!("{ours} (timeout)"),
+                    PaperRow::Absent => ours,
+                }
             }));
             table.push(row);
         }
@@ -281,15 +303,16 @@ impl RacingReport {
             .by_track()
             .titled("Table 2: smoothness, steering standard deviation over the race");
         let tracks = self.tracks();
-        for (d, driver) in ["DRL", "NDPS"].into_iter().enumerate() {
+        for (d, driver) in ["DRL", "NDPS", "PROPEL"].into_iter().enumerate() {
             let mut row = vec![driver.to_string()];
             row.extend(TRACKS.iter().filter(|t| tracks.contains(&t.name)).map(|t| {
                 let entry = self
                     .table1
                     .iter()
                     .find(|e| e.track == t.name && e.driver == driver);
-                entry.map_or(String::new(), |e| {
-                    format!("{:.4} ({:.4})", e.race.steer_std, t.table2[d])
+                entry.map_or(String::new(), |e| match t.table2.get(d) {
+                    Some(paper) => format!("{:.4} ({paper:.4})", e.race.steer_std),
+                    None => format!("{:.4}", e.race.steer_std),
                 })
             }));
             table.push(row);
@@ -305,7 +328,7 @@ impl RacingReport {
                 "Over every step of the oracle's race of Table 1, each program given the same \
                  histories: 1 copies the oracle, 0 is no closer than the oracle's mean action.",
             );
-        for driver in ["Naive", "NoAug", "NoSketch", "NoIF", "NDPS"] {
+        for driver in ["Naive", "NoAug", "NoSketch", "NoIF", "NDPS", "PROPEL"] {
             let mut row = vec![driver.to_string()];
             row.extend(self.tracks().into_iter().map(|track| {
                 self.imitation
@@ -335,10 +358,10 @@ impl RacingReport {
                  sensor returns a null reading: here it reads 0, or the last reading that got \
                  through is held (as an SCR client keeps a sensor missing from a message); the \
                  same readings fail either way. The paper's printed program is beside the \
-                 paper's NDPS figure."
+                 paper's NDPS figure; the paper has no PROPEL."
             ));
         for mode in FaultMode::ALL {
-            for driver in ["DRL", "NDPS", PAPER_PROGRAM] {
+            for driver in ["DRL", "NDPS", "PROPEL", PAPER_PROGRAM] {
                 let cells: Vec<String> = self
                     .table3
                     .iter()
@@ -349,7 +372,10 @@ impl RacingReport {
                         } else {
                             String::new()
                         };
-                        format!("{:.0}{finished} ({:.0})", b.distance, b.paper.unwrap_or(f64::NAN))
+                        match b.paper {
+                            Some(paper) => format!("{:.0}{finished} ({paper:.0})", b.distance),
+                            None => format!("{:.0}{finished}", b.distance),
+                        }
                     })
                     .collect();
                 if !cells.is_empty() {
@@ -363,7 +389,7 @@ impl RacingReport {
     }
 
     fn transfer_table(&self) -> Table {
-        let header = ["trained on", "track", "DRL", "NDPS", PAPER_PROGRAM];
+        let header = ["trained on", "track", "DRL", "NDPS", "PROPEL", PAPER_PROGRAM];
         let mut table = Table::new(header.map(String::from).to_vec())
             .titled("Tables 4–5: transfer to tracks neither saw");
         let tracks = self.tracks();
@@ -380,6 +406,7 @@ impl RacingReport {
                     track.to_string(),
                     format!("{} (crash after {:.0} m)", cell("DRL"), paper.0),
                     format!("{} ({} / {:.2})", cell("NDPS"), lap(paper.1), paper.2),
+                    cell("PROPEL"),
                     cell(PAPER_PROGRAM),
                 ]);
             }
