@@ -88,6 +88,11 @@ impl Observer for Reporter {
         }
     }
 
+    fn round(&mut self, stage: &str, round: &pirl_propel::Round) {
+        self.clear_work();
+        eprintln!("{stage} {}", crate::propel::round_line(round));
+    }
+
     fn watcher(&mut self, stage: &str) -> Option<Watcher<'static>> {
         let bar = self
             .work

@@ -144,15 +144,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let identity = LoopIdentity::new(stage_name(&spec), args.seed);
     let mut reporter = |state: &pirl_propel::PropelState| {
         if let Some(round) = state.rounds.last() {
-            eprintln!(
-                "round {}: {:.4} (best {:.4}){}",
-                round.round,
-                round.reward,
-                round.best_reward,
-                round
-                    .lift_return
-                    .map_or(String::new(), |r| format!("; the mixed policy {r:.4}"))
-            );
+            eprintln!("{}", round_line(round));
         }
         Ok(std::ops::ControlFlow::Continue(()))
     };
@@ -191,6 +183,19 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         state.best.to_text(Style::Paper).trim_end()
     );
     Ok(())
+}
+
+/// A round as progress shows it: its score, the best so far, and the mixed policy's return.
+pub fn round_line(round: &pirl_propel::Round) -> String {
+    format!(
+        "round {}: {:.4} (best {:.4}){}",
+        round.round,
+        round.reward,
+        round.best_reward,
+        round
+            .lift_return
+            .map_or(String::new(), |r| format!("; the mixed policy {r:.4}"))
+    )
 }
 
 /// The loop's environment as its directory records it: the id, and a race's track.

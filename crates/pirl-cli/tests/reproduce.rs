@@ -29,28 +29,49 @@ fn table6_runs_end_to_end_and_a_second_run_reuses_the_first() {
         "| DRL |",
         "| NDPS-SMT |",
         "| NDPS-BOPT |",
+        "| PROPEL |",
         "(-84.16)",
         "(183.15)",
         "(-108.06)",
     ] {
         assert!(printed.contains(row), "{row} missing from\n{printed}");
     }
-    for env in ["Acrobot-v1", "CartPole-v0", "MountainCar-v0"] {
+    let continuous = ["Pendulum-v1", "MountainCarContinuous-v0"];
+    for env in ["Acrobot-v1", "CartPole-v0", "MountainCar-v0"]
+        .into_iter()
+        .chain(continuous)
+    {
         assert!(dir.join("oracles").join(env).join("oracle.json").is_file());
-        for fitter in ["smt", "bayes"] {
+        // MaxSMT fits discrete actions only; PROPEL runs on every task.
+        let rows: &[&str] = if continuous.contains(&env) {
+            &["bayes", "propel"]
+        } else {
+            &["smt", "bayes", "propel"]
+        };
+        for &fitter in rows {
             let path = dir.join("programs").join(format!("{env}-{fitter}.pirl"));
             let text = std::fs::read_to_string(&path).unwrap();
             assert!(text.starts_with(&format!("#! env={env} window=5\n")), "{text}");
-            assert!(dir
-                .join("search")
-                .join(format!("{env}-{fitter}"))
-                .join("search.jsonl")
-                .is_file());
+            let record = match fitter {
+                "propel" => dir.join("propel").join(env).join("rounds.jsonl"),
+                _ => dir
+                    .join("search")
+                    .join(format!("{env}-{fitter}"))
+                    .join("search.jsonl"),
+            };
+            assert!(record.is_file(), "{}", record.display());
         }
     }
     let report: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("table6.json")).unwrap()).unwrap();
-    assert_eq!(report["cells"].as_array().unwrap().len(), 9);
+    // 5 oracles, 8 searches, 5 loops of PROPEL; the paper has no figure for the tasks and the
+    // row beyond it.
+    let cells = report["cells"].as_array().unwrap();
+    assert_eq!(cells.len(), 18);
+    for cell in cells {
+        let beyond = cell["method"] == "PROPEL" || continuous.iter().any(|env| cell["env"] == *env);
+        assert_eq!(cell["paper"].is_null(), beyond, "{cell}");
+    }
     assert_eq!(
         std::fs::read_to_string(dir.join("table6.md")).unwrap().trim_end(),
         printed.trim_end()
@@ -73,13 +94,16 @@ fn table6_runs_end_to_end_and_a_second_run_reuses_the_first() {
     );
     let progress = String::from_utf8_lossy(&second.stderr);
     assert!(
-        progress.contains("stage 1 of 10: oracle Acrobot-v1 (dqn) (reused from the earlier run)")
-            && progress.contains("stage 10 of 10: evaluate"),
+        progress.contains("stage 1 of 19: oracle Acrobot-v1 (dqn) (reused from the earlier run)")
+            && progress.contains("stage 19 of 19: evaluate"),
         "{progress}"
     );
     let stages = again["stages"].as_array().unwrap();
     let reused = stages.iter().filter(|s| s["reused"] == true).count();
-    assert_eq!(reused, 9, "3 oracles and 6 searches are reused: {stages:?}");
+    assert_eq!(
+        reused, 18,
+        "5 oracles, 8 searches and 5 loops are reused: {stages:?}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

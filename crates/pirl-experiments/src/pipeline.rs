@@ -39,6 +39,8 @@ pub trait Observer {
     fn training_ended(&mut self) {}
     /// A search finished a step.
     fn iteration(&mut self, _stage: &str, _step: &Iteration) {}
+    /// A loop of lift and project finished a round (or scored its start, round 0).
+    fn round(&mut self, _stage: &str, _round: &pirl_propel::Round) {}
     /// Something to tell of a search's work within its steps, from the worker threads that do
     /// it (templates fitted, candidates simulated), or nothing.
     fn watcher(&mut self, _stage: &str) -> Option<Watcher<'static>> {

@@ -1,16 +1,20 @@
-//! Lift and project as a run with a folder: the loop's budgets per environment, and a loop run
-//! into a directory that holds its rounds (`pirl_propel::store`), a chart of them, and resumes.
+//! Lift and project as a run with a folder: the loop's budgets per environment, a loop run
+//! into a directory that holds its rounds (`pirl_propel::store`), a chart of them, and resumes,
+//! and a loop as a stage of a table's pipeline.
 
 use crate::error::{ExperimentError, Result};
+use crate::pipeline::{key_of, Pipeline};
 use crate::plot::{LineChart, Series};
 use crate::racing::{race_search, RaceObjective};
+use crate::table6::classic_search;
+use crate::{read_programs, Programs};
 use pirl_core::{ActionSpace, EnvFactory};
 use pirl_envs::EnvSpec;
-use pirl_lang::{Program, Sketch};
-use pirl_ndps::paper::{self, ClassicFitter};
+use pirl_lang::{Program, Sketch, Style};
+use pirl_ndps::paper::ClassicFitter;
 use pirl_neural::{OracleConfig, QNetwork};
-use pirl_propel::store::{self, LoopIdentity, StoreError};
-use pirl_propel::{Propel, PropelConfig, PropelError, Propelled};
+use pirl_propel::store::{self, LoopIdentity, StoreError, ROUNDS_FILE};
+use pirl_propel::{Propel, PropelConfig, PropelError, PropelStop, Propelled};
 use std::ops::ControlFlow;
 use std::path::Path;
 use std::sync::Arc;
@@ -39,15 +43,7 @@ pub fn propel_config(
             ActionSpace::Discrete { .. } => ClassicFitter::MaxSmt,
             ActionSpace::Continuous(_) => ClassicFitter::Bayes,
         };
-        let sketch = Sketch::for_actions(&actions);
-        if smoke {
-            pirl_ndps::SearchConfig {
-                sketch: sketch.with_max_size(16).with_max_ifs(1),
-                ..paper::classic_smoke(fitter, seed)
-            }
-        } else {
-            paper::classic(fitter, sketch, seed)
-        }
+        classic_search(&actions, fitter, seed, smoke).0
     };
     Ok(PropelConfig {
         lift_steps,
@@ -90,6 +86,83 @@ pub fn propel_into(
     .map_err(propelled)?;
     chart(&done.state).write_png(&dir.join(ROUNDS_CHART))?;
     Ok(done)
+}
+
+/// A loop of lift and project as a stage of a table's pipeline: its rounds in `dir`, reused
+/// by a later run with the same start, budget, learner and projection (whose key,
+/// `projection_key`, is the projection search's stage key), resumed by it if a stop request
+/// ended the loop, and run afresh otherwise.
+pub struct PropelStage {
+    /// The stage's name in the run's progress and report.
+    pub name: String,
+    /// Where its rounds go.
+    pub dir: std::path::PathBuf,
+    /// What the loop is, as its directory records it.
+    pub identity: LoopIdentity,
+    /// The loop.
+    pub config: PropelConfig,
+    /// The projection's search key (`pipeline::search_key`): its sketch, budget and
+    /// environment.
+    pub projection_key: serde_json::Value,
+    /// The environment.
+    pub env: Arc<dyn EnvFactory + Send>,
+}
+
+impl PropelStage {
+    /// The best program of the loop from `start` (and, for discrete actions, the oracle's
+    /// `q`, whose stage key is `q_key`), and its rounded form.
+    pub fn run(
+        self,
+        pipeline: &mut Pipeline,
+        start: &Program,
+        (q, q_key): (Option<QNetwork>, &serde_json::Value),
+    ) -> Result<Programs> {
+        let config = &self.config;
+        let key = serde_json::json!({
+            "start": start.to_text(Style::Paper),
+            "q": q_key,
+            "rounds": config.rounds,
+            "lift_steps": config.lift_steps,
+            "residual_bound": config.residual_bound,
+            "penalty": config.penalty,
+            "q_gap": f64::from(config.q_gap),
+            "learner": key_of(&config.learner)?,
+            "projection": self.projection_key,
+            "seed": config.seed,
+        });
+        let identity = self.identity.with_key(key.clone());
+        let (env, config, name) = (self.env, self.config, self.name.clone());
+        let (programs, _) = pipeline.stage(self.name, &self.dir, &key, read_programs, |dir, observer| {
+            // The same loop, stopped, goes on; another's rounds go (a folder without a round
+            // log holds no loop), and this one starts afresh.
+            let resume = match store::load(dir, &identity) {
+                Ok(saved) => saved.is_some(),
+                Err(StoreError::Io { path, source }) if source.kind() != std::io::ErrorKind::NotFound => {
+                    return Err(ExperimentError::Io { path, source })
+                }
+                Err(_) => {
+                    let log = dir.join(ROUNDS_FILE);
+                    std::fs::remove_file(&log).map_err(ExperimentError::io(&log))?;
+                    false
+                }
+            };
+            let propel = Propel::new(config).with_hook(|state| {
+                if let Some(round) = state.rounds.last() {
+                    observer.round(&name, round);
+                }
+                Ok(ControlFlow::Continue(()))
+            });
+            let done = propel_into(dir, &identity, propel, env, (start.clone(), q), resume)?;
+            match done.stop {
+                PropelStop::Interrupted => Err(ExperimentError::Interrupted),
+                PropelStop::Rounds => Ok(Programs {
+                    program: done.state.best,
+                    rounded: done.state.rounded,
+                }),
+            }
+        })?;
+        Ok(programs)
+    }
 }
 
 fn chart(state: &pirl_propel::PropelState) -> LineChart<'static> {

@@ -1,28 +1,36 @@
 //! Table 6 of the paper's appendix: the DQN oracle, NDPS-SMT and NDPS-BOPT on Acrobot-v1 (capped
-//! at 200 steps, as the paper runs it), CartPole-v0 and MountainCar-v0.
+//! at 200 steps, as the paper runs it), CartPole-v0 and MountainCar-v0; and beyond the paper,
+//! two tasks with continuous actions (Pendulum-v1 and MountainCarContinuous-v0, a TD3 oracle
+//! and NDPS-BOPT over the continuous-control sketch), and a PROPEL row: lift and project
+//! (`pirl_propel`) from the better NDPS program by its search's score, on every task.
 //!
 //! The pipeline's directory receives:
 //! - `oracles/<ENV>/`: each oracle, as `pirl train-oracle` writes it;
 //! - `search/<ENV>-<smt|bayes>/`: each search's record, as `pirl search` writes it;
-//! - `programs/<ENV>-<smt|bayes>.pirl`: the programs found, each with its `#!` header, and
-//!   `programs/<ENV>-<smt|bayes>-rounded.pirl`, the same with its constants rounded;
+//! - `propel/<ENV>/`: each loop's rounds, as `pirl propel` writes them;
+//! - `programs/<ENV>-<smt|bayes|propel>.pirl`: the programs found, each with its `#!` header,
+//!   and `programs/<ENV>-<smt|bayes|propel>-rounded.pirl`, the same with its constants rounded;
 //! - `table6.md` and `table6.json`: every program and oracle evaluated over the same seeded
 //!   episodes, which neither training nor the searches saw, beside the paper's figures, and the
 //!   time each stage took.
 
 use crate::error::{ExperimentError, Result};
 use crate::pipeline::{oracle_stage, search_key, Pipeline, Stage};
+use crate::propel::PropelStage;
 use crate::record::{finished_programs, search_into, write, write_program};
 use crate::table::{Document, Listing, Table};
 use crate::{budget_name, read_programs, shipped_oracle_config, Programs, EVALUATION_SEED};
-use pirl_core::{rollout, EnvFactory, Policy, ReturnStats};
+use pirl_core::{rollout, ActionSpace, EnvFactory, Policy, ReturnStats};
 use pirl_envs::EnvSpec;
-use pirl_lang::{Program, ProgramPolicy, Sketch, Style, CLASSIC_SKETCH};
+use pirl_lang::{Program, ProgramPolicy, Sketch, Style, CLASSIC_SKETCH, CONTROL_SKETCH};
 use pirl_ndps::paper::{self, ClassicFitter};
 use pirl_ndps::{Runner, SearchConfig};
-use pirl_neural::{env_spec, NeuralPolicy};
+use pirl_neural::{env_spec, Network, NeuralPolicy, OracleConfig};
+use pirl_propel::store::LoopIdentity;
+use pirl_propel::PropelConfig;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::Instant;
 
 /// A run of Table 6: its seed, how many episodes evaluate each row, and the budget.
@@ -37,18 +45,66 @@ pub struct Table6 {
     pub quick: bool,
 }
 
-/// The table's columns, with the paper's rows for each: DRL, NDPS-SMT, NDPS-BOPT.
-const TASKS: [(&str, [f64; 3]); 3] = [
-    ("Acrobot-v1", [-63.17, -84.16, -127.21]),
-    ("CartPole-v0", [197.53, 183.15, 143.21]),
-    ("MountainCar-v0", [-84.73, -108.06, -143.86]),
+/// The table's columns, with the paper's rows for each (DRL, NDPS-SMT, NDPS-BOPT) if it has
+/// the task.
+const TASKS: [(&str, Option<[f64; 3]>); 5] = [
+    ("Acrobot-v1", Some([-63.17, -84.16, -127.21])),
+    ("CartPole-v0", Some([197.53, 183.15, 143.21])),
+    ("MountainCar-v0", Some([-84.73, -108.06, -143.86])),
+    ("Pendulum-v1", None),
+    ("MountainCarContinuous-v0", None),
 ];
 
-/// The table's rows after the oracle's.
+/// The table's NDPS rows. MaxSMT fits discrete actions only.
 const METHODS: [(ClassicFitter, &str); 2] = [
     (ClassicFitter::MaxSmt, "NDPS-SMT"),
     (ClassicFitter::Bayes, "NDPS-BOPT"),
 ];
+
+/// The table's rows, in order.
+const ROWS: [&str; 4] = ["DRL", "NDPS-SMT", "NDPS-BOPT", "PROPEL"];
+
+/// PROPEL's rounds of lift and project, and each lift's environment steps, on the default
+/// budget and on the smoke budget.
+const PROPEL_BUDGET: (usize, usize) = (3, 10_000);
+/// A projection's patience: NDPS's own search gives up after 3 iterations that do not improve
+/// its reward, but a projection starts from a program that search already chose, and its
+/// rounds are many, so it gives up after one (Table 6 stays under 10 minutes in all).
+const PROJECTION_PATIENCE: usize = 1;
+const PROPEL_SMOKE_BUDGET: (usize, usize) = (1, 500);
+
+/// The fitters that can fit `actions`: MaxSMT and Bayesian optimisation for discrete actions,
+/// Bayesian optimisation for continuous ones.
+fn fitters_for(actions: &ActionSpace) -> &'static [(ClassicFitter, &'static str)] {
+    match actions {
+        ActionSpace::Discrete { .. } => &METHODS,
+        ActionSpace::Continuous(_) => &METHODS[1..],
+    }
+}
+
+/// Table 6's search with `fitter` for `actions` (on the smoke budget if `quick`): the classic
+/// sketch for discrete actions, the continuous-control sketch for continuous ones; and the
+/// sketch's text, for stage keys.
+pub fn classic_search(
+    actions: &ActionSpace,
+    fitter: ClassicFitter,
+    seed: u64,
+    quick: bool,
+) -> (SearchConfig, &'static str) {
+    let (sketch, text) = match actions {
+        ActionSpace::Discrete { .. } => (Sketch::classic(), CLASSIC_SKETCH),
+        ActionSpace::Continuous(_) => (Sketch::control(), CONTROL_SKETCH),
+    };
+    let config = if quick {
+        SearchConfig {
+            sketch: sketch.with_max_size(16).with_max_ifs(1),
+            ..paper::classic_smoke(fitter, seed)
+        }
+    } else {
+        paper::classic(fitter, sketch, seed)
+    };
+    (config, text)
+}
 
 /// The fitter's name in file names.
 fn fitter_name(fitter: ClassicFitter) -> &'static str {
@@ -61,7 +117,7 @@ fn fitter_name(fitter: ClassicFitter) -> &'static str {
 /// One cell of the table.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Cell {
-    /// The row: DRL, NDPS-SMT or NDPS-BOPT.
+    /// The row: DRL, NDPS-SMT, NDPS-BOPT or PROPEL.
     pub method: &'static str,
     /// The column: the environment.
     pub env: &'static str,
@@ -75,8 +131,8 @@ pub struct Cell {
     /// episodes.
     #[serde(serialize_with = "pirl_core::round_to::option::<4, _>")]
     pub rounded_mean: Option<f64>,
-    /// The paper's figure.
-    pub paper: f64,
+    /// The paper's figure, if it has the cell.
+    pub paper: Option<f64>,
     /// For programs: how many `if`s.
     pub ifs: Option<usize>,
     /// For programs: the program, with its constants rounded (as the table prints it).
@@ -110,37 +166,47 @@ pub struct Table6Report {
 }
 
 impl Table6 {
-    /// The search Table 6 runs with `fitter`.
-    pub fn search_config(&self, fitter: ClassicFitter) -> SearchConfig {
-        if self.quick {
-            paper::classic_smoke(fitter, self.seed)
-        } else {
-            paper::classic(fitter, Sketch::classic(), self.seed)
-        }
-    }
-
     /// Runs the table's stages in `pipeline` (reusing what an earlier run finished), evaluates
     /// every row, and writes `table6.md` and `table6.json` into its directory.
     pub fn run(&self, pipeline: &mut Pipeline) -> Result<Table6Report> {
         let started = Instant::now();
-        // An oracle and a search per method for each task, then the evaluation.
-        pipeline.plan(TASKS.len() * (1 + METHODS.len()) + 1);
         let mut oracles = Vec::new();
         for (env, _) in TASKS {
-            oracles.push(self.oracle(pipeline, env)?);
+            oracles.push(Task::new(env, self.quick)?);
         }
-        let mut programs = Vec::new();
-        for (spec, oracle, oracle_key) in &oracles {
-            for (fitter, _) in METHODS {
-                programs.push(self.program(pipeline, spec, oracle, oracle_key, fitter)?);
-            }
+        // An oracle, a search per fitter and a loop of PROPEL for each task, then the
+        // evaluation.
+        let searches: usize = oracles.iter().map(|t| fitters_for(&t.actions).len()).sum();
+        pipeline.plan(2 * TASKS.len() + searches + 1);
+        for task in &mut oracles {
+            task.train(pipeline, self.seed)?;
+        }
+        let mut found = Vec::new();
+        for task in &oracles {
+            let programs = fitters_for(&task.actions)
+                .iter()
+                .map(|(fitter, method)| {
+                    Ok((
+                        *method,
+                        fitter_name(*fitter),
+                        self.program(pipeline, task, *fitter)?,
+                    ))
+                })
+                .collect::<Result<Vec<_>>>()?;
+            found.push(programs);
+        }
+        for (task, programs) in oracles.iter().zip(&mut found) {
+            let propelled = self.propel(pipeline, task, programs)?;
+            programs.push(("PROPEL", "propel", propelled));
         }
         let name = format!(
-            "evaluate 3 oracles and 6 programs, {} episodes each",
+            "evaluate {} oracles and {} programs, {} episodes each",
+            oracles.len(),
+            found.iter().map(Vec::len).sum::<usize>(),
             self.episodes
         );
         let out = pipeline.out().to_path_buf();
-        let cells = pipeline.always(name, || self.evaluate_all(&out, &oracles, programs))?;
+        let cells = pipeline.always(name, || self.evaluate_all(&out, &oracles, &found))?;
         let stages = pipeline.stages().to_vec();
         let seconds = started.elapsed().as_secs_f64();
         let document = self.document(&cells, &stages, seconds);
@@ -160,33 +226,13 @@ impl Table6 {
         Ok(report)
     }
 
-    /// The oracle of `env` (trained, or reused if one trained with the default configuration
-    /// and this seed is there), its environment and its stage's key.
-    fn oracle(
-        &self,
-        pipeline: &mut Pipeline,
-        env: &str,
-    ) -> Result<(EnvSpec, NeuralPolicy, serde_json::Value)> {
-        let config = shipped_oracle_config(env, self.quick)?;
-        let dir = pipeline.out().join("oracles").join(env);
-        let name = format!("oracle {env} ({})", config.algo.name());
-        let (oracle, key) = oracle_stage(pipeline, name, &dir, &config, self.seed)?;
-        Ok((env_spec(&config)?, oracle, key))
-    }
-
-    /// The programs NDPS finds with `fitter` imitating `oracle` (reused if an earlier run
-    /// with the same oracle and search finished it), also written to `programs/`.
-    fn program(
-        &self,
-        pipeline: &mut Pipeline,
-        spec: &EnvSpec,
-        oracle: &NeuralPolicy,
-        oracle_key: &serde_json::Value,
-        fitter: ClassicFitter,
-    ) -> Result<Programs> {
+    /// The programs NDPS finds with `fitter` imitating `task`'s oracle (reused if an earlier
+    /// run with the same oracle and search finished it), also written to `programs/`.
+    fn program(&self, pipeline: &mut Pipeline, task: &Task, fitter: ClassicFitter) -> Result<Programs> {
+        let (spec, oracle, oracle_key) = task.trained();
         let env = spec.id();
-        let config = self.search_config(fitter);
-        let key = search_key(&config, CLASSIC_SKETCH, oracle_key, spec);
+        let (config, sketch_text) = classic_search(&task.actions, fitter, self.seed, self.quick);
+        let key = search_key(&config, sketch_text, oracle_key, spec);
         let dir = pipeline
             .out()
             .join("search")
@@ -205,24 +251,72 @@ impl Table6 {
                 finished_programs(found)
             },
         )?;
-        write_program(&program_path(pipeline.out(), env, fitter, ""), &program.program)?;
-        write_program(
-            &program_path(pipeline.out(), env, fitter, "-rounded"),
-            &program.rounded,
-        )?;
+        write_programs(pipeline.out(), env, fitter_name(fitter), &program)?;
         Ok(program)
     }
 
-    /// Every cell: each oracle and its two programs over the evaluation episodes.
+    /// PROPEL on `task` from the best of its NDPS programs `ndps` by the projection's own
+    /// score (over the search's reward episodes, never the evaluation's): lifts by the task's
+    /// oracle algorithm (a DQN lift goes on training the oracle's Q-network), projections by
+    /// the task's first search (NDPS-SMT's for discrete actions).
+    fn propel(
+        &self,
+        pipeline: &mut Pipeline,
+        task: &Task,
+        ndps: &[(&'static str, &str, Programs)],
+    ) -> Result<Programs> {
+        let (spec, oracle, oracle_key) = task.trained();
+        let env = spec.id();
+        let (rounds, lift_steps) = if self.quick {
+            PROPEL_SMOKE_BUDGET
+        } else {
+            PROPEL_BUDGET
+        };
+        let fitter = fitters_for(&task.actions)[0].0;
+        let (search, sketch_text) = classic_search(&task.actions, fitter, self.seed, self.quick);
+        let projection = SearchConfig {
+            patience: search.patience.min(PROJECTION_PATIENCE),
+            ..search
+        };
+        let mut best: Option<(&Program, f64)> = None;
+        for (_, _, programs) in ndps {
+            let score = projection.score(spec, &programs.program)?;
+            if best.is_none_or(|(_, top)| score > top) {
+                best = Some((&programs.program, score));
+            }
+        }
+        let (start, _) = best.expect("every task has an NDPS program");
+        let q = match oracle.network() {
+            Network::Q(q) => Some(q.clone()),
+            Network::Actor(_) => None,
+        };
+        let programs = PropelStage {
+            name: format!("propel {env} from NDPS-{}", fitter_name(fitter)),
+            dir: pipeline.out().join("propel").join(env),
+            identity: LoopIdentity::new(env, self.seed),
+            projection_key: search_key(&projection, sketch_text, &serde_json::Value::Null, spec),
+            config: PropelConfig {
+                lift_steps,
+                ..PropelConfig::new(task.config.clone(), projection, rounds, self.seed)
+            },
+            env: Arc::new(spec.clone()),
+        }
+        .run(pipeline, start, (q, oracle_key))?;
+        write_programs(pipeline.out(), env, "propel", &programs)?;
+        Ok(programs)
+    }
+
+    /// Every cell: each oracle and its programs over the evaluation episodes.
     fn evaluate_all(
         &self,
         out: &Path,
-        oracles: &[(EnvSpec, NeuralPolicy, serde_json::Value)],
-        programs: Vec<Programs>,
+        tasks: &[Task],
+        found: &[Vec<(&'static str, &str, Programs)>],
     ) -> Result<Vec<Cell>> {
         let mut cells = Vec::new();
-        let mut programs = programs.into_iter();
-        for ((env, paper), (spec, oracle, _)) in TASKS.into_iter().zip(oracles) {
+        for (((env, paper), task), programs) in TASKS.into_iter().zip(tasks).zip(found) {
+            let (spec, oracle, _) = task.trained();
+            let paper_of = |row: usize| paper.map(|figures| figures[row]);
             let stats = evaluate(spec, oracle, self.episodes)?;
             cells.push(Cell {
                 method: "DRL",
@@ -230,18 +324,17 @@ impl Table6 {
                 mean: stats.mean,
                 std: stats.std,
                 rounded_mean: None,
-                paper: paper[0],
+                paper: paper_of(0),
                 ifs: None,
                 program: None,
                 unrounded: None,
             });
-            for ((fitter, method), paper) in METHODS.into_iter().zip(&paper[1..]) {
-                let found = programs.next().expect("one program per task and method");
+            for (method, file, found) in programs {
                 let probe = spec.make();
                 let bind = |program: &Program, suffix: &str| {
                     ProgramPolicy::new(program, probe.observation_space(), probe.action_space()).map_err(
                         |e| {
-                            let path = program_path(out, env, fitter, suffix);
+                            let path = program_path(out, env, file, suffix);
                             ExperimentError::Input(format!("{}: {e}", path.display()))
                         },
                     )
@@ -254,7 +347,10 @@ impl Table6 {
                     mean: stats.mean,
                     std: stats.std,
                     rounded_mean: Some(rounded.mean),
-                    paper: *paper,
+                    paper: ROWS[1..3]
+                        .iter()
+                        .position(|row| row == method)
+                        .and_then(|k| paper_of(k + 1)),
                     ifs: Some(found.rounded.outputs.iter().map(|o| o.body.if_count()).sum()),
                     program: Some(found.rounded.to_text(Style::Paper)),
                     unrounded: Some(found.program.to_text(Style::Paper)),
@@ -270,11 +366,14 @@ impl Table6 {
         let mut header = vec![String::new()];
         header.extend(envs.iter().map(|e| e.to_string()));
         let mut table = Table::new(header);
-        for method in ["DRL", "NDPS-SMT", "NDPS-BOPT"] {
+        for method in ROWS {
             let mut row = vec![method.to_string()];
             row.extend(envs.iter().map(|env| {
                 let cell = cells.iter().find(|c| c.method == method && c.env == *env);
-                cell.map_or("-".into(), |c| format!("{:.2} ({:.2})", c.mean, c.paper))
+                cell.map_or("-".into(), |c| match c.paper {
+                    Some(paper) => format!("{:.2} ({paper:.2})", c.mean),
+                    None => format!("{:.2}", c.mean),
+                })
             }));
             table.push(row);
         }
@@ -298,10 +397,18 @@ impl Table6 {
         Document {
             title: format!("Table 6: average reward over {} episodes", self.episodes),
             intro: format!(
-                "Ours, with the paper's figure in parentheses. Episode i is seeded from \
-                 {EVALUATION_SEED} and i (`pirl eval --seed {EVALUATION_SEED}` replays a row), \
-                 episodes neither training nor search saw; Acrobot-v1 is capped at 200 steps as \
-                 in the paper. Seed {}, {} budgets.",
+                "Ours, with the paper's figure in parentheses where it has one. Episode i is \
+                 seeded from {EVALUATION_SEED} and i (`pirl eval --seed {EVALUATION_SEED}` replays \
+                 a row), episodes neither training nor search saw; Acrobot-v1 is capped at 200 \
+                 steps as in the paper. Pendulum-v1 and MountainCarContinuous-v0 are beyond the \
+                 paper: a TD3 oracle, and NDPS-BOPT over the continuous-control sketch (MaxSMT \
+                 fits discrete actions only). PROPEL is lift and project from the better NDPS \
+                 program by its search's score, {} rounds. Seed {}, {} budgets.",
+                if self.quick {
+                    PROPEL_SMOKE_BUDGET.0
+                } else {
+                    PROPEL_BUDGET.0
+                },
                 self.seed,
                 budget_name(self.quick)
             ),
@@ -312,10 +419,54 @@ impl Table6 {
     }
 }
 
-/// Where a program goes: `suffix` is empty for the search's answer, `-rounded` for it rounded.
-fn program_path(out: &Path, env: &str, fitter: ClassicFitter, suffix: &str) -> PathBuf {
-    out.join("programs")
-        .join(format!("{env}-{}{suffix}.pirl", fitter_name(fitter)))
+/// One column of the table: its oracle's configuration and, once trained, the oracle, its
+/// environment and its stage's key.
+struct Task {
+    config: OracleConfig,
+    actions: ActionSpace,
+    trained: Option<(EnvSpec, NeuralPolicy, serde_json::Value)>,
+}
+
+impl Task {
+    /// The task `env`, its oracle's configuration the shipped one (on the smoke budget if
+    /// `quick`).
+    fn new(env: &str, quick: bool) -> Result<Self> {
+        let config = shipped_oracle_config(env, quick)?;
+        let actions = env_spec(&config)?.make().action_space().clone();
+        Ok(Self {
+            config,
+            actions,
+            trained: None,
+        })
+    }
+
+    /// Trains its oracle (or reuses one trained with the same configuration and seed).
+    fn train(&mut self, pipeline: &mut Pipeline, seed: u64) -> Result<()> {
+        let env = self.config.env.clone();
+        let dir = pipeline.out().join("oracles").join(&env);
+        let name = format!("oracle {env} ({})", self.config.algo.name());
+        let (oracle, key) = oracle_stage(pipeline, name, &dir, &self.config, seed)?;
+        self.trained = Some((env_spec(&self.config)?, oracle, key));
+        Ok(())
+    }
+
+    /// The oracle, its environment and its stage's key.
+    fn trained(&self) -> (&EnvSpec, &NeuralPolicy, &serde_json::Value) {
+        let (spec, oracle, key) = self.trained.as_ref().expect("the oracles are trained first");
+        (spec, oracle, key)
+    }
+}
+
+/// Writes `programs` to `programs/<env>-<file>.pirl` and its `-rounded` twin.
+fn write_programs(out: &Path, env: &str, file: &str, programs: &Programs) -> Result<()> {
+    write_program(&program_path(out, env, file, ""), &programs.program)?;
+    write_program(&program_path(out, env, file, "-rounded"), &programs.rounded)
+}
+
+/// Where a program goes: `file` names its row (`smt`, `bayes`, `propel`), and `suffix` is empty
+/// for the answer, `-rounded` for it rounded.
+fn program_path(out: &Path, env: &str, file: &str, suffix: &str) -> PathBuf {
+    out.join("programs").join(format!("{env}-{file}{suffix}.pirl"))
 }
 
 /// Mean return over the evaluation episodes.

@@ -135,6 +135,14 @@ pub struct SearchConfig {
     pub seed: u64,
 }
 
+impl SearchConfig {
+    /// `program`'s score as this search scores its candidates: by the objective, over the
+    /// reward episodes in `env` and in each perturbation of it.
+    pub fn score(&self, env: &dyn EnvFactory, program: &Program) -> Result<f64, SearchError> {
+        score_program(env, program, self)
+    }
+}
+
 /// An environment a little different from the search's own that every program's reward is
 /// also measured in: the racing tables race each program with a little more and a little less
 /// grip too, so that the search prefers programs that keep a margin.

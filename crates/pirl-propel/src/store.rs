@@ -73,6 +73,10 @@ pub struct LoopIdentity {
     pub env: String,
     /// The loop's seed.
     pub seed: u64,
+    /// Whatever else tells this loop from another in the same directory (a table's stage
+    /// key: its start, budget and projection); none for `pirl propel`'s loops.
+    #[serde(default, skip_serializing_if = "serde_json::Value::is_null")]
+    pub key: serde_json::Value,
 }
 
 impl LoopIdentity {
@@ -82,7 +86,13 @@ impl LoopIdentity {
             format: "pirl-propel".into(),
             env: env.into(),
             seed,
+            key: serde_json::Value::Null,
         }
+    }
+
+    /// The same loop told apart from others by `key` too.
+    pub fn with_key(self, key: serde_json::Value) -> Self {
+        Self { key, ..self }
     }
 
     fn text(&self) -> String {

@@ -24,18 +24,19 @@ mod evaluate;
 mod report;
 
 use crate::error::{ExperimentError, Result};
-use crate::pipeline::{key_of, oracle_stage, search_key, Pipeline};
+use crate::pipeline::{oracle_stage, search_key, Pipeline};
+use crate::propel::PropelStage;
 use crate::record::{finished_programs, search_into, write, write_program};
 use crate::{budget_name, read_programs, shipped_oracle_config, Programs, EVALUATION_SEED};
 use evaluate::evaluate_track;
 use pirl_core::{EnvFactory, Objective};
 use pirl_envs::racing::race::{LapTime, RewardPerStep};
 use pirl_envs::{EnvOptions, EnvSpec};
-use pirl_lang::{Program, Sketch, Style, PID_SKETCH, UNRESTRICTED_SKETCH};
+use pirl_lang::{Program, Sketch, PID_SKETCH, UNRESTRICTED_SKETCH};
 use pirl_ndps::{paper, Perturbation, Runner, SearchConfig};
 use pirl_neural::{NeuralPolicy, OracleConfig};
-use pirl_propel::store::{LoopIdentity, ROUNDS_FILE};
-use pirl_propel::{Propel, PropelConfig, PropelStop};
+use pirl_propel::store::LoopIdentity;
+use pirl_propel::PropelConfig;
 pub use report::{Blocked, Entry, Imitation, PaperRow, RacingReport, Transfer};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -479,8 +480,6 @@ impl Searches<'_> {
     /// finished it), its programs also written to `programs/`.
     fn propel(&self, pipeline: &mut Pipeline, start: &Program) -> Result<Programs> {
         let track = self.track;
-        let dir = pipeline.out().join("propel").join(track);
-        let stage = format!("propel {track} from NDPS");
         let (rounds, lift_steps) = if self.run.quick {
             PROPEL_SMOKE_BUDGET
         } else {
@@ -499,44 +498,15 @@ impl Searches<'_> {
                 self.run.seed,
             )
         };
-        let key = serde_json::json!({
-            "start": start.to_text(Style::Paper),
-            "rounds": config.rounds,
-            "lift_steps": config.lift_steps,
-            "residual_bound": config.residual_bound,
-            "penalty": config.penalty,
-            "learner": key_of(&config.learner)?,
-            "projection": search_key(&projection, sketch_text, &serde_json::Value::Null, &self.spec),
-            "seed": config.seed,
-        });
-        let identity = LoopIdentity::new(format!("Racing-v0 on {track}"), config.seed);
-        let env: Arc<dyn EnvFactory + Send> = Arc::new(self.spec.clone());
-        let (program, _) = pipeline.stage(stage, &dir, &key, read_programs, |dir, _| {
-            // An earlier loop of another start or budget goes (a folder without a round log
-            // holds no loop): this one starts afresh.
-            let log = dir.join(ROUNDS_FILE);
-            match std::fs::remove_file(&log) {
-                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-                    return Err(ExperimentError::io(&log)(e));
-                }
-                _ => {}
-            }
-            let done = crate::propel::propel_into(
-                dir,
-                &identity,
-                Propel::new(config),
-                env,
-                (start.clone(), None),
-                false,
-            )?;
-            match done.stop {
-                PropelStop::Interrupted => Err(ExperimentError::Interrupted),
-                PropelStop::Rounds => Ok(Programs {
-                    program: done.state.best,
-                    rounded: done.state.rounded,
-                }),
-            }
-        })?;
+        let program = PropelStage {
+            name: format!("propel {track} from NDPS"),
+            dir: pipeline.out().join("propel").join(track),
+            identity: LoopIdentity::new(format!("Racing-v0 on {track}"), config.seed),
+            projection_key: search_key(&projection, sketch_text, &serde_json::Value::Null, &self.spec),
+            config,
+            env: Arc::new(self.spec.clone()),
+        }
+        .run(pipeline, start, (None, &serde_json::Value::Null))?;
         for (suffix, written) in [("", &program.program), ("-rounded", &program.rounded)] {
             write_program(
                 &program_path(pipeline.out(), track, Variant::Propel, suffix),
