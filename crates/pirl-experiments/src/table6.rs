@@ -66,11 +66,12 @@ const ROWS: [&str; 4] = ["DRL", "NDPS-SMT", "NDPS-BOPT", "PROPEL"];
 
 /// PROPEL's rounds of lift and project, and each lift's environment steps, on the default
 /// budget and on the smoke budget.
-const PROPEL_BUDGET: (usize, usize) = (3, 10_000);
-/// A projection's patience: NDPS's own search gives up after 3 iterations that do not improve
-/// its reward, but a projection starts from a program that search already chose, and its
-/// rounds are many, so it gives up after one (Table 6 stays under 10 minutes in all).
-const PROJECTION_PATIENCE: usize = 1;
+const PROPEL_BUDGET: (usize, usize) = (2, 10_000);
+/// A projection's patience and pool: NDPS's own search gives up after 3 iterations that do not
+/// improve its reward and fits pools of 60 templates, but a projection starts from a program
+/// that search already chose, so it gives up after one and fits 20 (the smallest changes to the
+/// current program), and Table 6 stays under 10 minutes in all.
+const PROJECTION: (usize, usize) = (1, 20);
 const PROPEL_SMOKE_BUDGET: (usize, usize) = (1, 500);
 
 /// The fitters that can fit `actions`: MaxSMT and Bayesian optimisation for discrete actions,
@@ -275,7 +276,8 @@ impl Table6 {
         let fitter = fitters_for(&task.actions)[0].0;
         let (search, sketch_text) = classic_search(&task.actions, fitter, self.seed, self.quick);
         let projection = SearchConfig {
-            patience: search.patience.min(PROJECTION_PATIENCE),
+            patience: search.patience.min(PROJECTION.0),
+            pool_size: search.pool_size.min(PROJECTION.1),
             ..search
         };
         let mut best: Option<(&Program, f64)> = None;
@@ -291,7 +293,7 @@ impl Table6 {
             Network::Actor(_) => None,
         };
         let programs = PropelStage {
-            name: format!("propel {env} from NDPS-{}", fitter_name(fitter)),
+            name: format!("propel {env} (projections by {})", fitter_name(fitter)),
             dir: pipeline.out().join("propel").join(env),
             identity: LoopIdentity::new(env, self.seed),
             projection_key: search_key(&projection, sketch_text, &serde_json::Value::Null, spec),
