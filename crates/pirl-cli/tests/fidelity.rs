@@ -18,14 +18,14 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
     // 149.4 s, TORCS's 150.7 s and 148.5 s: here it holds 45 km/h in 1st for longer before its
     // throttle starts to swing), and at three quarters throttle on CG Speedway's straight our
     // car leaves the first bend, where TORCS's car is still driving, at 53 km/h, when the time
-    // limit comes. And both PROPEL programs, which drive at the grip limit: TORCS's car leaves
-    // CG Speedway 30 m before the end of its first lap and Aalborg at 826 m, where ours laps
-    // both.
+    // limit comes. And the PROPEL program on CG Speedway, which drives at the grip limit and
+    // whose gearbox hunts at the shift speeds: TORCS's car leaves 30 m before the end of its
+    // first lap, ours laps (a knife edge: with 0.2% less or 0.1% more grip ours leaves at
+    // 2024 m).
     let misses = [
         "pid1.aalborg",
         "straight-a075.g-track-1",
         "propel-cg-speedway-1.g-track-1",
-        "propel-aalborg.aalborg",
     ];
     for c in &all {
         let name = c["name"].as_str().unwrap();
@@ -38,7 +38,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
         .unwrap();
     assert!(paper.abs() <= 0.05, "{paper:+.4}");
     let within = all.iter().filter(|c| c["verdict"]["within"] == true).count();
-    assert!(within >= 26, "{within} of 37 within the fidelity targets");
+    assert!(within >= 29, "{within} of 37 within the fidelity targets");
     // Put in TORCS's car's place every 5 s and driven a second with its answers, ours stays
     // with it wherever the races went: within 5 km/h and 1.5 m at the 90th percentile for
     // every driver (the most, 4.5 km/h, pid3 sliding on Aalborg before its crash), 0.5 km/h
@@ -78,8 +78,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
     }
     // Table 3's first races (fault seed 12345, RPM and TrackPos blocked at p = 50%, read as 0
     // and held), their faults applied by the client in TORCS and by the simulator here: the
-    // paper's Aalborg program and both NDPS programs, within the targets but for the paper's
-    // program with zeros, which here passes the bend that TORCS's car leaves at 211 m.
+    // paper's Aalborg program and both NDPS programs, all within the targets.
     for driver in ["paper-aalborg", "ndps-cg-speedway-1", "ndps-aalborg"] {
         for mode in ["zero", "hold"] {
             let name = format!("{driver}-blocked-{mode}.");
@@ -87,9 +86,20 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
                 .iter()
                 .find(|c| c["name"].as_str().unwrap().starts_with(&name))
                 .unwrap();
-            let within = name != "paper-aalborg-blocked-zero.";
-            assert_eq!(c["verdict"]["within"], within, "{c}");
+            assert_eq!(c["verdict"]["within"], true, "{c}");
         }
+    }
+    // Where a car leaves the road at Aalborg's 830 m hairpin, ours leaves as TORCS's does:
+    // sliding on after it spins past a standstill, and between segments (where the track's
+    // loop closes) on the verge that is there, not the far end's.
+    for name in [
+        "ndps-grip-margin-aalborg.aalborg",
+        "ndps-small-budget-aalborg.aalborg",
+        "pid2.aalborg",
+        "pid3.aalborg",
+        "pid4.aalborg",
+    ] {
+        assert_eq!(by_name(name)["verdict"]["within"], true, "{name}");
     }
     // At full throttle the car crashes at CG Speedway's first bend, as in TORCS.
     assert_eq!(by_name("straight-a100.g-track-1")["verdict"]["within"], true);

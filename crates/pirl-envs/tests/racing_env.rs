@@ -284,4 +284,12 @@ fn at_walking_pace_the_car_rolls_round_its_steering() {
         rear_axle.abs() < 1e-9,
         "the rear axle slides sideways at {rear_axle} m/s"
     );
+
+    // A car spun round, barely moving along its own axis but sliding sideways at 10 m/s, is
+    // not at walking pace: it slides on, its tyres slowing it, as TORCS's does.
+    let mut spun = CarState::at_rest(&spec, [0.0, 0.0], 0.0);
+    spun.velocity = [0.3, 10.0];
+    spun.substep(&spec, &mut controls, &ground, 0.002);
+    let [_, sideways] = spun.velocity;
+    assert!(sideways > 9.0 && sideways < 10.0, "{spun:?}");
 }

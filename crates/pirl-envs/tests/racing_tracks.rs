@@ -375,3 +375,27 @@ fn aalborgs_verge_beyond_the_first_hairpin_narrows_as_torcss() {
     assert_eq!(segment.sides[0], [15.0, 2.0]);
     assert!((segment.side_width(0, 10.0) - 8.5).abs() < 1e-9);
 }
+
+#[test]
+fn a_point_just_before_a_segment_reads_that_segments_start_not_its_end() {
+    // Where a segment starts a little past where the one before it ended, a point in the gap
+    // belongs to the later one, a few centimetres before its start: its verge is the start's.
+    let track = shipped("aalborg");
+    for (i, segment) in track.segments.iter().enumerate().skip(1) {
+        let location = pirl_envs::racing::track::Location {
+            segment: i,
+            from_start: segment.start - 0.05,
+            to_middle: 0.0,
+            heading: segment.heading,
+        };
+        let along = track.along_segment(&location);
+        assert!((along + 0.05).abs() < 1e-9, "segment {i}: {along} m along");
+        for side in 0..2 {
+            assert_eq!(
+                segment.side_width(side, along),
+                segment.sides[side][0],
+                "segment {i}"
+            );
+        }
+    }
+}

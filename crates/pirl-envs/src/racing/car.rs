@@ -814,8 +814,11 @@ impl CarState {
         }
         let new_vy = vy + (fy / mass + pull[1] - self.yaw_rate * vx) * dt - ry;
         self.yaw_rate = (self.yaw_rate + torque / spec.yaw_inertia * dt).clamp(-9.0, 9.0);
-        // At walking pace the tyres do not slide: the car follows its steering.
-        if vx.abs() < 1.0 {
+        // At walking pace the tyres do not slide: the car follows its steering. (Only when it
+        // moves slowly every way: a car sliding sideways, spun round past a standstill along
+        // its own axis, slides on, as TORCS's does.)
+        let walking = vx.hypot(vy) < 1.0;
+        if walking {
             self.yaw_rate = vx * delta.tan() / wheelbase;
         }
         let forces = BodyForces {
@@ -831,7 +834,7 @@ impl CarState {
         // Rolling without sliding, the rear axle moves along the car and the centre of gravity,
         // ahead of it, sideways with the turn.
         let rolling = vx * delta.tan() * b / wheelbase;
-        self.velocity = [new_vx, if vx.abs() < 1.0 { rolling } else { new_vy }];
+        self.velocity = [new_vx, if walking { rolling } else { new_vy }];
         self.yaw += self.yaw_rate * dt;
         let (s, c) = self.yaw.sin_cos();
         let [vx, vy] = self.velocity;

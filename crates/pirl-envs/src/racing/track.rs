@@ -443,9 +443,19 @@ impl Track {
         }
     }
 
-    /// How far into its segment `location` is, along the centre line.
+    /// How far into its segment `location` is, along the centre line: slightly negative for a
+    /// point in the gap just before the segment's start (where the loop closes), which belongs
+    /// to it too.
     pub fn along_segment(&self, location: &Location) -> f64 {
-        (location.from_start - self.segments[location.segment].start).rem_euclid(self.length)
+        let segment = &self.segments[location.segment];
+        let along = (location.from_start - segment.start).rem_euclid(self.length);
+        // Wrapped round the track, a point just before the start reads as one far beyond the
+        // segment's end, whose widths and slope are the far end's.
+        if along > segment.length + CLOSURE_SLACK {
+            along - self.length
+        } else {
+            along
+        }
     }
 
     /// The road's slope (rise per metre) at `location`, in the track's direction: its

@@ -472,9 +472,7 @@ impl Searches<'_> {
         )?;
         Ok(program)
     }
-}
 
-impl Searches<'_> {
     /// PROPEL from `start` (the NDPS program): lifts by TD3 from the oracle's configuration,
     /// projections by NDPS's search (reused if an earlier run with the same start and budget
     /// finished it), its programs also written to `programs/`.
