@@ -5,7 +5,7 @@ use crate::{Episode, ReturnStats};
 /// What makes one program better than another, judged from the episodes it played (the same
 /// seeded episodes for every program): a higher score is better. A search takes any; pirl
 /// has the mean return ([`MeanReturn`]) and, for races, the average lap
-/// (`pirl_envs::racing::race::LapTime`).
+/// (`pirl_envs::racing::race::RaceScore`).
 pub trait Objective: Send + Sync + std::fmt::Debug {
     /// The score of a program that played `episodes`.
     fn score(&self, episodes: &[Episode]) -> f64;

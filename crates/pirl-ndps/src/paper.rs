@@ -105,7 +105,7 @@ pub const RACING_SMOKE_BAYES: BayesConfig = BayesConfig {
 };
 
 /// The racing experiment's search over `sketch` (the PID sketch, `Sketch::pid()`, in the
-/// tables), scoring each program by `objective` (a race's average lap, `LapTime` of
+/// tables), scoring each program by `objective` (a race's average lap, `RaceScore::lap_time` of
 /// `pirl_envs::racing::race`): histories from one
 /// race of the oracle and one of each program, 80 templates at the start with 256 combinations
 /// simulated, pools of 80 all simulated, at most 20 iterations with a patience of 6, θ by

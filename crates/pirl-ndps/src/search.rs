@@ -123,7 +123,7 @@ pub struct SearchConfig {
     /// Every parameter is searched within ±this, by either fitter.
     pub bound: f64,
     /// What "better" means: the mean return (`pirl_core::MeanReturn`), a race's average lap
-    /// (`pirl_envs::racing::race::LapTime`), or any objective of one's own.
+    /// (`pirl_envs::racing::race::RaceScore`), or any objective of one's own.
     pub objective: Arc<dyn Objective>,
     /// Environments besides the search's own that every reward is also measured in,
     /// `reward_episodes` in each, the objective scoring all the episodes together (none: the

@@ -1,7 +1,7 @@
 //! A race from the grid to its end, and what it gives: lap times, reward per step, distance,
 //! where it crashed, how much it steered. `pirl race`, `pirl drive`, the SCR server, the
 //! fidelity suite and the racing tables all report races as [`RaceReport`]s; a search judges
-//! a program's races by [`LapTime`].
+//! a program's races by a [`RaceScore`] (the average lap, or the reward per step).
 //!
 //! ```
 //! use pirl_envs::racing::driver::ReferenceDriver;
@@ -214,121 +214,105 @@ fn outcome(score: f64) -> (u8, f64) {
     }
 }
 
-/// Whether `a` and `b` are races that ended alike, with finished scores (or rewards driven,
-/// for the others, which the tables report by distance) within `margin` of each other.
-fn races_agree(a: f64, b: f64, margin: f64) -> bool {
-    let ((end_a, a), (end_b, b)) = (outcome(a), outcome(b));
-    end_a == end_b && (a - b).abs() <= margin * b.abs().max(1e-9)
+/// What a racing objective scores a finished race by.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FinishedBy {
+    /// Minus its average lap in seconds, the race being `laps` laps: the paper's tables' first
+    /// column. Of two races within a second a lap of each other, the simpler program is
+    /// preferred, as the paper prefers it.
+    AverageLap {
+        /// Laps in a race.
+        laps: usize,
+    },
+    /// Its reward per step, the paper's reward column (`speedX · (cos θ − |sin θ| −
+    /// |trackPos|)` in the racing environment): fast, and near the track's axis. Of two races
+    /// within 1 of each other (about 1% of a good race's), the simpler program is preferred.
+    RewardPerStep,
 }
 
-/// The worst of the races' scores (a crash's with no races).
-fn worst_race(episodes: &[Episode], score: impl Fn(&Episode) -> f64) -> f64 {
-    episodes.iter().map(score).reduce(f64::min).unwrap_or(CRASHED)
-}
-
-/// A search's objective for races of `laps` laps from the grid, truncated at `max_steps`
-/// steps (the race's own limit, `EnvFactory::max_steps`): a finished race scores minus its
-/// average lap in seconds; a race still running at the limit (a program that crawls) scores
-/// less than any finish, and a crash less than that, a longer drive more than a shorter one
-/// either way. Of several races, the worst counts: a program has finished only if it finished
-/// them all, and its lap is its slowest. Of two finished races within a second a lap of each
-/// other, the simpler program is preferred, as the paper prefers it.
+/// A search's objective for races from the grid, truncated at `max_steps` steps (the race's
+/// own limit, `EnvFactory::max_steps`): a finished race scores as `by` says; a race still
+/// running at the limit (a program that crawls) scores less than any finish, and a crash less
+/// than that, a longer drive more than a shorter one either way. Of several races, the worst
+/// counts: a program has finished only if it finished them all, and its score is its worst.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LapTime {
-    /// Laps in a race.
-    pub laps: usize,
+pub struct RaceScore {
+    /// What a finished race is scored by.
+    pub by: FinishedBy,
     /// The step limit races are truncated at (countdown included).
     pub max_steps: usize,
 }
 
-impl LapTime {
-    /// The average lap (s) a score stands for, if the race was finished.
-    pub fn average_lap(&self, score: f64) -> Option<f64> {
-        finished(score).then_some(-score)
-    }
-
-    /// One race's score.
-    fn race_score(&self, race: &Episode) -> f64 {
-        unfinished_score(race, self.max_steps)
-            .unwrap_or_else(|| -(race.length as f64) / CONTROL_HZ / self.laps.max(1) as f64)
-    }
-}
-
-impl Objective for LapTime {
-    /// The worst race's score (a crash's with no races).
-    fn score(&self, episodes: &[Episode]) -> f64 {
-        worst_race(episodes, |race| self.race_score(race))
-    }
-
-    fn close(&self, a: f64, b: f64) -> bool {
-        finished(a) && finished(b) && (a - b).abs() < 1.0
-    }
-
-    /// Races that ended alike, with laps (for finishes) or rewards driven (for the others,
-    /// which the tables report by distance) within `margin` of each other.
-    fn agrees(&self, a: f64, b: f64, margin: f64) -> bool {
-        races_agree(a, b, margin)
-    }
-
-    fn describe(&self, score: f64) -> String {
-        match self.average_lap(score) {
-            Some(lap) => format!("average lap {lap:.2} s"),
-            None => "the race was not finished".to_string(),
+impl RaceScore {
+    /// Races of `laps` laps scored by their average lap.
+    pub fn lap_time(laps: usize, max_steps: usize) -> Self {
+        Self {
+            by: FinishedBy::AverageLap { laps },
+            max_steps,
         }
     }
-}
 
-/// A search's objective for races truncated at `max_steps` steps that scores a finished race
-/// by its reward per step, the paper's reward column (`speedX · (cos θ − |sin θ| − |trackPos|)`
-/// in the racing environment): fast, and near the track's axis. Races that were not finished
-/// score as under [`LapTime`], below any finish. Of several races the worst counts. Of two
-/// finished races within 1 of reward per step of each other (about 1% of a good race's), the
-/// simpler program is preferred.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RewardPerStep {
-    /// The step limit races are truncated at (countdown included).
-    pub max_steps: usize,
-}
+    /// Races scored by their reward per step.
+    pub fn reward_per_step(max_steps: usize) -> Self {
+        Self {
+            by: FinishedBy::RewardPerStep,
+            max_steps,
+        }
+    }
 
-impl RewardPerStep {
-    /// The reward per step a score stands for, if the race was finished.
-    pub fn reward_per_step(&self, score: f64) -> Option<f64> {
-        finished(score).then_some(score)
+    /// The average lap (s) a score stands for, if the race was finished and is scored by its
+    /// lap.
+    pub fn average_lap(&self, score: f64) -> Option<f64> {
+        match self.by {
+            FinishedBy::AverageLap { .. } if finished(score) => Some(-score),
+            _ => None,
+        }
     }
 
     /// One race's score.
     fn race_score(&self, race: &Episode) -> f64 {
-        // A finished race's reward per step lies far above the unfinished scores, and below
-        // them only if its car drove backwards all the way: then it is scored as cut off.
-        unfinished_score(race, self.max_steps).unwrap_or_else(|| {
-            let per_step = race.total_reward / race.length.max(1) as f64;
-            if finished(per_step) {
-                per_step
-            } else {
-                UNFINISHED
+        unfinished_score(race, self.max_steps).unwrap_or_else(|| match self.by {
+            FinishedBy::AverageLap { laps } => -(race.length as f64) / CONTROL_HZ / laps.max(1) as f64,
+            // A finished race's reward per step lies far above the unfinished scores, and below
+            // them only if its car drove backwards all the way: then it is scored as cut off.
+            FinishedBy::RewardPerStep => {
+                let per_step = race.total_reward / race.length.max(1) as f64;
+                if finished(per_step) {
+                    per_step
+                } else {
+                    UNFINISHED
+                }
             }
         })
     }
 }
 
-impl Objective for RewardPerStep {
+impl Objective for RaceScore {
     /// The worst race's score (a crash's with no races).
     fn score(&self, episodes: &[Episode]) -> f64 {
-        worst_race(episodes, |race| self.race_score(race))
+        episodes
+            .iter()
+            .map(|race| self.race_score(race))
+            .reduce(f64::min)
+            .unwrap_or(CRASHED)
     }
 
     fn close(&self, a: f64, b: f64) -> bool {
         finished(a) && finished(b) && (a - b).abs() < 1.0
     }
 
+    /// Races that ended alike, with finished scores (or rewards driven, for the others, which
+    /// the tables report by distance) within `margin` of each other.
     fn agrees(&self, a: f64, b: f64, margin: f64) -> bool {
-        races_agree(a, b, margin)
+        let ((end_a, a), (end_b, b)) = (outcome(a), outcome(b));
+        end_a == end_b && (a - b).abs() <= margin * b.abs().max(1e-9)
     }
 
     fn describe(&self, score: f64) -> String {
-        match self.reward_per_step(score) {
-            Some(reward) => format!("reward per step {reward:.2}"),
-            None => "the race was not finished".to_string(),
+        match (finished(score), self.by) {
+            (false, _) => "the race was not finished".to_string(),
+            (true, FinishedBy::AverageLap { .. }) => format!("average lap {:.2} s", -score),
+            (true, FinishedBy::RewardPerStep) => format!("reward per step {score:.2}"),
         }
     }
 }
@@ -347,10 +331,7 @@ mod tests {
 
     #[test]
     fn rounding_may_not_change_how_a_race_ends_nor_much_of_its_result() {
-        let objective = LapTime {
-            laps: 3,
-            max_steps: 30_000,
-        };
+        let objective = RaceScore::lap_time(3, 30_000);
         let score = |length, terminated, reward| objective.score(&[race(length, terminated, reward)]);
         let lap = |steps| score(steps, false, 1e5);
         assert!(objective.agrees(lap(8_000), lap(8_050), 0.01));
@@ -370,10 +351,7 @@ mod tests {
 
     #[test]
     fn of_several_races_the_worst_counts() {
-        let objective = LapTime {
-            laps: 3,
-            max_steps: 30_000,
-        };
+        let objective = RaceScore::lap_time(3, 30_000);
         let fast = race(8_000, false, 1e5);
         let slow = race(9_000, false, 1e5);
         let crash = race(1_000, true, 1e4);
@@ -386,10 +364,7 @@ mod tests {
 
     #[test]
     fn a_race_cut_off_by_the_step_limit_has_no_lap_time() {
-        let objective = LapTime {
-            laps: 3,
-            max_steps: 30_000,
-        };
+        let objective = RaceScore::lap_time(3, 30_000);
         let score = |length, terminated, reward| objective.score(&[race(length, terminated, reward)]);
         let finished_slowly = score(29_999, false, 1e5);
         let cut_off = score(30_000, false, 5e5);
@@ -409,7 +384,7 @@ mod tests {
 
     #[test]
     fn by_reward_per_step_any_finish_beats_any_race_not_finished() {
-        let objective = RewardPerStep { max_steps: 30_000 };
+        let objective = RaceScore::reward_per_step(30_000);
         let score = |length, terminated, reward| objective.score(&[race(length, terminated, reward)]);
         let centred = score(9_000, false, 9_000.0 * 110.0);
         let wide = score(8_000, false, 8_000.0 * 60.0);
@@ -417,9 +392,10 @@ mod tests {
         let backwards = score(20_000, false, -1e9);
         let cut_off = score(30_000, false, 1e7);
         let crashed = score(5_000, true, 5_000.0 * 130.0);
-        assert_eq!(objective.reward_per_step(centred), Some(110.0));
+        assert_eq!(objective.average_lap(centred), None, "no lap in a reward");
         assert!(centred > wide && wide > slow && slow > backwards);
-        assert!(backwards > crashed && cut_off > crashed && objective.reward_per_step(backwards).is_none());
+        assert!(backwards > crashed && cut_off > crashed);
+        assert_eq!(objective.describe(backwards), "the race was not finished");
         assert_eq!(
             objective.score(&[race(9_000, false, 9e5), race(5_000, true, 6.5e5)]),
             crashed

@@ -30,7 +30,7 @@ use crate::record::{finished_programs, search_into, write, write_program};
 use crate::{budget_name, read_programs, shipped_oracle_config, Programs, EVALUATION_SEED};
 use evaluate::evaluate_track;
 use pirl_core::{EnvFactory, Objective};
-use pirl_envs::racing::race::{LapTime, RewardPerStep};
+use pirl_envs::racing::race::RaceScore;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{Program, Sketch, PID_SKETCH, UNRESTRICTED_SKETCH};
 use pirl_ndps::{paper, Perturbation, Runner, SearchConfig};
@@ -66,10 +66,10 @@ pub struct RacingTables {
 /// What a racing search maximises over a program's races, all of which it must finish.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum RaceObjective {
-    /// The average lap ([`LapTime`]): the paper's tables' first column.
+    /// The average lap: the paper's tables' first column.
     #[default]
     LapTime,
-    /// The reward per step ([`RewardPerStep`]): the paper's tables' second column, the
+    /// The reward per step: the paper's tables' second column, the
     /// reward of its Algorithm 1's `collect_reward`, which pays for speed along the track's
     /// axis less the speed's part across it and off it.
     RewardPerStep,
@@ -79,13 +79,10 @@ impl RaceObjective {
     /// The objective for races in `spec`.
     pub fn for_race(self, spec: &EnvSpec) -> Arc<dyn Objective> {
         let max_steps = spec.max_steps();
-        match self {
-            RaceObjective::LapTime => Arc::new(LapTime {
-                laps: LAPS,
-                max_steps,
-            }),
-            RaceObjective::RewardPerStep => Arc::new(RewardPerStep { max_steps }),
-        }
+        Arc::new(match self {
+            RaceObjective::LapTime => RaceScore::lap_time(LAPS, max_steps),
+            RaceObjective::RewardPerStep => RaceScore::reward_per_step(max_steps),
+        })
     }
 }
 
