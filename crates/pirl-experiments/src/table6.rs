@@ -171,43 +171,47 @@ impl Table6 {
     /// every row, and writes `table6.md` and `table6.json` into its directory.
     pub fn run(&self, pipeline: &mut Pipeline) -> Result<Table6Report> {
         let started = Instant::now();
-        let mut oracles = Vec::new();
+        let mut tasks = Vec::new();
         for (env, _) in TASKS {
-            oracles.push(Task::new(env, self.quick)?);
+            tasks.push(Task::new(env, self.quick)?);
         }
         // An oracle, a search per fitter and a loop of PROPEL for each task, then the
         // evaluation.
-        let searches: usize = oracles.iter().map(|t| fitters_for(&t.actions).len()).sum();
+        let searches: usize = tasks.iter().map(|t| fitters_for(&t.actions).len()).sum();
         pipeline.plan(2 * TASKS.len() + searches + 1);
-        for task in &mut oracles {
+        for task in &mut tasks {
             task.train(pipeline, self.seed)?;
         }
         let mut found = Vec::new();
-        for task in &oracles {
-            let programs = fitters_for(&task.actions)
+        for task in &tasks {
+            let rows = fitters_for(&task.actions)
                 .iter()
                 .map(|(fitter, method)| {
-                    Ok((
-                        *method,
-                        fitter_name(*fitter),
-                        self.program(pipeline, task, *fitter)?,
-                    ))
+                    Ok(ProgramRow {
+                        method,
+                        file: fitter_name(*fitter),
+                        programs: self.program(pipeline, task, *fitter)?,
+                    })
                 })
                 .collect::<Result<Vec<_>>>()?;
-            found.push(programs);
+            found.push(rows);
         }
-        for (task, programs) in oracles.iter().zip(&mut found) {
-            let propelled = self.propel(pipeline, task, programs)?;
-            programs.push(("PROPEL", "propel", propelled));
+        for (task, rows) in tasks.iter().zip(&mut found) {
+            let programs = self.propel(pipeline, task, rows)?;
+            rows.push(ProgramRow {
+                method: "PROPEL",
+                file: "propel",
+                programs,
+            });
         }
         let name = format!(
             "evaluate {} oracles and {} programs, {} episodes each",
-            oracles.len(),
+            tasks.len(),
             found.iter().map(Vec::len).sum::<usize>(),
             self.episodes
         );
         let out = pipeline.out().to_path_buf();
-        let cells = pipeline.always(name, || self.evaluate_all(&out, &oracles, &found))?;
+        let cells = pipeline.always(name, || self.evaluate_all(&out, &tasks, &found))?;
         let stages = pipeline.stages().to_vec();
         let seconds = started.elapsed().as_secs_f64();
         let document = self.document(&cells, &stages, seconds);
@@ -260,12 +264,7 @@ impl Table6 {
     /// score (over the search's reward episodes, never the evaluation's): lifts by the task's
     /// oracle algorithm (a DQN lift goes on training the oracle's Q-network), projections by
     /// the task's first search (NDPS-SMT's for discrete actions).
-    fn propel(
-        &self,
-        pipeline: &mut Pipeline,
-        task: &Task,
-        ndps: &[(&'static str, &str, Programs)],
-    ) -> Result<Programs> {
+    fn propel(&self, pipeline: &mut Pipeline, task: &Task, ndps: &[ProgramRow]) -> Result<Programs> {
         let (spec, oracle, oracle_key) = task.trained();
         let env = spec.id();
         let (rounds, lift_steps) = if self.quick {
@@ -281,10 +280,10 @@ impl Table6 {
             ..search
         };
         let mut best: Option<(&Program, f64)> = None;
-        for (_, _, programs) in ndps {
-            let score = projection.score(spec, &programs.program)?;
+        for row in ndps {
+            let score = projection.score(spec, &row.programs.program)?;
             if best.is_none_or(|(_, top)| score > top) {
-                best = Some((&programs.program, score));
+                best = Some((&row.programs.program, score));
             }
         }
         let (start, _) = best.expect("every task has an NDPS program");
@@ -309,14 +308,9 @@ impl Table6 {
     }
 
     /// Every cell: each oracle and its programs over the evaluation episodes.
-    fn evaluate_all(
-        &self,
-        out: &Path,
-        tasks: &[Task],
-        found: &[Vec<(&'static str, &str, Programs)>],
-    ) -> Result<Vec<Cell>> {
+    fn evaluate_all(&self, out: &Path, tasks: &[Task], found: &[Vec<ProgramRow>]) -> Result<Vec<Cell>> {
         let mut cells = Vec::new();
-        for (((env, paper), task), programs) in TASKS.into_iter().zip(tasks).zip(found) {
+        for (((env, paper), task), rows) in TASKS.into_iter().zip(tasks).zip(found) {
             let (spec, oracle, _) = task.trained();
             let paper_of = |row: usize| paper.map(|figures| figures[row]);
             let stats = evaluate(spec, oracle, self.episodes)?;
@@ -331,7 +325,12 @@ impl Table6 {
                 program: None,
                 unrounded: None,
             });
-            for (method, file, found) in programs {
+            for ProgramRow {
+                method,
+                file,
+                programs: found,
+            } in rows
+            {
                 let probe = spec.make();
                 let bind = |program: &Program, suffix: &str| {
                     ProgramPolicy::new(program, probe.observation_space(), probe.action_space()).map_err(
@@ -419,6 +418,14 @@ impl Table6 {
             stages: Table::of_stages(stages, seconds),
         }
     }
+}
+
+/// A program row's programs on one task: the row's name, the name its files go by
+/// (`programs/<ENV>-<file>.pirl`), and the programs.
+struct ProgramRow {
+    method: &'static str,
+    file: &'static str,
+    programs: Programs,
 }
 
 /// One column of the table: its oracle's configuration and, once trained, the oracle, its
