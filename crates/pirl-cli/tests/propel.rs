@@ -72,6 +72,7 @@ fn a_loop_writes_its_rounds_and_resumes_them() {
         "",
     ));
     assert!(evaluated["mean"].as_f64().unwrap() > 0.0, "{evaluated}");
+    std::fs::remove_dir_all(&out).unwrap();
 }
 
 #[test]
@@ -93,4 +94,5 @@ fn a_start_program_of_another_environment_is_refused() {
     let message = String::from_utf8_lossy(&refused.stderr);
     assert!(message.contains("cartpole.pirl"), "{message}");
     assert!(!out.join("rounds.jsonl").exists());
+    std::fs::remove_dir_all(&out).unwrap();
 }

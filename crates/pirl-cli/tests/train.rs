@@ -104,4 +104,5 @@ fn unusable_requests_are_refused_with_exit_code_2() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8(out.stderr).unwrap().contains("bogus"));
     std::fs::remove_file(bad_config).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
 }
