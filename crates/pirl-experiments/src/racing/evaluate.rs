@@ -2,7 +2,7 @@
 //! the transfer tracks, and how closely each program copies the oracle.
 
 use super::report::{figure3, figure4, Blocked, Entry, Imitation, PaperRow, RacingReport, Transfer};
-use super::{Trained, Variant, BLOCKED, FAULT_SEEDS, LAPS, MAX_SECONDS};
+use super::{Trained, Variant, BLOCKED, FAULT_SEEDS, LAPS, MAX_SECONDS, VARIANTS};
 use crate::error::{ExperimentError, Result};
 use crate::{Programs, EVALUATION_SEED};
 use pirl_core::{Env, History};
@@ -123,10 +123,22 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
     });
     // Table 1 (and 2): every driver on its training track, the paper's printed program after
     // ours (with the paper's NDPS figure); Figure 3 from the same races.
-    let paper_row = |k: usize| match track.table1.get(k) {
-        Some(Some((lap, reward))) => PaperRow::Lap(*lap, *reward),
-        Some(None) => PaperRow::Timeout,
-        None => PaperRow::Absent,
+    // The paper's rows are DRL's, then the searches' in `VARIANTS`' order; the printed program
+    // stands beside NDPS's figure, and PROPEL, which came after the paper, has none.
+    let paper_row = |label: &str| {
+        let row = if label == PAPER_PROGRAM {
+            Variant::Ndps.label()
+        } else {
+            label
+        };
+        let k = std::iter::once("DRL")
+            .chain(VARIANTS.map(Variant::label))
+            .position(|l| l == row);
+        match k.map(|k| track.table1[k]) {
+            Some(Some((lap, reward))) => PaperRow::Lap(lap, reward),
+            Some(None) => PaperRow::Timeout,
+            None => PaperRow::Absent,
+        }
     };
     let mut steering: Vec<(&str, Vec<(f64, f64)>)> = Vec::new();
     // Each search's program is raced as it answered and with its constants rounded.
@@ -139,13 +151,8 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
             )
             .chain(std::iter::once((PAPER_PROGRAM, Who::Program(&printed), None)))
             .collect();
-    for (k, (label, who, programs)) in drivers.into_iter().enumerate() {
-        // The rows after the oracle are the searches' in the paper's order, then PROPEL's,
-        // which the paper has not, then the printed program's, beside NDPS's figure.
-        let paper = match label {
-            PAPER_PROGRAM => paper_row(track.table1.len() - 1),
-            _ => paper_row(k),
-        };
+    for (label, who, programs) in drivers {
+        let paper = paper_row(label);
         let mut trace = Vec::new();
         let result = race_of(track.name, who, &Faults::default(), EVALUATION_SEED, &mut |r| {
             if r.record().laps.is_empty() {
