@@ -3,7 +3,8 @@
 
 use crate::{experiment_error, InputError};
 use pirl_envs::racing::recording::{recordings, recordings_dir, End, Recording, Summary};
-use pirl_experiments::fidelity::compare;
+use pirl_experiments::fidelity::{compare, Handoffs};
+use rayon::prelude::*;
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
@@ -46,23 +47,26 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         ))
         .into());
     }
-    let mut comparisons = Vec::new();
-    for recording in chosen {
-        comparisons.push(compare(recording).map_err(experiment_error)?);
-    }
+    // Each recording is compared on its own: in parallel, in the recordings' order.
+    let comparisons = chosen
+        .par_iter()
+        .map(|recording| compare(recording))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(experiment_error)?;
     if args.json {
         outln!("{}", serde_json::to_string(&comparisons)?);
         return Ok(());
     }
     outln!(
-        "{:<32} {:>22} {:>22} {:>7}  {:<30} {:>7}  {:<22}",
+        "{:<32} {:>22} {:>22} {:>7}  {:<30} {:>7}  {:<22} {:<11}",
         "recording",
         "real TORCS",
         "pirl",
         "error",
         "speed at 2/5/10/20 s (T/pirl)",
         "replay",
-        "1 s on: km/h, km/h, m"
+        "1 s on: km/h, km/h, m",
+        "left: P/T/n"
     );
     for c in &comparisons {
         let speeds: Vec<String> = c
@@ -76,9 +80,9 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             Some(e) => format!("{:+.1}%", 100.0 * e),
             None => format!("{:+.0}% m", 100.0 * c.verdict.distance_error),
         };
-        let r = &c.restarts;
+        let (r, h) = (&c.restarts, &c.handoffs);
         outln!(
-            "{:<32} {:>22} {:>22} {:>7}  {:<30} {:>6.1}s  {:<22} {}",
+            "{:<32} {:>22} {:>22} {:>7}  {:<30} {:>6.1}s  {:<22} {:<11} {}",
             c.name,
             outcome(&c.torcs),
             outcome(&c.ours),
@@ -86,6 +90,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             speeds.join(" "),
             c.replay_agrees_for,
             format!("{:.2} {:.2} {:.2}", r.speed, r.sideways, r.across),
+            format!("{}/{}/{}", h.ours_only, h.torcs_only, h.count),
             if c.verdict.within { "within" } else { "OUTSIDE" }
         );
         if c.ours.end == End::Cap || c.torcs.end == End::Cap {
@@ -100,6 +105,18 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     outln!(
         "1 s on: how far ours is from TORCS's car a second after restarts from its motion every \
          5 s, in forward speed, sideways speed and across the track (90th percentile)"
+    );
+    let all = comparisons
+        .iter()
+        .fold(Handoffs::default(), |sum, c| sum.add(&c.handoffs));
+    outln!(
+        "left: hand-offs of TORCS's car's motion every second, driven on 10 s by the \
+         recording's driver, after which only pirl's car left the track (P), only TORCS's (T), \
+         of all (n); in all, {} of {} alike, {} P and {} T",
+        all.agree,
+        all.count,
+        all.ours_only,
+        all.torcs_only
     );
     Ok(())
 }

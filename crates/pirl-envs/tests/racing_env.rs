@@ -256,13 +256,7 @@ fn at_walking_pace_the_car_rolls_round_its_steering() {
     let spec = scr_car_spec().unwrap();
     let mut car = CarState::at_rest(&spec, [0.0, 0.0], 0.0);
     car.velocity = [0.8, 0.0];
-    let ground = Ground {
-        friction: 1.0,
-        rolling: 0.0,
-        wall: None,
-        gravity: [0.0, 0.0],
-        road: [0.0; 4],
-    };
+    let ground = Ground::level(1.0, 0.0);
     let mut controls = Controls {
         steer: 0.8,
         gear: Some(0),
@@ -292,4 +286,66 @@ fn at_walking_pace_the_car_rolls_round_its_steering() {
     spun.substep(&spec, &mut controls, &ground, 0.002);
     let [_, sideways] = spun.velocity;
     assert!(sideways > 9.0 && sideways < 10.0, "{spun:?}");
+}
+
+/// The car put beside CG Speedway's left barrier on the first straight, `centre_gap` metres
+/// from it, heading into it at `into` radians, at 100 km/h; its readings for `steps` steps of
+/// steady throttle, straight ahead.
+fn into_the_barrier(centre_gap: f64, into: f64, steps: usize) -> Vec<pirl_envs::racing::sensors::Readings> {
+    let mut env = race(RacingOptions::default());
+    let half = env.track().width / 2.0;
+    let verge = env.track().segments[0].side_width(0, 0.0);
+    let snapshot = pirl_envs::racing::env::Snapshot {
+        from_start: 60.0,
+        track_pos: (half + verge - centre_gap) / half,
+        angle: -into,
+        speed: [100.0, 0.0],
+        yaw_rate: 0.0,
+        steer: 0.0,
+        gear: 3,
+        rpm: 6000.0,
+        wheel_spin: [100.0 / 3.6 / 0.33; 4],
+        time: 10.0,
+        gear_changed: None,
+    };
+    let mut observation = vec![0.0; env.observation_space().dim()];
+    env.restart_at(&snapshot, &mut observation).unwrap();
+    let controls = Controls {
+        accel: 0.3,
+        ..Controls::default()
+    };
+    let mut seen = Vec::new();
+    for _ in 0..steps {
+        env.step_controls(&controls, &mut observation).unwrap();
+        seen.push(env.readings().clone());
+    }
+    seen
+}
+
+#[test]
+fn a_car_glancing_off_a_barrier_meets_it_at_its_corner_and_runs_along_it() {
+    // TORCS meets a barrier at the body's corners: the front corner that strikes it stops at
+    // the barrier, losing its speed into it, and the car, turned by its tyres and by the
+    // impulse at the corner, comes to run along the barrier, damaged, at most of its speed.
+    // (Met at the side, as the barrier once was, the nose went 0.5 m into it.)
+    let track = find_track("g-track-1").unwrap().load().unwrap();
+    let [_, front_left, _, _] = scr_car_spec().unwrap().corners;
+    let (half, barrier) = (
+        track.width / 2.0,
+        track.width / 2.0 + track.segments[0].side_width(0, 0.0),
+    );
+    let seen = into_the_barrier(1.2, 0.25, 60);
+    assert!(seen[0].damage > 0.0, "the car meets the barrier at once");
+    for r in &seen {
+        // The straight runs along x: the corner's offset from the centre line.
+        let (s, c) = (-r.angle).sin_cos();
+        let corner = r.track_pos * half + front_left[0] * s + front_left[1] * c;
+        assert!(
+            corner < barrier + 0.05,
+            "the corner {corner:.3} m out, the barrier {barrier} m"
+        );
+    }
+    let last = seen.last().unwrap();
+    assert!(last.angle.abs() < 0.05, "still {:.3} rad askew", last.angle);
+    assert!(last.speed[0] > 85.0, "{} km/h", last.speed[0]);
 }

@@ -297,7 +297,7 @@ fn rough_segment(track: &Track) -> (usize, &pirl_envs::racing::track::Segment) {
         .segments
         .iter()
         .enumerate()
-        .find(|(_, s)| s.profile.knots().len() > 3 && s.ripple[0].amplitude > 0.0)
+        .find(|(_, s)| s.profile.knots().len() > 3 && s.surface.ripple.amplitude > 0.0)
         .expect("a rough segment of several spans")
 }
 
@@ -318,7 +318,7 @@ fn the_ripple_starts_again_at_each_span_of_the_profile() {
     let between = (0..200)
         .map(|j| track.ripple_at(i, step * j as f64 / 200.0, across).abs())
         .fold(0.0, f64::max);
-    assert!(between > 0.5 * segment.ripple[0].amplitude, "{between}");
+    assert!(between > 0.5 * segment.surface.ripple.amplitude, "{between}");
 }
 
 #[test]
@@ -327,7 +327,7 @@ fn the_ripple_is_measured_from_the_right_edge() {
     // surface's right edge (`RtTrackHeightL`'s `toRight`).
     let track = shipped("g-track-1");
     let (i, segment) = rough_segment(&track);
-    let ripple = segment.ripple[0];
+    let ripple = segment.surface.ripple;
     for (along, from_right) in [(0.13, 0.2), (0.4, 1.3), (0.71, 4.05)] {
         let to_middle = from_right - track.width / 2.0;
         let expected = ripple.height(from_right, along);
@@ -397,5 +397,74 @@ fn a_point_just_before_a_segment_reads_that_segments_start_not_its_end() {
                 "segment {i}"
             );
         }
+    }
+}
+
+#[test]
+fn a_wheel_grips_as_the_band_of_road_under_it_does() {
+    // Alpine 2's road has a border of half a metre of gravelled road each side, then 4 m of
+    // gravel: TORCS finds each wheel's band and its surface's friction and rolling
+    // resistance, the barrier's far side included (the outermost band).
+    let track = shipped("alpine-2");
+    let (i, segment) = track
+        .segments
+        .iter()
+        .enumerate()
+        .find(|(_, s)| s.borders == [0.5, 0.5])
+        .unwrap();
+    let [road, border, gravel] = [
+        segment.surface,
+        segment.border_surfaces[0],
+        segment.side_surfaces[0],
+    ];
+    assert!(road.friction != border.friction && border.friction != gravel.friction);
+    assert!(gravel.rolling > road.rolling);
+    let half = track.width / 2.0;
+    let verge = segment.side_width(0, 1.0);
+    for (to_middle, surface) in [
+        (0.0, road),
+        (half - 0.1, road),
+        (half + 0.25, border),
+        (-half - 0.25, segment.border_surfaces[1]),
+        (half + 0.75, gravel),
+        (-half - 2.0, segment.side_surfaces[1]),
+        (half + verge + 1.0, gravel),
+    ] {
+        assert_eq!(
+            track.surface_at(i, 1.0, to_middle).surface,
+            surface,
+            "{to_middle} m"
+        );
+    }
+}
+
+#[test]
+fn a_barriers_normal_is_square_to_the_chord_of_its_verge_span_by_span() {
+    // TORCS takes one normal for each barrier of each span of a segment's profile (each a
+    // segment of its own in TORCS), square to the chord of the verge's outer edge from the
+    // span's start to its end, pointing into the track: across a straight, and, round a 90°
+    // bend cut into spans of 10°, each span's middle direction.
+    let track = track_of(
+        r#"<section name="s"><attstr name="type" val="str"/><attnum name="lg" val="100"/></section>
+           <section name="c"><attstr name="type" val="lft"/><attnum name="radius" val="50"/>
+             <attnum name="arc" unit="deg" val="90"/><attnum name="profil steps" val="9"/></section>"#,
+    );
+    let close = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).abs() < 1e-9 && (a[1] - b[1]).abs() < 1e-9;
+    for along in [0.0, 50.0, 100.0] {
+        let [left, right] = [0, 1].map(|side| track.barrier_normal(0, side, along));
+        assert!(
+            close(left, [0.0, -1.0]) && close(right, [0.0, 1.0]),
+            "{left:?} {right:?}"
+        );
+    }
+    let bend = &track.segments[1];
+    for span in 0..9 {
+        let along = (span as f64 + 0.3) * bend.length / 9.0;
+        let middle = (5.0 + 10.0 * span as f64).to_radians();
+        let left = track.barrier_normal(1, 0, along);
+        assert!(
+            close(left, [middle.sin(), -middle.cos()]),
+            "span {span}: {left:?}"
+        );
     }
 }

@@ -3,7 +3,9 @@
 //! fidelity targets name (lap times, crash points, speeds and gears), and the recorded actions
 //! replayed open loop, to show how long the two simulators stay together on the same inputs:
 //! from the grid, and for a second from the recorded car's motion every five seconds, which
-//! holds the car model to TORCS's wherever the races go on the track, a slide included.
+//! holds the car model to TORCS's wherever the races go on the track, a slide included; and
+//! handed TORCS's car's motion every second and driven on by the recording's own driver, to
+//! show whether the two cars leave the track at the same moments of a race.
 
 use crate::error::{ExperimentError, Result};
 use pirl_core::Env;
@@ -33,6 +35,8 @@ pub struct Comparison {
     pub replay_agrees_for: f64,
     /// How far ours is from TORCS's car a second after restarts from its motion.
     pub restarts: Restarts,
+    /// Whether ours leaves the track where TORCS's car does, driven on from its motion.
+    pub handoffs: Handoffs,
 }
 
 /// Messages between restarts from the recorded car's motion (5 s).
@@ -103,12 +107,136 @@ impl Restarts {
     }
 }
 
-/// The recording, its driver's race here, and the replay of its actions.
-pub fn compare(recording: &Recording) -> Result<Comparison> {
+/// Messages between hand-offs (1 s).
+const HANDOFF_EVERY: usize = 50;
+/// Messages driven from each hand-off (10 s).
+const HANDOFF_HORIZON: usize = 500;
+/// Messages off the track in a row that end a race, in `Racing-v0` and in the recordings.
+const OFF_TRACK_MESSAGES: usize = 100;
+
+/// Whether our car leaves the track for good (or its race ends otherwise) within ten seconds
+/// ([`HANDOFF_HORIZON`] messages) of the moments TORCS's car does: put in TORCS's car's place
+/// every second where that car was on the track, moving as it moved, and driven on by the
+/// recording's own driver (its first answers the recorded ones, while the driver's history
+/// fills). Where a race is decided by a slide, a kerb or a barrier, this shows whether the two
+/// simulators decide it alike, which one whole race cannot: one race turns on its first
+/// difference.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Handoffs {
+    /// Hand-offs made.
+    pub count: usize,
+    /// Hand-offs after which both cars left the track, or both stayed on it.
+    pub agree: usize,
+    /// Hand-offs after which only ours left the track.
+    pub ours_only: usize,
+    /// Hand-offs after which only TORCS's car left the track.
+    pub torcs_only: usize,
+}
+
+impl Handoffs {
+    /// Hand-offs every [`HANDOFF_EVERY`] messages of `rows` in `race`, to a fresh driver from
+    /// `driver` each time; `ended_off` says whether the recorded race ended with the car off
+    /// the track (the crash rule ending it).
+    pub fn measure(
+        race: &mut Racing,
+        rows: &[Row],
+        ended_off: bool,
+        driver: &mut dyn FnMut(&Racing) -> Result<Box<dyn Driver>>,
+    ) -> Result<Self> {
+        let mut handoffs = Self::default();
+        for k in (1..rows.len().saturating_sub(1)).step_by(HANDOFF_EVERY) {
+            if rows[k].readings.track_pos.abs() > 1.0 {
+                continue;
+            }
+            let Some(snapshot) = Recording::snapshot(rows, k) else {
+                continue;
+            };
+            let mut observation = vec![0.0; race.observation_space().dim()];
+            if race.restart_at(&snapshot, &mut observation).is_err() {
+                continue;
+            }
+            let mut racer = driver(race)?;
+            let ours = leaves_track(race, &mut *racer, &rows[k..], observation);
+            let theirs = torcs_leaves_track(&rows[k + 1..], ended_off);
+            handoffs.count += 1;
+            match (ours, theirs) {
+                (true, false) => handoffs.ours_only += 1,
+                (false, true) => handoffs.torcs_only += 1,
+                _ => handoffs.agree += 1,
+            }
+        }
+        Ok(handoffs)
+    }
+
+    /// The sum of two counts.
+    pub fn add(&self, other: &Self) -> Self {
+        Self {
+            count: self.count + other.count,
+            agree: self.agree + other.agree,
+            ours_only: self.ours_only + other.ours_only,
+            torcs_only: self.torcs_only + other.torcs_only,
+        }
+    }
+}
+
+/// Whether `race`, just put in motion, leaves the track for good (or ends) within the horizon,
+/// driven by `racer`, the answers of `recorded` coming first while its history fills.
+fn leaves_track(
+    race: &mut Racing,
+    racer: &mut dyn Driver,
+    recorded: &[Row],
+    mut observation: Vec<f64>,
+) -> bool {
+    let window = racer.window();
+    let mut history = pirl_core::History::new(observation.len(), window);
+    history.reset(&observation);
+    let mut off = 0;
+    for i in 0..HANDOFF_HORIZON {
+        let controls = match recorded.get(i).and_then(|r| r.action) {
+            Some(action) if i < window => action,
+            _ => racer.controls(race.readings(), &history),
+        };
+        let Ok(step) = race.step_controls(&controls, &mut observation) else {
+            return false;
+        };
+        history.push(&observation);
+        off = if race.readings().track_pos.abs() > 1.0 {
+            off + 1
+        } else {
+            0
+        };
+        if off >= OFF_TRACK_MESSAGES || step.terminated {
+            return true;
+        }
+        if step.truncated {
+            return false;
+        }
+    }
+    false
+}
+
+/// Whether TORCS's car leaves the track for good within the horizon of `after`, the messages
+/// after a hand-off: off it for the crash rule's count, or at the recording's end when that
+/// race ended off the track.
+fn torcs_leaves_track(after: &[Row], ended_off: bool) -> bool {
+    let mut off = 0;
+    for (i, row) in after.iter().take(HANDOFF_HORIZON).enumerate() {
+        off = if row.readings.track_pos.abs() > 1.0 {
+            off + 1
+        } else {
+            0
+        };
+        if off >= OFF_TRACK_MESSAGES || (ended_off && off > 0 && i + 1 == after.len()) {
+            return true;
+        }
+    }
+    false
+}
+
+/// The recording's driver in `race`: the reference driver, or its program.
+fn driver_of(recording: &Recording, race: &Racing) -> Result<Box<dyn Driver>> {
     let input = |e: &dyn std::fmt::Display| ExperimentError::Input(format!("{}: {e}", recording.name));
-    let rows = recording.rows().map_err(|e| input(&e))?;
-    let mut race = recording.race().map_err(|e| input(&e))?;
-    let mut racer: Box<dyn Driver> = match recording.program_path() {
+    Ok(match recording.program_path() {
         None => Box::new(ReferenceDriver::new(race.track(), race.car_spec())),
         Some(path) => {
             let text = std::fs::read_to_string(&path).map_err(ExperimentError::io(&path))?;
@@ -117,7 +245,15 @@ pub fn compare(recording: &Recording) -> Result<Comparison> {
                 .map_err(|e| input(&e))?;
             Box::new(PolicyDriver(policy))
         }
-    };
+    })
+}
+
+/// The recording, its driver's race here, the replay of its actions, and hand-offs.
+pub fn compare(recording: &Recording) -> Result<Comparison> {
+    let input = |e: &dyn std::fmt::Display| ExperimentError::Input(format!("{}: {e}", recording.name));
+    let rows = recording.rows().map_err(|e| input(&e))?;
+    let mut race = recording.race().map_err(|e| input(&e))?;
+    let mut racer = driver_of(recording, &race)?;
     let mut seen = Vec::new();
     let report = race::run(
         &mut race,
@@ -139,6 +275,10 @@ pub fn compare(recording: &Recording) -> Result<Comparison> {
     let mut replayed = recording.race().map_err(|e| input(&e))?;
     let replay = recording.replay(&mut replayed, &rows);
     let restarts = Restarts::measure(&mut replayed, &rows);
+    let ended_off = rows.last().is_some_and(|r| r.readings.track_pos.abs() > 1.0);
+    let handoffs = Handoffs::measure(&mut replayed, &rows, ended_off, &mut |race| {
+        driver_of(recording, race)
+    })?;
     Ok(Comparison {
         name: recording.name.clone(),
         torcs,
@@ -146,6 +286,7 @@ pub fn compare(recording: &Recording) -> Result<Comparison> {
         verdict,
         replay_agrees_for: agreement(&rows, &replay),
         restarts,
+        handoffs,
     })
 }
 

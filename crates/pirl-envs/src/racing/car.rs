@@ -13,14 +13,16 @@
 //! car spinning its wheels in first gear jump by hundreds of rpm from one control step to the
 //! next. Aerodynamics are TORCS's: body drag, the wings' drag and downforce, and ground effect
 //! at the ride heights of the moment (as the car squats at speed, or rides the road's ripple),
-//! falling away as it slides sideways; rolling resistance is the surface's.
+//! falling away as it slides sideways. Each wheel grips, and resists rolling, as the surface
+//! under it does: a wheel on the kerb or the grass as the kerb or the grass.
 //!
 //! Each wheel's load is its suspension's force (`suspension`: TORCS's springs, dampers and
 //! anti-roll bars, and the body's heave, roll and pitch over the road's ripple), so load moves
 //! between the wheels as the body rolls and pitches, and jumps on a rough surface. Gravity
-//! pulls along slopes and across banking; beyond the sides are TORCS's barriers, which take
-//! the speed into them by their friction and rebound and keep the speed along them, with
-//! damage by the speed of the impact. The state advances in TORCS's 2 ms substeps.
+//! pulls along slopes and across banking; beyond the sides are TORCS's barriers, which the
+//! body meets at its four corners: a corner's speed into a barrier is taken by the barrier's
+//! friction and thrown back by its rebound, and the same impulse turns the car, with damage by
+//! the speed of the impact. The state advances in TORCS's 2 ms substeps.
 
 use super::params::{self, ParamsError, Section};
 use super::suspension::{Body, BodyForces, Chassis, Suspension, WheelRide};
@@ -134,8 +136,10 @@ pub struct CarSpec {
     pub axles: [f64; 2],
     /// Moment of inertia about the vertical axis (kg·m²).
     pub yaw_inertia: f64,
-    /// Half the car's overall width (m).
-    pub half_width: f64,
+    /// The body's corners from the centre of gravity, forward and to the left (m): front
+    /// right, front left, rear right, rear left, by its length and overall width, as TORCS
+    /// places them for collisions.
+    pub corners: [[f64; 2]; 4],
     /// Drag, body and wings, per squared speed (N per (m/s)²).
     pub drag: f64,
     /// The wings' downforce on the front and the rear axle per squared speed (N per (m/s)²).
@@ -373,7 +377,16 @@ impl CarSpec {
             // that fraction of the wheelbase from the rear axle.
             axles: [wheelbase * (1.0 - front_share), wheelbase * front_share],
             yaw_inertia: mass * (width * width + k * k * length * length) / 12.0,
-            half_width: or("Car", "overall width", width) / 2.0,
+            corners: {
+                let half_width = or("Car", "overall width", width) / 2.0;
+                let (ahead, behind) = (length / 2.0 - cg_x, -length / 2.0 - cg_x);
+                [
+                    [ahead, -half_width],
+                    [ahead, half_width],
+                    [behind, -half_width],
+                    [behind, half_width],
+                ]
+            },
             drag,
             wing_lift,
             ground_lift,
@@ -546,18 +559,44 @@ fn relax(value: f64, last: &mut f64) -> f64 {
 /// What the car stands on and is bounded by at its position.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ground {
-    /// Friction of the surface under the car.
-    pub friction: f64,
-    /// Rolling resistance of the surface, as a fraction of the wheels' load.
-    pub rolling: f64,
-    /// If the car's side is into a wall: the wall's inward normal (unit, world frame), how
-    /// deep, and the barrier.
-    pub wall: Option<([f64; 2], f64, Barrier)>,
+    /// Friction of the surface under each wheel, front right, front left, rear right, rear
+    /// left: a wheel on the kerb or the grass grips as that surface does.
+    pub friction: [f64; 4],
+    /// Rolling resistance of the surface under each wheel, as a fraction of its load.
+    pub rolling: [f64; 4],
+    /// Each corner of the body (front right, front left, rear right, rear left) that is
+    /// beyond the barrier, with the barrier.
+    pub contacts: [Option<BarrierContact>; 4],
     /// The pull of gravity along the surface (slope and banking), world frame (m/s²).
     pub gravity: [f64; 2],
     /// The road's height under each wheel over the road's plane (its ripple), front right,
     /// front left, rear right, rear left (m).
     pub road: [f64; 4],
+}
+
+/// A corner of the car's body beyond a barrier, as TORCS's `SimCarCollideXYScene` finds it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BarrierContact {
+    /// The barrier's normal (unit, world frame, pointing into the track).
+    pub normal: [f64; 2],
+    /// How far beyond the barrier the corner is (m).
+    pub depth: f64,
+    /// What the barrier does to a car that hits it.
+    pub barrier: Barrier,
+}
+
+impl Ground {
+    /// Level ground of one `friction` and rolling resistance under every wheel, no barrier
+    /// near.
+    pub fn level(friction: f64, rolling: f64) -> Self {
+        Self {
+            friction: [friction; 4],
+            rolling: [rolling; 4],
+            contacts: [None; 4],
+            gravity: [0.0; 2],
+            road: [0.0; 4],
+        }
+    }
 }
 
 impl Controls {
@@ -750,7 +789,14 @@ impl CarState {
             let load = loads[k].tyre;
             let steer = if axle == 0 { steers[k] } else { 0.0 };
             let velocity = [vx - self.yaw_rate * y, vy + self.yaw_rate * x];
-            let [ft, fn_] = tyre_force(tyre, self.wheel_spin[k], velocity, steer, load, ground.friction);
+            let [ft, fn_] = tyre_force(
+                tyre,
+                self.wheel_spin[k],
+                velocity,
+                steer,
+                load,
+                ground.friction[k],
+            );
             let relaxed = &mut self.relaxed[k];
             *wheel_force = [
                 relax(ft, &mut relaxed.longitudinal),
@@ -800,8 +846,8 @@ impl CarState {
             -ground.gravity[0] * sy + ground.gravity[1] * cy,
         ];
         // Rolling resistance opposes the motion and never reverses it.
-        let carried: f64 = loads.iter().map(|l| l.tyre).sum();
-        let slowing = (ground.rolling * carried / mass * dt).min(speed);
+        let resisting: f64 = loads.iter().zip(ground.rolling).map(|(l, r)| l.tyre * r).sum();
+        let slowing = (resisting / mass * dt).min(speed);
         let (rx, ry) = if speed > 1e-9 {
             (slowing * vx / speed, slowing * vy / speed)
         } else {
@@ -841,9 +887,7 @@ impl CarState {
         self.position[0] += (vx * c - vy * s) * dt;
         self.position[1] += (vx * s + vy * c) * dt;
 
-        if let Some((normal, depth, barrier)) = ground.wall {
-            self.hit_wall(normal, depth, barrier);
-        }
+        self.hit_barriers(spec, &ground.contacts);
     }
 
     /// The engine's speed from the driven wheels' mean spin `mean` when the clutch transfers
@@ -875,23 +919,48 @@ impl CarState {
         None
     }
 
-    /// The car is put back out of the wall, and its speed into the wall reduced by the
-    /// barrier's friction and thrown back by its rebound, as TORCS's `SimCarCollideXYScene`
-    /// does at each substep of contact; the speed along the wall is kept. Damage follows the
-    /// speed of the impact.
-    fn hit_wall(&mut self, normal: [f64; 2], depth: f64, barrier: Barrier) {
+    /// Each corner of the body beyond a barrier puts the car back out of it and meets it as
+    /// TORCS's `SimCarCollideXYScene` does, at every substep of contact: of the corner's
+    /// speed along the barrier's normal (the car's speed and its turning, taken once before
+    /// any corner acts), the barrier's friction share is taken from the car's speed, the same
+    /// impulse at the corner turns the car (TORCS's scale of a tenth, its yaw rate within
+    /// ±6 rad/s), and a corner moving into the barrier is thrown back by its rebound. Damage
+    /// follows the speed of the impact.
+    fn hit_barriers(&mut self, spec: &CarSpec, contacts: &[Option<BarrierContact>; 4]) {
+        if contacts.iter().all(Option::is_none) {
+            return;
+        }
         let (s, c) = self.yaw.sin_cos();
         let [vx, vy] = self.velocity;
-        let world = [vx * c - vy * s, vx * s + vy * c];
-        let along_normal = world[0] * normal[0] + world[1] * normal[1];
-        if along_normal < 0.0 {
-            let change = along_normal * (barrier.friction + barrier.rebound);
-            let kept = [world[0] - change * normal[0], world[1] - change * normal[1]];
-            self.velocity = [kept[0] * c + kept[1] * s, -kept[0] * s + kept[1] * c];
-            self.damage += along_normal * along_normal * 10.0;
+        let mut world = [vx * c - vy * s, vx * s + vy * c];
+        let corners = spec.corners.map(|[x, y]| [x * c - y * s, x * s + y * c]);
+        let corner_velocity =
+            corners.map(|[x, y]| [world[0] - self.yaw_rate * y, world[1] + self.yaw_rate * x]);
+        for (k, contact) in contacts.iter().enumerate() {
+            let Some(BarrierContact {
+                normal: n,
+                depth,
+                barrier,
+            }) = *contact
+            else {
+                continue;
+            };
+            self.position[0] += n[0] * depth;
+            self.position[1] += n[1] * depth;
+            let into = n[0] * corner_velocity[k][0] + n[1] * corner_velocity[k][1];
+            let taken = into * barrier.friction;
+            world[0] -= n[0] * taken;
+            world[1] -= n[1] * taken;
+            let lever = n[0] * corners[k][0] + n[1] * corners[k][1];
+            self.yaw_rate = (self.yaw_rate - lever * taken / 10.0).clamp(-6.0, 6.0);
+            if into < 0.0 {
+                self.damage += into * into * 10.0;
+                let thrown = into * barrier.rebound;
+                world[0] -= n[0] * thrown;
+                world[1] -= n[1] * thrown;
+            }
         }
-        self.position[0] += normal[0] * depth;
-        self.position[1] += normal[1] * depth;
+        self.velocity = [world[0] * c + world[1] * s, -world[0] * s + world[1] * c];
     }
 }
 

@@ -13,12 +13,12 @@
 //! reading at a step (0, or the last reading that got through: [`super::faults`]), as for the
 //! paper's Table 3.
 
-use super::car::{CarSpec, CarState, Controls, Ground};
+use super::car::{BarrierContact, CarSpec, CarState, Controls, Ground};
 use super::faults::{Faults, SensorFaults};
 use super::sensors::{
     bounds, channel_names, sensor, Readings, Units, DEFAULT_TRACK_ANGLES, PAPER_SENSORS, RANGE,
 };
-use super::track::{Location, Track};
+use super::track::{Location, SurfaceAt, Track};
 use pirl_core::{Action, ActionSpace, BoxSpace, Env, EnvError, SplitMix64, Step};
 use std::f64::consts::PI;
 use std::sync::Arc;
@@ -579,55 +579,78 @@ impl Racing {
             || eliminated
     }
 
-    /// The surface under the car and the walls beside it.
+    /// The surface under each wheel, the barriers the body's corners are into, and the pull
+    /// of the road's slope and banking.
     fn ground(&self) -> Ground {
         let location = self.location;
         let segment = &self.track.segments[location.segment];
-        let half = self.track.width / 2.0;
         let along = self.track.along_segment(&location);
-        let (side, width) = if location.to_middle >= 0.0 {
-            (1, segment.side_width(0, along))
-        } else {
-            (2, segment.side_width(1, along))
-        };
-        let off = location.to_middle.abs() > half;
-        // The car's side meets the barrier beyond the verge (TORCS checks the body's corners).
-        let wall_at = half + width - self.car.half_width;
-        let depth = location.to_middle.abs() - wall_at;
-        let wall = (depth > 0.0).then(|| {
-            // The inward normal: towards the centre line, across the track's direction.
-            let (s, c) = location.heading.sin_cos();
-            let sign = -location.to_middle.signum();
-            ([-s * sign, c * sign], depth, segment.barriers[side - 1])
-        });
         // Downhill along the track, and down the banking across it.
         let slope = self.track.slope_at(&location);
         let banking = segment.profile.banking(along, segment.length, self.track.width);
         let (s, c) = location.heading.sin_cos();
         let (down, across) = (-G * slope, -G * banking.sin());
-        // The road under each wheel: the wheel's place in the track's frame, from the car's
+        // What is under each wheel: the wheel's place in the track's frame, from the car's
         // (a wheel stands within 2.5 m of the centre of gravity, where the track's bend is
-        // negligible), and the ripple of the surface there.
+        // negligible), and the surface there with its ripple.
         let (ys, yc) = (self.state.yaw - location.heading).sin_cos();
-        let road = std::array::from_fn(|k| {
+        let under: [SurfaceAt; 4] = std::array::from_fn(|k| {
             let [x, y] = self.car.wheel_position(k);
-            self.track.ripple_at(
+            self.track.surface_at(
                 location.segment,
                 along + x * yc - y * ys,
                 location.to_middle + x * ys + y * yc,
             )
         });
         Ground {
-            friction: if off {
-                segment.friction[side] * 0.8
-            } else {
-                segment.friction[0]
-            },
-            rolling: segment.rolling[if off { side } else { 0 }],
-            wall,
+            friction: under.map(|u| u.surface.friction),
+            rolling: under.map(|u| u.surface.rolling),
+            contacts: self.barrier_contacts(),
             gravity: [down * c - across * s, down * s + across * c],
-            road,
+            road: under.map(|u| u.ripple),
         }
+    }
+
+    /// The body's corners beyond a barrier, each located on the track as TORCS locates them:
+    /// beyond the verge of the segment it is beside, against that segment's barrier (whose
+    /// normal is its span's: `Track::barrier_normal`).
+    fn barrier_contacts(&self) -> [Option<BarrierContact>; 4] {
+        let location = self.location;
+        let half = self.track.width / 2.0;
+        // No corner reaches further from the centre of gravity than this.
+        let reach = self
+            .car
+            .corners
+            .iter()
+            .map(|[x, y]| x.hypot(*y))
+            .fold(0.0, f64::max);
+        let n = self.track.segments.len();
+        let side = usize::from(location.to_middle < 0.0);
+        let narrowest = [n - 1, 0, 1]
+            .map(|offset| &self.track.segments[(location.segment + offset) % n])
+            .iter()
+            .flat_map(|segment| segment.sides[side])
+            .fold(f64::INFINITY, f64::min);
+        if location.to_middle.abs() + reach < half + narrowest {
+            return [None; 4];
+        }
+        let (s, c) = self.state.yaw.sin_cos();
+        self.car.corners.map(|[x, y]| {
+            let corner = [
+                self.state.position[0] + x * c - y * s,
+                self.state.position[1] + x * s + y * c,
+            ];
+            let at = self.track.locate_near(corner, location.segment)?;
+            let segment = &self.track.segments[at.segment];
+            let side = usize::from(at.to_middle < 0.0);
+            let along = self.track.along_segment(&at);
+            let depth = at.to_middle.abs() - half - segment.side_width(side, along);
+            (depth > 0.0).then(|| BarrierContact {
+                normal: self.track.barrier_normal(at.segment, side, along),
+                depth,
+                barrier: segment.barriers[side],
+            })
+        })
     }
 
     /// Updates every reading from the car's state; the focus range finders look towards `focus`

@@ -38,6 +38,13 @@ impl Profile {
         (k, position - k as f64, step)
     }
 
+    /// Where the span holding the point `along` metres into a segment `length` long starts and
+    /// ends, in metres from the segment's start.
+    pub fn span_bounds(&self, along: f64, length: f64) -> [f64; 2] {
+        let (k, _, step) = self.span(along, length);
+        [k as f64 * step, (k + 1) as f64 * step]
+    }
+
     /// How far `along` metres into a segment `length` long is into its span: TORCS builds each
     /// span as a segment of its own, and measures what lies along it from the span's start.
     pub fn into_span(&self, along: f64, length: f64) -> f64 {

@@ -68,13 +68,15 @@ pub struct Segment {
     /// and side together), on the left and on the right, each at the segment's start and at
     /// its end: in between it changes linearly, as TORCS's sides do.
     pub sides: [[f64; 2]; 2],
-    /// Friction of the main track's surface and of each side's.
-    pub friction: [f64; 3],
-    /// Rolling resistance of the main track's surface and of each side's (a fraction of the
-    /// wheels' load).
-    pub rolling: [f64; 3],
-    /// The road's ripple on the main track's surface and on each side's.
-    pub ripple: [Ripple; 3],
+    /// Width of the border on the left and on the right: the verge's first band, next to the
+    /// main track (a kerb, a strip of gravel), of one width along the segment.
+    pub borders: [f64; 2],
+    /// The main track's surface.
+    pub surface: Surface,
+    /// The surfaces of the left and the right border.
+    pub border_surfaces: [Surface; 2],
+    /// The surfaces of the left and the right side, the verge beyond the border.
+    pub side_surfaces: [Surface; 2],
     /// The barriers beyond the left and the right side.
     pub barriers: [Barrier; 2],
     /// The road's heights along it: its slope and banking.
@@ -160,12 +162,24 @@ impl Ripple {
     }
 }
 
-/// What a surface is, for a car on it.
+/// What a surface is, for a car on it (TORCS's `tTrackSurface`).
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Surface {
-    friction: f64,
-    rolling: f64,
-    ripple: Ripple,
+pub struct Surface {
+    /// The factor on the tyres' grip.
+    pub friction: f64,
+    /// Rolling resistance, a fraction of the load on a wheel.
+    pub rolling: f64,
+    /// The ripple on the road's height.
+    pub ripple: Ripple,
+}
+
+/// The surface at a point, and the height of its ripple there.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurfaceAt {
+    /// The surface.
+    pub surface: Surface,
+    /// Its ripple's height at the point (m).
+    pub ripple: f64,
 }
 
 /// A barrier whose surface the track does not describe: TORCS's defaults.
@@ -174,6 +188,8 @@ const DEFAULT_BARRIER: Barrier = Barrier {
     rebound: 0.5,
 };
 
+/// The surface TORCS gives a side or a border whose surface the file does not name.
+const DEFAULT_VERGE: &str = "grass";
 /// Friction of a surface not found in the file's surface list: asphalt's.
 const DEFAULT_FRICTION: f64 = 1.0;
 /// Rolling resistance of a surface not found in the file's surface list: asphalt's.
@@ -236,6 +252,7 @@ impl Track {
         let mut side_ends =
             side_sections.map(|name| main.section(name).and_then(|s| s.number("width")).unwrap_or(0.0));
         let mut borders = border_sections.map(|name| border_width(main.section(name), 0.0));
+        let verge = surfaces.of_surface(DEFAULT_VERGE);
         let barrier = |section: Option<&Section>, inherited: Barrier| {
             section
                 .and_then(|s| s.string("surface"))
@@ -250,11 +267,9 @@ impl Track {
             rolling: DEFAULT_ROLLING,
             ripple: Ripple::default(),
         };
-        let mut surface = [
-            main.string("surface").map_or(asphalt, |n| surfaces.of_surface(n)),
-            side_surface(main.section("Left Side"), asphalt),
-            side_surface(main.section("Right Side"), asphalt),
-        ];
+        let mut surface = main.string("surface").map_or(asphalt, |n| surfaces.of_surface(n));
+        let mut side_surfaces = side_sections.map(|name| side_surface(main.section(name), verge));
+        let mut border_surfaces = border_sections.map(|name| side_surface(main.section(name), verge));
         let global_step = main.number("profil steps length").unwrap_or(0.0);
         let mut elevation = Elevation::default();
         let mut segments = Vec::new();
@@ -272,20 +287,17 @@ impl Track {
                 side_ends[k] = end;
                 [start + borders[k], end + borders[k]]
             });
-            surface = [
-                section
-                    .string("surface")
-                    .map_or(surface[0], |n| surfaces.of_surface(n)),
-                side_surface(section.section("Left Side"), surface[1]),
-                side_surface(section.section("Right Side"), surface[2]),
-            ];
+            surface = section
+                .string("surface")
+                .map_or(surface, |n| surfaces.of_surface(n));
+            for k in 0..2 {
+                side_surfaces[k] = side_surface(section.section(side_sections[k]), side_surfaces[k]);
+                border_surfaces[k] = side_surface(section.section(border_sections[k]), border_surfaces[k]);
+            }
             barriers = [
                 barrier(section.section("Left Barrier"), barriers[0]),
                 barrier(section.section("Right Barrier"), barriers[1]),
             ];
-            let friction = surface.map(|s| s.friction);
-            let rolling = surface.map(|s| s.rolling);
-            let ripple = surface.map(|s| s.ripple);
             let kind = section.string("type").ok_or_else(|| at("has no `type`"))?;
             // The pieces of this TORCS segment: shape, length, end heading, end point.
             let mut pieces: Vec<(SegmentShape, f64, f64, [f64; 2])> = Vec::new();
@@ -383,9 +395,10 @@ impl Track {
                     origin,
                     heading,
                     sides,
-                    friction,
-                    rolling,
-                    ripple,
+                    borders,
+                    surface,
+                    border_surfaces,
+                    side_surfaces,
                     barriers,
                     bound: ([0.0, 0.0], 0.0),
                 });
@@ -418,6 +431,24 @@ impl Track {
             [middle[0], middle[1]],
             (half * half + reach * reach).sqrt() + reach,
         )
+    }
+
+    /// The normal (unit, world frame, pointing into the track) of the barrier on `side` (0
+    /// left, 1 right) beside the point `along` metres into segment `i`, as TORCS takes it for
+    /// collisions: square to the chord of the verge's outer edge from the start to the end of
+    /// the span of the segment's profile there (TORCS builds each span as a segment of its
+    /// own, and gives each barrier one normal), so that round a bend it turns span by span.
+    pub fn barrier_normal(&self, i: usize, side: usize, along: f64) -> [f64; 2] {
+        let segment = &self.segments[i];
+        let sign = if side == 0 { 1.0 } else { -1.0 };
+        let [start, end] = segment.profile.span_bounds(along, segment.length);
+        let [from, to] = [start, end]
+            .map(|at| self.point(i, at, sign * (self.width / 2.0 + segment.side_width(side, at))));
+        let chord = [to[0] - from[0], to[1] - from[1]];
+        let length = chord[0].hypot(chord[1]).max(1e-12);
+        // The chord turned a quarter to the right for the left barrier, to the left for the
+        // right one: towards the track either way.
+        [sign * chord[1] / length, -sign * chord[0] / length]
     }
 
     /// The point `along` metres into segment `i`, `across` metres left of the centre line.
@@ -476,22 +507,55 @@ impl Track {
         }
     }
 
-    /// The road's ripple (`Ripple`) at a point of `segment`, `along` metres into it and
-    /// `to_middle` metres left of the centre line, on whichever surface is there: the main
-    /// track's or a side's.
-    pub fn ripple_at(&self, segment: usize, along: f64, to_middle: f64) -> f64 {
-        let segment = &self.segments[segment];
-        let in_span = segment.profile.into_span(along, segment.length);
-        let to_right = self.width / 2.0 + to_middle;
-        if to_right < 0.0 {
-            // The right side's ripple runs across from its own right edge, at the barrier.
-            let from_barrier = to_right + segment.side_width(1, along);
-            segment.ripple[2].height(from_barrier, in_span)
-        } else if to_right > self.width {
-            segment.ripple[1].height(to_right - self.width, in_span)
-        } else {
-            segment.ripple[0].height(to_right, in_span)
+    /// The surface at a point of `segment`, `along` metres into it and `to_middle` metres left
+    /// of the centre line, as TORCS finds the band of road a wheel is on (the main track, else
+    /// the border beside it, else the side beyond: the outermost band there is, even past the
+    /// barrier), with the height of its ripple there.
+    pub fn surface_at(&self, segment: usize, along: f64, to_middle: f64) -> SurfaceAt {
+        let piece = &self.segments[segment];
+        let (surface, across) = self.band_at(piece, along, to_middle);
+        let in_span = piece.profile.into_span(along, piece.length);
+        SurfaceAt {
+            surface,
+            ripple: surface.ripple.height(across, in_span),
         }
+    }
+
+    /// The surface of the band of road at a point, and how far the point is across the band
+    /// from its right edge, where TORCS measures its ripple from (each band is a segment of its
+    /// own in TORCS).
+    fn band_at(&self, segment: &Segment, along: f64, to_middle: f64) -> (Surface, f64) {
+        let half = self.width / 2.0;
+        let beyond = to_middle.abs() - half;
+        let main = (segment.surface, half + to_middle);
+        if beyond <= 0.0 {
+            return main;
+        }
+        let side = usize::from(to_middle < 0.0);
+        let border = segment.borders[side];
+        let has_side = segment.sides[side].iter().any(|w| *w > border);
+        // On the left a band's right edge is the one nearer the track, on the right the one
+        // nearer the barrier.
+        if border > 0.0 && (beyond <= border || !has_side) {
+            let across = if side == 0 { beyond } else { border - beyond };
+            (segment.border_surfaces[side], across)
+        } else if has_side {
+            let across = if side == 0 {
+                beyond - border
+            } else {
+                segment.side_width(side, along) - beyond
+            };
+            (segment.side_surfaces[side], across)
+        } else {
+            main
+        }
+    }
+
+    /// The road's ripple (`Ripple`) at a point of `segment`, `along` metres into it and
+    /// `to_middle` metres left of the centre line, on whichever surface is there
+    /// (`surface_at`).
+    pub fn ripple_at(&self, segment: usize, along: f64, to_middle: f64) -> f64 {
+        self.surface_at(segment, along, to_middle).ripple
     }
 
     /// The segment holding the point `from_start` metres along the track (wrapped into a lap),
@@ -538,6 +602,18 @@ impl Track {
             }
         }
         best.map(|(_, l)| l).unwrap_or_else(|| self.nearest_end(p))
+    }
+
+    /// Where `p` is, among segment `hint` and the two either side of it only: for a point
+    /// known to lie within a few metres of a location in `hint` (a corner of the car's body),
+    /// where `locate` would search the whole track for a point beyond the main track.
+    pub fn locate_near(&self, p: [f64; 2], hint: usize) -> Option<Location> {
+        let n = self.segments.len();
+        [0, 1, n.saturating_sub(1), 2, n.saturating_sub(2)]
+            .into_iter()
+            .filter_map(|offset| self.project((hint + offset) % n, p))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(location, _)| location)
     }
 
     /// `p` projected on segment `i` if it falls within its length: the location and its
