@@ -626,10 +626,10 @@ impl Racing {
             .fold(0.0, f64::max);
         let n = self.track.segments.len();
         let side = usize::from(location.to_middle < 0.0);
-        let narrowest = [n - 1, 0, 1]
-            .map(|offset| &self.track.segments[(location.segment + offset) % n])
+        // The verge's narrowest over the segments a corner is looked for in (`locate_near`).
+        let narrowest = [0, 1, n.saturating_sub(1), 2, n.saturating_sub(2)]
             .iter()
-            .flat_map(|segment| segment.sides[side])
+            .flat_map(|offset| self.track.segments[(location.segment + offset) % n].sides[side])
             .fold(f64::INFINITY, f64::min);
         if location.to_middle.abs() + reach < half + narrowest {
             return [None; 4];
