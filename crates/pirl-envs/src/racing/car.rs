@@ -38,6 +38,12 @@ const AUTOMATIC_UPSHIFTS: [f64; 5] = [50.0, 80.0, 110.0, 140.0, 170.0];
 const RELAXATION: f64 = 0.5;
 /// The throttle TORCS allows while the clutch is open for a gear change.
 const SHIFT_THROTTLE: f64 = 0.1;
+/// TORCS's scale from a corner's impulse on a barrier to the car's change of yaw rate
+/// (`VELSCALE` in `SimCarCollideXYScene`), and the yaw rate a contact leaves at most
+/// (`VELMAX`, rad/s).
+const BARRIER_SPIN_SCALE: f64 = 10.0;
+/// See [`BARRIER_SPIN_SCALE`].
+const BARRIER_SPIN_MAX: f64 = 6.0;
 /// TORCS's skid factor for a robot of its default skill level (semi-pro).
 const SKID_FACTOR: f64 = 0.3;
 
@@ -952,7 +958,8 @@ impl CarState {
             world[0] -= n[0] * taken;
             world[1] -= n[1] * taken;
             let lever = n[0] * corners[k][0] + n[1] * corners[k][1];
-            self.yaw_rate = (self.yaw_rate - lever * taken / 10.0).clamp(-6.0, 6.0);
+            self.yaw_rate = (self.yaw_rate - lever * taken / BARRIER_SPIN_SCALE)
+                .clamp(-BARRIER_SPIN_MAX, BARRIER_SPIN_MAX);
             if into < 0.0 {
                 self.damage += into * into * 10.0;
                 let thrown = into * barrier.rebound;
