@@ -11,16 +11,23 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
     let out = pirl(&["fidelity", "--json"], "");
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let all: Vec<Value> = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(all.len(), 55);
+    assert_eq!(all.len(), 58);
     let by_name = |name: &str| all.iter().find(|c| c["name"] == name).unwrap();
-    // Every race ends as it did in TORCS (finished, crashed or at the cap), but two. pid1
+    // Every race ends as it did in TORCS (finished, crashed or at the cap), but three. pid1
     // drives with TORCS's car to within centimetres for 780 m of Aalborg, then spins out of
     // the bend beyond, where most of the recorded programs leave the track in TORCS too, and
     // TORCS's car gets round (at 820 m ours is 0.4 m further out and 11° more askew). And the
     // PROPEL program on CG Speedway, which drives at the grip limit while its gearbox hunts:
     // TORCS's car leaves 30 m before the end of its first lap, ours laps (a knife edge: with
-    // 0.2% less or 0.1% more grip ours leaves at 2024 m).
-    let misses = ["pid1.aalborg", "propel-cg-speedway-1.g-track-1"];
+    // 0.2% less or 0.1% more grip ours leaves at 2024 m). And the PROPEL program of the tables
+    // on Aalborg, which laps five other tracks in both simulators: on Aalborg TORCS's car
+    // spins round at 894 m, where ours gets through (put in TORCS's car's place moments before,
+    // ours spins too).
+    let misses = [
+        "pid1.aalborg",
+        "propel-cg-speedway-1.g-track-1",
+        "propel-300k-aalborg.aalborg",
+    ];
     for c in &all {
         let name = c["name"].as_str().unwrap();
         let same = c["ours"]["end"] == c["torcs"]["end"];
@@ -32,7 +39,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
         .unwrap();
     assert!(paper.abs() <= 0.05, "{paper:+.4}");
     let within = all.iter().filter(|c| c["verdict"]["within"] == true).count();
-    assert!(within >= 40, "{within} of 55 within the fidelity targets");
+    assert!(within >= 42, "{within} of 58 within the fidelity targets");
     // Put in TORCS's car's place every 5 s and driven a second with its answers, ours stays
     // with it wherever the races went: within 8 km/h and 1.5 m at the 90th percentile for
     // every driver (the most, 7.3 km/h, NDPS's CG Speedway program sliding at full lock across
@@ -53,7 +60,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
     // Handed TORCS's car's motion every second of every race and driven on by the race's own
     // driver, ours leaves the track within the next 10 s where TORCS's car does, and stays on
     // where it stays on, in 98% of the hand-offs; and it is seldom kinder than TORCS, staying
-    // on where TORCS's car left (26 of 7072 hand-offs; 39 while the barriers met the car's
+    // on where TORCS's car left (26 of 8156 hand-offs; 39 while the barriers met the car's
     // side, not its corners, and the verges' grip was the whole car's).
     let (mut count, mut agree, mut torcs_only) = (0, 0, 0);
     for c in &all {
@@ -64,7 +71,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
         torcs_only += n("torcs_only");
         assert_eq!(n("agree") + n("ours_only") + n("torcs_only"), n("count"), "{h}");
     }
-    assert!(count > 7000, "{count} hand-offs");
+    assert!(count > 8000, "{count} hand-offs");
     assert!(agree as f64 >= 0.98 * count as f64, "{agree} of {count} alike");
     assert!(
         torcs_only <= 30,
