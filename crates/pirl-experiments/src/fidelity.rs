@@ -111,8 +111,6 @@ impl Restarts {
 const HANDOFF_EVERY: usize = 50;
 /// Messages driven from each hand-off (10 s).
 const HANDOFF_HORIZON: usize = 500;
-/// Messages off the track in a row that end a race, in `Racing-v0` and in the recordings.
-const OFF_TRACK_MESSAGES: usize = 100;
 
 /// Whether our car leaves the track for good (or its race ends otherwise) within ten seconds
 /// ([`HANDOFF_HORIZON`] messages) of the moments TORCS's car does: put in TORCS's car's place
@@ -157,7 +155,8 @@ impl Handoffs {
             }
             let mut racer = driver(race)?;
             let ours = leaves_track(race, &mut *racer, &rows[k..], observation);
-            let theirs = torcs_leaves_track(&rows[k + 1..], ended_off);
+            // The recordings' crash rule is `Racing-v0`'s: so many messages off the track.
+            let theirs = torcs_leaves_track(&rows[k + 1..], ended_off, race.options().off_track_steps);
             handoffs.count += 1;
             match (ours, theirs) {
                 (true, false) => handoffs.ours_only += 1,
@@ -179,8 +178,9 @@ impl Handoffs {
     }
 }
 
-/// Whether `race`, just put in motion, leaves the track for good (or ends) within the horizon,
-/// driven by `racer`, the answers of `recorded` coming first while its history fills.
+/// Whether `race`, just put in motion, leaves the track for good (its crash rule ends it) or
+/// its race ends otherwise within the horizon, driven by `racer`, the answers of `recorded`
+/// coming first while its history fills.
 fn leaves_track(
     race: &mut Racing,
     racer: &mut dyn Driver,
@@ -190,7 +190,6 @@ fn leaves_track(
     let window = racer.window();
     let mut history = pirl_core::History::new(observation.len(), window);
     history.reset(&observation);
-    let mut off = 0;
     for i in 0..HANDOFF_HORIZON {
         let controls = match recorded.get(i).and_then(|r| r.action) {
             Some(action) if i < window => action,
@@ -200,25 +199,17 @@ fn leaves_track(
             return false;
         };
         history.push(&observation);
-        off = if race.readings().track_pos.abs() > 1.0 {
-            off + 1
-        } else {
-            0
-        };
-        if off >= OFF_TRACK_MESSAGES || step.terminated {
-            return true;
-        }
-        if step.truncated {
-            return false;
+        if step.done() {
+            return step.terminated;
         }
     }
     false
 }
 
 /// Whether TORCS's car leaves the track for good within the horizon of `after`, the messages
-/// after a hand-off: off it for the crash rule's count, or at the recording's end when that
-/// race ended off the track.
-fn torcs_leaves_track(after: &[Row], ended_off: bool) -> bool {
+/// after a hand-off: off it for `off_track` messages in a row (the crash rule), or at the
+/// recording's end when that race ended off the track.
+fn torcs_leaves_track(after: &[Row], ended_off: bool, off_track: usize) -> bool {
     let mut off = 0;
     for (i, row) in after.iter().take(HANDOFF_HORIZON).enumerate() {
         off = if row.readings.track_pos.abs() > 1.0 {
@@ -226,7 +217,7 @@ fn torcs_leaves_track(after: &[Row], ended_off: bool) -> bool {
         } else {
             0
         };
-        if off >= OFF_TRACK_MESSAGES || (ended_off && off > 0 && i + 1 == after.len()) {
+        if off >= off_track || (ended_off && off > 0 && i + 1 == after.len()) {
             return true;
         }
     }
