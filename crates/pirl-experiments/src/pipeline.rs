@@ -7,7 +7,8 @@
 
 use crate::error::{ExperimentError, Result};
 use crate::record::train_fresh;
-use pirl_core::{EnvFactory, SplitMix64};
+use pirl_core::{ActionSpace, EnvFactory, SplitMix64};
+use pirl_lang::Sketch;
 use pirl_ndps::{Iteration, SearchConfig, Watcher};
 use pirl_neural::{load_oracle, NeuralPolicy, OracleConfig, Progress};
 use serde::{Deserialize, Serialize};
@@ -254,11 +255,37 @@ impl Default for Fnv {
 impl Fnv {
     fn write(&mut self, values: &[f64]) {
         for value in values {
-            for byte in value.to_bits().to_le_bytes() {
-                self.0 = (self.0 ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3);
-            }
+            self.write_bytes(&value.to_bits().to_le_bytes());
         }
     }
+
+    fn write_bytes(&mut self, bytes: &[u8]) {
+        for &byte in bytes {
+            self.0 = (self.0 ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+}
+
+/// A fingerprint of the templates `sketch` gives for `env`'s sensors and actions, in their
+/// order: a search's stage key holds it, so that a change in how templates are enumerated
+/// (not only in the sketch's text) makes the search run again.
+pub fn templates_fingerprint(sketch: &Sketch, env: &dyn EnvFactory) -> String {
+    let env = env.make();
+    let actions = match env.action_space() {
+        ActionSpace::Discrete { names } => names.len(),
+        ActionSpace::Continuous(_) => 0,
+    };
+    let mut hash = Fnv::default();
+    match sketch.templates(env.observation_space().names(), actions) {
+        Ok(templates) => {
+            for template in templates {
+                hash.write_bytes(template.expr.to_string().as_bytes());
+                hash.write_bytes(b"\n");
+            }
+        }
+        Err(error) => hash.write_bytes(error.to_string().as_bytes()),
+    }
+    format!("{:016x}", hash.0)
 }
 
 /// The oracle trained per `config` and `seed` into `dir` as the stage `name` (or reused from
@@ -284,7 +311,8 @@ pub fn oracle_stage(
 }
 
 /// The key of a search stage: every choice of `config`, with its sketch as `sketch_text` (the
-/// text it was parsed from), what the search imitates (`oracle`: the oracle stage's key, or
+/// text it was parsed from) and as the templates it gives ([`templates_fingerprint`]), the
+/// search's [`pirl_ndps::SEARCH_REVISION`], what the search imitates (`oracle`: the oracle stage's key, or
 /// null for a search without one), and the environment it races in (`env`, by its
 /// [`env_fingerprint`]).
 pub fn search_key(
@@ -297,7 +325,9 @@ pub fn search_key(
     serde_json::json!({
         "oracle": oracle,
         "env": env_fingerprint(env),
+        "search_revision": pirl_ndps::SEARCH_REVISION,
         "sketch": sketch_text,
+        "templates": templates_fingerprint(&config.sketch, env),
         "max_size": config.sketch.max_size(),
         "max_ifs": config.sketch.max_ifs(),
         "window": config.window,

@@ -37,6 +37,18 @@ impl Shape {
         }
         a.one_subtree_apart(b)
     }
+
+    /// If `other` is an `if` with `self` as one of its branches, that branch (1 for `then`, 2
+    /// for `else`) and the size of the rest of `other`: what regenerating the root as that
+    /// `if` adds around `self`. This is the neighbour that grows a program by a condition and
+    /// an alternative, keeping the program itself in one branch.
+    pub fn wrapped_in(&self, other: &Shape) -> Option<(usize, usize)> {
+        if other.label != "if" {
+            return None;
+        }
+        let branch = (1..=2).find(|&b| other.children[b] == *self)?;
+        Some((branch, other.size() - self.size()))
+    }
 }
 
 /// Walks two indexed shapes together while they agree, copying `theta[j]` of each parameter
@@ -114,15 +126,17 @@ impl Expr {
 
     /// θ for this template that keeps the values `from`'s parameters have in `theta` wherever
     /// the two trees agree, top down: what a neighbour one subtree apart inherits from the
-    /// template it was regenerated from. Parameters of the regenerated part start at 0.
+    /// template it was regenerated from, or, if this template wraps `from` in an `if`
+    /// ([`Shape::wrapped_in`]), within that branch. Parameters of the regenerated part start
+    /// at 0.
     pub fn inherit_theta(&self, from: &Expr, theta: &[f64]) -> Vec<f64> {
         let mut inherited = vec![0.0; self.param_count()];
-        inherit(
-            &self.shape_with(indexed),
-            &from.shape_with(indexed),
-            theta,
-            &mut inherited,
-        );
+        let to = self.shape_with(indexed);
+        let to = match from.shape().wrapped_in(&self.shape()) {
+            Some((branch, _)) => &to.children[branch],
+            None => &to,
+        };
+        inherit(to, &from.shape_with(indexed), theta, &mut inherited);
         inherited
     }
 
@@ -373,6 +387,26 @@ mod tests {
         // Where only the sensor changed, the weight in front of it keeps its place and value.
         let shifted = expr("if ?0 + ?1 * hd(h2) > 0 then 0 else 1");
         assert_eq!(shifted.inherit_theta(&from, &[0.5, -2.0]), [0.5, -2.0]);
+    }
+
+    #[test]
+    fn a_template_grown_into_a_branch_of_an_if_keeps_its_parameters_there() {
+        let pid = expr("?0 * peek((?1 - h0), -1) + ?2 * (peek(h0, -2) - peek(h0, -1))");
+        let theta = [12.0, 0.1, 101.0];
+        let grown = expr(
+            "if ?0 + ?1 * hd(h1) > 0 then ?2 else ?3 * peek((?4 - h0), -1) + ?5 * (peek(h0, -2) - peek(h0, -1))",
+        );
+        // What the `if` adds: the condition (8 nodes), the `then` leaf and the `if` itself.
+        assert_eq!(pid.shape().wrapped_in(&grown.shape()), Some((2, 10)));
+        assert_eq!(
+            grown.inherit_theta(&pid, &theta),
+            [0.0, 0.0, 0.0, 12.0, 0.1, 101.0]
+        );
+        // An `if` whose branches are both something else does not wrap it.
+        let other = expr("if ?0 + ?1 * hd(h1) > 0 then ?2 else ?3 * peek((?4 - h1), -1)");
+        assert_eq!(pid.shape().wrapped_in(&other.shape()), None);
+        // Nor does the program itself, or a regeneration inside it.
+        assert_eq!(grown.shape().wrapped_in(&grown.shape()), None);
     }
 
     #[test]

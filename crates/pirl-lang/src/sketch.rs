@@ -22,7 +22,11 @@
 //!
 //! Directives: `start N` (default: the first rule), `max_size N` (nodes of a template,
 //! default 40), `max_ifs N` (nesting of `if`s, default 5), `sensors $v = A, B` and
-//! `actions @v = 0, 2` (the choices of a variable; default: all the environment has).
+//! `actions @v = 0, 2` (the choices of a variable; default: all the environment has), and
+//! `distinct_terms`: no sum scales one term twice (`?0 * x + ?1 * x`). Such a sum says what
+//! `?0 * x` says, except that its coefficient reaches twice as far within a search's bounds on
+//! θ; a sketch that keeps them (the default, as the paper's PID sketch) has many more
+//! templates.
 
 use crate::ast::SensorRef;
 use crate::error::{ParseError, Pos};
@@ -55,6 +59,7 @@ pub struct Sketch {
     pub(crate) start: String,
     pub(crate) max_size: usize,
     pub(crate) max_ifs: usize,
+    pub(crate) distinct_terms: bool,
     pub(crate) rules: BTreeMap<String, Vec<Term>>,
     /// Rule names in the order written, for a stable enumeration order.
     pub(crate) order: Vec<String>,
@@ -122,6 +127,7 @@ impl Sketch {
         let mut start = None;
         let mut max_size = 40;
         let mut max_ifs = 5;
+        let mut distinct_terms = false;
         let mut rules: BTreeMap<String, Vec<Term>> = BTreeMap::new();
         let mut order = Vec::new();
         let mut rule_pos = BTreeMap::new();
@@ -166,6 +172,7 @@ impl Sketch {
                 },
                 "max_size" => max_size = whole_number(&mut parser, "max_size")?,
                 "max_ifs" => max_ifs = whole_number(&mut parser, "max_ifs")?,
+                "distinct_terms" => distinct_terms = true,
                 "sensors" => {
                     let (var, names) = choices(&mut parser, "sensors")?;
                     let mut refs = Vec::new();
@@ -192,7 +199,7 @@ impl Sketch {
                 other => {
                     return Err(ParseError::new(
                         pos,
-                        format!("unknown directive `{other}`: expected start, max_size, max_ifs, sensors, actions, or a rule `{other} ::= …`"),
+                        format!("unknown directive `{other}`: expected start, max_size, max_ifs, distinct_terms, sensors, actions, or a rule `{other} ::= …`"),
                     ))
                 }
             }
@@ -223,6 +230,7 @@ impl Sketch {
             start,
             max_size,
             max_ifs,
+            distinct_terms,
             rules,
             order,
             sensor_choices,

@@ -51,6 +51,30 @@ fn reordered_sums_are_one_template() {
 }
 
 #[test]
+fn with_distinct_terms_sums_scale_each_term_once() {
+    // T has 4 nodes (one per sensor: 3); T + T has 9 and, up to order and without scaling a
+    // term twice (`?0 * x + ?1 * x`), 3 (xy, xz, yz); the 14-node sums of three are the one
+    // set xyz. Without `distinct_terms` there would be 3 + 6 + 10.
+    let sketch =
+        Sketch::parse("max_size 14\ndistinct_terms\nE ::= L\nL ::= ?a * peek($s, -1) | L + L").unwrap();
+    let all = texts(&sketch, &["x", "y", "z"], 0);
+    assert_eq!(all.len(), 3 + 3 + 1, "{all:#?}");
+    assert_eq!(all.iter().collect::<HashSet<_>>().len(), all.len());
+    for text in &all {
+        for sensor in ["h_x", "h_y", "h_z"] {
+            assert!(text.matches(sensor).count() <= 1, "{text} scales {sensor} twice");
+        }
+    }
+    // A term scaled in two sums that are not one (an interval's two bounds) stays.
+    let both = Sketch::parse(
+        "max_size 20\ndistinct_terms\nE ::= if B then ?u else ?u\nB ::= ?b + ?w * peek($s, -1) > 0 | B and B",
+    )
+    .unwrap();
+    let all = texts(&both, &["x"], 0);
+    assert!(all.iter().any(|t| t.matches("h_x").count() == 2), "{all:#?}");
+}
+
+#[test]
 fn pid_programs_evaluate_as_the_hand_computed_pid_formula_over_a_window_of_five() {
     // The sketch's conditions also read Track_9 and SpeedX; its controllers do not.
     let sensors = names(&["TrackPos", "RPM", "Track_9", "SpeedX"]);

@@ -43,3 +43,9 @@ pub use round::{Rounded, Rounding};
 pub use run::{Hook, Runner};
 pub use scale::parameter_scales;
 pub use search::{Candidate, Found, Iteration, Part, Perturbation, SearchConfig, SearchError, StopReason};
+
+/// The search's revision: raised whenever a change to the search makes it answer differently
+/// on the same configuration, oracle and environment, so that a stage kept on disk from an
+/// earlier revision (whose key holds this) is searched again rather than reused. Revision 2:
+/// a neighbour may grow the current template into a branch of an `if`.
+pub const SEARCH_REVISION: u32 = 2;

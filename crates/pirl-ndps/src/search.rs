@@ -25,7 +25,7 @@
 //! A program for continuous actions has one expression per action (racing's steering and
 //! throttle), each a template of the sketch fitted to its own column of the oracle's actions:
 //! initialisation combines each output's closest templates, and a neighbour regenerates one
-//! subtree of one output's template. "Best" is the [`Objective`]'s: the mean return, or a race's
+//! subtree of one output's template (or grows it into a branch of an `if`). "Best" is the [`Objective`]'s: the mean return, or a race's
 //! average lap. A search may also measure every reward in [`Perturbation`]s of its environment,
 //! the objective scoring all their episodes together, so that the program it returns does not
 //! do well only on the one environment it was searched in.
@@ -635,7 +635,10 @@ fn best_by_score(
 /// The current candidate refitted from its θ, then, for each output in turn, the candidates
 /// whose template for that output is one regenerated subtree away from the current one,
 /// shortest regenerated subtree first, each starting from the θ it inherits: fitted, closest
-/// first, with how many templates were fitted.
+/// first, with how many templates were fitted. A root regenerated as an `if` that keeps the
+/// current template as a branch counts as only what it adds, and inherits θ in that branch:
+/// so a controller that does well grows a condition and an alternative around it, as the
+/// paper's programs do, and does not wait behind every other regeneration of its root.
 fn neighbourhood_pool(
     current: &Candidate,
     templates: &[Template],
@@ -659,9 +662,12 @@ fn neighbourhood_pool(
         let mut neighbours: Vec<(usize, &Template)> = templates
             .iter()
             .zip(shapes)
-            .filter_map(|(t, other)| match shape.one_subtree_apart(other) {
-                Some(0) | None => None,
-                Some(regenerated) => Some((regenerated, t)),
+            .filter_map(|(t, other)| {
+                let grown = shape.wrapped_in(other).map(|(_, added)| added);
+                match grown.or_else(|| shape.one_subtree_apart(other)) {
+                    Some(0) | None => None,
+                    Some(regenerated) => Some((regenerated, t)),
+                }
             })
             .collect();
         neighbours.sort_by_key(|(regenerated, _)| *regenerated);

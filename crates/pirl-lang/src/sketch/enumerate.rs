@@ -3,7 +3,9 @@
 //! Bottom-up by size: the derivations of each nonterminal of size s are built from its
 //! productions and the smaller derivations of the nonterminals they name. Two derivations that
 //! differ only in the order of the operands of `+`, `*`, `and` or `or` are one template; the
-//! first one built is kept.
+//! first one built is kept. In a sketch with `distinct_terms`, a sum that scales one term twice
+//! (`?0 * x + ?1 * x`) is not derived at all, nor anything built on it: its smaller twin
+//! `?0 * x` is.
 
 use super::Sketch;
 use crate::ast::{Expr, SensorRef};
@@ -123,6 +125,9 @@ impl Sketch {
                     });
                 }
                 for derivation in found {
+                    if self.distinct_terms && scales_a_term_twice(&derivation.term) {
+                        continue;
+                    }
                     if seen[nt].insert(ac_key(&derivation.term)) {
                         stored += 1;
                         if stored > MAX_DERIVATIONS {
@@ -477,6 +482,41 @@ fn size(term: &Term) -> usize {
 fn if_depth(term: &Term) -> usize {
     let below = term.children().into_iter().map(if_depth).max().unwrap_or(0);
     below + usize::from(matches!(term.kind, TermKind::If(..)))
+}
+
+/// Whether a chain of `+` anywhere in `term` has two operands that scale the same
+/// parameter-free term by a parameter each (`?i * x` and `?j * x`, either way round).
+fn scales_a_term_twice(term: &Term) -> bool {
+    let is_add = |kind: &TermKind| matches!(kind, TermKind::Binary(crate::ast::BinOp::Add, ..));
+    if is_add(&term.kind) {
+        let mut operands = Vec::new();
+        flatten(term, &is_add, &mut operands);
+        let mut scaled = HashSet::new();
+        for operand in &operands {
+            if let Some(scaled_term) = scaled_term(operand) {
+                if !scaled.insert(anonymous_key(scaled_term)) {
+                    return true;
+                }
+            }
+        }
+        return operands.into_iter().any(scales_a_term_twice);
+    }
+    term.children().into_iter().any(scales_a_term_twice)
+}
+
+/// `x` if `term` is `?i * x` or `x * ?i` with no parameter in `x`.
+fn scaled_term(term: &Term) -> Option<&Term> {
+    let TermKind::Binary(crate::ast::BinOp::Mul, a, b) = &term.kind else {
+        return None;
+    };
+    fn has_param(t: &Term) -> bool {
+        matches!(t.kind, TermKind::Param(_)) || t.children().into_iter().any(has_param)
+    }
+    match (&a.kind, &b.kind) {
+        (TermKind::Param(_), _) if !has_param(b) => Some(b),
+        (_, TermKind::Param(_)) if !has_param(a) => Some(a),
+        _ => None,
+    }
 }
 
 /// A key equal for terms equal up to the order of commutative operands and the numbering of
