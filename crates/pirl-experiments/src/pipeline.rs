@@ -312,9 +312,9 @@ pub fn oracle_stage(
 
 /// The key of a search stage: every choice of `config`, with its sketch as `sketch_text` (the
 /// text it was parsed from) and as the templates it gives ([`templates_fingerprint`]), the
-/// search's [`pirl_ndps::SEARCH_REVISION`], what the search imitates (`oracle`: the oracle stage's key, or
-/// null for a search without one), and the environment it races in (`env`, by its
-/// [`env_fingerprint`]).
+/// search's [`pirl_ndps::SEARCH_REVISION`], what the search imitates (`oracle`: the oracle
+/// stage's key, or null for a search without one), and the environment it races in (`env`, by
+/// its [`env_fingerprint`]).
 pub fn search_key(
     config: &SearchConfig,
     sketch_text: &str,

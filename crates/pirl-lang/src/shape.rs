@@ -405,7 +405,7 @@ mod tests {
         // An `if` whose branches are both something else does not wrap it.
         let other = expr("if ?0 + ?1 * hd(h1) > 0 then ?2 else ?3 * peek((?4 - h1), -1)");
         assert_eq!(pid.shape().wrapped_in(&other.shape()), None);
-        // Nor does the program itself, or a regeneration inside it.
+        // Nor is a program a branch of itself.
         assert_eq!(grown.shape().wrapped_in(&grown.shape()), None);
     }
 

@@ -25,8 +25,8 @@
 //! `actions @v = 0, 2` (the choices of a variable; default: all the environment has), and
 //! `distinct_terms`: no sum scales one term twice (`?0 * x + ?1 * x`). Such a sum says what
 //! `?0 * x` says, except that its coefficient reaches twice as far within a search's bounds on
-//! θ; a sketch that keeps them (the default, as the paper's PID sketch) has many more
-//! templates.
+//! θ. A sketch keeps them by default, as the paper's PID sketch does (218 templates for
+//! racing's sensors, against 138 with `distinct_terms`).
 
 use crate::ast::SensorRef;
 use crate::error::{ParseError, Pos};

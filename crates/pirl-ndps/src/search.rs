@@ -25,10 +25,11 @@
 //! A program for continuous actions has one expression per action (racing's steering and
 //! throttle), each a template of the sketch fitted to its own column of the oracle's actions:
 //! initialisation combines each output's closest templates, and a neighbour regenerates one
-//! subtree of one output's template (or grows it into a branch of an `if`). "Best" is the [`Objective`]'s: the mean return, or a race's
-//! average lap. A search may also measure every reward in [`Perturbation`]s of its environment,
-//! the objective scoring all their episodes together, so that the program it returns does not
-//! do well only on the one environment it was searched in.
+//! subtree of one output's template (or grows it into a branch of an `if`). "Best" is the
+//! [`Objective`]'s: the mean return, or a race's average lap. A search may also measure every
+//! reward in [`Perturbation`]s of its environment, the objective scoring all their episodes
+//! together, so that the program it returns does not do well only on the one environment it
+//! was searched in.
 
 use crate::distance::Weighting;
 use crate::fit::{distance_on_set, FitError, FitProblem, Fitter};
