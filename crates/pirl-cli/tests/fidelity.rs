@@ -11,7 +11,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
     let out = pirl(&["fidelity", "--json"], "");
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let all: Vec<Value> = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(all.len(), 62);
+    assert_eq!(all.len(), 66);
     let by_name = |name: &str| all.iter().find(|c| c["name"] == name).unwrap();
     // Every race ends as it did in TORCS (finished, crashed or at the cap), but three. pid1
     // drives with TORCS's car to within centimetres for 780 m of Aalborg, then spins out of
@@ -27,7 +27,16 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
     // laps here, as its predecessor did; on CG Speedway, TORCS's car pulls away slower (11
     // against 20 km/h after 2 s, 23 against 53 after 5 s; not yet explained), and the two
     // races part; its CG Speedway program laps
-    // E-Road twice here and leaves it in the third lap, where TORCS's car finishes.
+    // E-Road twice here and leaves it in the third lap, where TORCS's car finishes. Three more
+    // from the programs of the fits that clip a program's outputs as the car does: the NDPS
+    // program of CG Speedway holds 110 km/h at the gearbox's 3rd–4th threshold, where TORCS's
+    // car hunts between the two gears for its whole first straight and ours, 0.5 km/h faster
+    // (its throttle reads TrackPos, 0.01 apart from the grid on), gets out into 4th at the
+    // third change, laps and finishes, where TORCS's car leaves the track in its second lap
+    // (every one of its hand-offs alike); the PROPEL program of CG Speedway, the same at the
+    // 4th–5th threshold on CG track 2 (140 against 167 km/h at 10 s), and on E-Road ours
+    // leaves the track at 1762 m where TORCS's car finishes (ours is the less forgiving in
+    // 20 of its 280 hand-offs).
     let misses = [
         "pid1.aalborg",
         "propel-cg-speedway-1.g-track-1",
@@ -35,6 +44,9 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
         "propel-grow-aalborg.aalborg",
         "propel-grow-aalborg.g-track-1",
         "propel-grow-cg-speedway-1.eroad",
+        "ndps-clip-cg-speedway-1.g-track-1",
+        "propel-clip-cg-speedway-1.g-track-2",
+        "propel-clip-cg-speedway-1.eroad",
     ];
     for c in &all {
         let name = c["name"].as_str().unwrap();
@@ -47,7 +59,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
         .unwrap();
     assert!(paper.abs() <= 0.05, "{paper:+.4}");
     let within = all.iter().filter(|c| c["verdict"]["within"] == true).count();
-    assert!(within >= 43, "{within} of 62 within the fidelity targets");
+    assert!(within >= 44, "{within} of 66 within the fidelity targets");
     // Put in TORCS's car's place every 5 s and driven a second with its answers, ours stays
     // with it wherever the races went: within 8 km/h and 1.5 m at the 90th percentile for
     // every driver (the most, 7.3 km/h, NDPS's CG Speedway program sliding at full lock across
@@ -68,7 +80,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
     // Handed TORCS's car's motion every second of every race and driven on by the race's own
     // driver, ours leaves the track within the next 10 s where TORCS's car does, and stays on
     // where it stays on, in 98% of the hand-offs; and it is seldom kinder than TORCS, staying
-    // on where TORCS's car left (26 of 9062 hand-offs; 39 of the first 8156 while the barriers
+    // on where TORCS's car left (26 of 9866 hand-offs; 39 of the first 8156 while the barriers
     // met the car's side, not its corners, and the verges' grip was the whole car's).
     let (mut count, mut agree, mut torcs_only) = (0, 0, 0);
     for c in &all {
@@ -79,7 +91,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
         torcs_only += n("torcs_only");
         assert_eq!(n("agree") + n("ours_only") + n("torcs_only"), n("count"), "{h}");
     }
-    assert!(count > 9000, "{count} hand-offs");
+    assert!(count > 9800, "{count} hand-offs");
     assert!(agree as f64 >= 0.98 * count as f64, "{agree} of {count} alike");
     assert!(
         torcs_only <= 30,
@@ -103,7 +115,11 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
         assert!(error.abs() <= 0.10, "{name}: {error:+.4}");
     }
     // The NDPS programs of the racing tables lap their training tracks within 5% of TORCS.
-    for name in ["ndps-cg-speedway-1.g-track-1", "ndps-aalborg.aalborg"] {
+    for name in [
+        "ndps-cg-speedway-1.g-track-1",
+        "ndps-aalborg.aalborg",
+        "ndps-clip-aalborg.aalborg",
+    ] {
         assert_eq!(by_name(name)["verdict"]["within"], true, "{name}");
     }
     // Table 3's first races (fault seed 12345, RPM and TrackPos blocked at p = 50%, read as 0

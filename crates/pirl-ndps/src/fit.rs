@@ -3,7 +3,8 @@
 //! Two fitters, as the paper has:
 //! - Bayesian optimisation. For continuous outputs it searches the parameters the template is
 //!   not linear in, each evaluation solving the linear ones (the PID gains) exactly by least
-//!   squares and scoring the summed Euclidean distance to the oracle; for discrete outputs it
+//!   squares and scoring the summed Euclidean distance to the oracle (of the program's outputs
+//!   as the environment clips them); for discrete outputs it
 //!   minimises the (Q-weighted) mismatch count over every parameter.
 //! - MaxSMT (Z3): the θ satisfying the most weight of "the template gives the oracle's action"
 //!   over an evenly spaced subsample of the histories.
@@ -146,6 +147,7 @@ impl Fitter for BayesFitter {
             }
             Labels::Continuous { outputs: oracle } => {
                 let targets = &oracle[problem.output];
+                let range = set.output_range(problem.output);
                 let linear = linear_params(template);
                 let free: Vec<usize> = (0..params).filter(|i| !linear.contains(i)).collect();
                 let mut best_theta = start[..params].to_vec();
@@ -158,9 +160,11 @@ impl Fitter for BayesFitter {
                         theta,
                         &linear,
                         problem.ridge,
+                        range,
                         &mut workspace,
                     );
                     compiled.eval(&set.batch, &theta, &mut workspace, &mut outputs);
+                    clip_outputs(&mut outputs, range);
                     let d = continuous_distance(&[&outputs], &[targets], &[1.0]);
                     if d < best {
                         best = d;
@@ -277,7 +281,16 @@ pub(crate) fn distance_on_set(problem: &FitProblem<'_>, theta: &[f64]) -> Result
     Ok(match &set.labels {
         Labels::Discrete { .. } => discrete_distance(&outputs, &set.labels, problem.weighting),
         Labels::Continuous { outputs: oracle } => {
+            clip_outputs(&mut outputs, set.output_range(problem.output));
             continuous_distance(&[&outputs], &[&oracle[problem.output]], &[1.0])
         }
     })
+}
+
+/// A continuous output's values as the environment takes them: clipped to its range, if the
+/// set knows one.
+fn clip_outputs(outputs: &mut [f64], range: Option<(f64, f64)>) {
+    if let Some((low, high)) = range {
+        outputs.iter_mut().for_each(|o| *o = o.clamp(low, high));
+    }
 }

@@ -72,6 +72,8 @@ pub struct LabelledHistories {
     pub labels: Labels,
     kept: Vec<History>,
     capacity: usize,
+    /// Per continuous output, the range the environment clips it to (empty: none known).
+    ranges: Vec<(f64, f64)>,
 }
 
 impl LabelledHistories {
@@ -79,26 +81,61 @@ impl LabelledHistories {
     pub fn new(spec: &dyn EnvFactory, window: usize, capacity: usize) -> Self {
         let env = spec.make();
         let sensors = env.observation_space().dim();
-        let labels = match env.action_space() {
-            ActionSpace::Discrete { names } => Labels::Discrete {
-                actions: Vec::new(),
-                q: None,
-                n: names.len(),
-            },
-            ActionSpace::Continuous(space) => Labels::Continuous {
-                outputs: vec![Vec::new(); space.dim()],
-            },
+        let (labels, ranges) = match env.action_space() {
+            ActionSpace::Discrete { names } => (
+                Labels::Discrete {
+                    actions: Vec::new(),
+                    q: None,
+                    n: names.len(),
+                },
+                Vec::new(),
+            ),
+            ActionSpace::Continuous(space) => (
+                Labels::Continuous {
+                    outputs: vec![Vec::new(); space.dim()],
+                },
+                space
+                    .low()
+                    .iter()
+                    .copied()
+                    .zip(space.high().iter().copied())
+                    .collect(),
+            ),
         };
         Self {
             batch: HistoryBatch::new(sensors, window),
             labels,
             kept: Vec::new(),
             capacity: capacity.max(1),
+            ranges,
         }
     }
 
+    /// The same set, its continuous outputs clipped by the environment to `ranges` (low,
+    /// high; one per output), as a set made by [`LabelledHistories::new`] knows from the
+    /// environment's action space. A program's output beyond its range acts as the range's
+    /// end, so fits compare the actions the environment takes. `None` if the count is not
+    /// the labels' outputs' or a range is empty.
+    pub fn with_output_ranges(mut self, ranges: Vec<(f64, f64)>) -> Option<Self> {
+        let outputs = match &self.labels {
+            Labels::Continuous { outputs } => outputs.len(),
+            Labels::Discrete { .. } => 0,
+        };
+        if ranges.len() != outputs || !ranges.iter().all(|(low, high)| low < high) {
+            return None;
+        }
+        self.ranges = ranges;
+        Some(self)
+    }
+
+    /// The range the environment clips continuous output `output` to, if the set knows it.
+    pub fn output_range(&self, output: usize) -> Option<(f64, f64)> {
+        self.ranges.get(output).copied()
+    }
+
     /// A set of given histories and labels (one label per history), for labels that come from
-    /// elsewhere than an oracle; `None` if the counts or shapes disagree.
+    /// elsewhere than an oracle, its outputs unclipped ([`LabelledHistories::with_output_ranges`]
+    /// clips them); `None` if the counts or shapes disagree.
     pub fn from_labelled(histories: Vec<History>, labels: Labels, capacity: usize) -> Option<Self> {
         let first = histories.first()?;
         let (sensors, window) = (first.sensors(), first.window());
@@ -119,6 +156,7 @@ impl LabelledHistories {
             labels,
             kept: histories,
             capacity: capacity.max(1),
+            ranges: Vec::new(),
         };
         set.trim();
         set.rebuild();

@@ -47,5 +47,6 @@ pub use search::{Candidate, Found, Iteration, Part, Perturbation, SearchConfig, 
 /// The search's revision: raised whenever a change to the search makes it answer differently
 /// on the same configuration, oracle and environment, so that a stage kept on disk from an
 /// earlier revision (whose key holds this) is searched again rather than reused. Revision 2:
-/// a neighbour may grow the current template into a branch of an `if`.
-pub const SEARCH_REVISION: u32 = 2;
+/// a neighbour may grow the current template into a branch of an `if`. Revision 3: fits of a
+/// continuous output compare the program's outputs as the environment clips them.
+pub const SEARCH_REVISION: u32 = 3;

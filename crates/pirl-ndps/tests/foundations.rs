@@ -61,10 +61,56 @@ fn least_squares_recovers_planted_gains_exactly() {
         &start,
         &linear_params(&pid),
         0.0,
+        None,
         &mut workspace,
     );
     for (got, want) in fitted.iter().zip(planted) {
         assert!((got - want).abs() < 1e-8, "{fitted:?}");
+    }
+}
+
+#[test]
+fn least_squares_recovers_gains_that_saturate_a_clipped_output() {
+    // A proportional controller of gain 4 on a reading in -1..1, clipped to -1..1 as an
+    // environment clips it: half the labels sit at an end of the range.
+    let names = vec!["TrackPos".to_string()];
+    let p = template("?0 * peek(h_TrackPos, -1) + ?1");
+    let compiled = CompiledExpr::new(&p, &names, 5).unwrap();
+    let mut rng = SplitMix64::new(3);
+    let histories: Vec<History> = (0..400)
+        .map(|_| {
+            let mut h = History::new(1, 5);
+            h.reset(&[rng.next_f64() * 2.0 - 1.0]);
+            h
+        })
+        .collect();
+    let batch = HistoryBatch::from_histories(1, 5, &histories);
+    let planted = [4.0, 0.2];
+    let mut workspace = Workspace::new();
+    let mut targets = vec![0.0; batch.len()];
+    compiled.eval(&batch, &planted, &mut workspace, &mut targets);
+    let saturated = targets.iter().filter(|t| t.abs() >= 1.0).count();
+    assert!(saturated > 150, "{saturated} of 400 labels saturate");
+    targets.iter_mut().for_each(|t| *t = t.clamp(-1.0, 1.0));
+    let fit = |range| {
+        least_squares(
+            &compiled,
+            &batch,
+            &targets,
+            &[0.0, 0.0],
+            &[0, 1],
+            0.0,
+            range,
+            &mut Workspace::new(),
+        )
+    };
+    // Unclipped, the saturated labels pull the gain down to what fits a straight line through
+    // the clipped ones.
+    let unclipped = fit(None);
+    assert!(unclipped[0] < 2.0, "{unclipped:?}");
+    let clipped = fit(Some((-1.0, 1.0)));
+    for (got, want) in clipped.iter().zip(planted) {
+        assert!((got - want).abs() < 1e-8, "{clipped:?}");
     }
 }
 
@@ -126,9 +172,32 @@ fn outputs_of(expr: &pirl_lang::Expr, histories: &[History], theta: &[f64]) -> V
     out
 }
 
+/// Bayesian optimisation of a PID template over TrackPos and RPM whose parameter 1 is its
+/// target (searched in -1..1) and whose others are gains (in -100..100), from zeros.
+fn fit_gains_and_target(pid: &pirl_lang::Expr, set: &LabelledHistories) -> pirl_ndps::Fit {
+    let names = ["TrackPos".to_string(), "RPM".to_string()];
+    let params = pid.param_count();
+    let mut low = vec![-100.0; params];
+    let mut high = vec![100.0; params];
+    (low[1], high[1]) = (-1.0, 1.0);
+    let problem = FitProblem {
+        template: pid,
+        sensors: &names,
+        set,
+        start: &vec![0.0; params],
+        low: &low,
+        high: &high,
+        bound: 100.0,
+        output: 0,
+        weighting: Weighting::Uniform,
+        ridge: 0.0,
+        seed: 0,
+    };
+    BayesFitter(BayesConfig::default()).fit(&problem).unwrap()
+}
+
 #[test]
 fn bayesian_optimisation_with_least_squares_recovers_a_planted_pid_controller() {
-    let names = vec!["TrackPos".to_string(), "RPM".to_string()];
     let pid = template(
         "?0 * peek((?1 - h_RPM), -1) + ?2 * fold(+, (?1 - h_RPM)) + ?3 * (peek(h_RPM, -2) - peek(h_RPM, -1))",
     );
@@ -138,26 +207,50 @@ fn bayesian_optimisation_with_least_squares_recovers_a_planted_pid_controller() 
         outputs: vec![outputs_of(&pid, &histories, &planted)],
     };
     let set = LabelledHistories::from_labelled(histories, labels, 10_000).unwrap();
-    let problem = FitProblem {
-        template: &pid,
-        sensors: &names,
-        set: &set,
-        start: &[0.0, 0.0, 0.0, 0.0],
-        low: &[-100.0, -1.0, -100.0, -100.0],
-        high: &[100.0, 1.0, 100.0, 100.0],
-        bound: 100.0,
-        output: 0,
-        weighting: Weighting::Uniform,
-        ridge: 0.0,
-        seed: 0,
-    };
-    let found = BayesFitter(BayesConfig::default()).fit(&problem).unwrap();
+    let found = fit_gains_and_target(&pid, &set);
     // Only the target is searched; the gains follow exactly from it.
     assert!((found.theta[1] - 0.44).abs() < 1e-3, "{found:?}");
     for (got, want) in found.theta.iter().zip(planted) {
         assert!((got - want).abs() < 0.05 * want.abs().max(1.0), "{found:?}");
     }
     assert!(found.distance / 400.0 < 1e-2, "{found:?}");
+}
+
+#[test]
+fn a_pid_controller_that_saturates_its_clipped_output_is_recovered() {
+    let pid = template("?0 * peek((?1 - h_RPM), -1) + ?2 * (peek(h_RPM, -2) - peek(h_RPM, -1))");
+    let histories = random_histories(400, 6);
+    let planted = [6.0, 0.5, 20.0];
+    let clipped: Vec<f64> = outputs_of(&pid, &histories, &planted)
+        .iter()
+        .map(|o| o.clamp(-1.0, 1.0))
+        .collect();
+    assert!(clipped.iter().filter(|o| o.abs() == 1.0).count() > 100);
+    let labels = Labels::Continuous {
+        outputs: vec![clipped],
+    };
+    let set = LabelledHistories::from_labelled(histories, labels, 10_000)
+        .unwrap()
+        .with_output_ranges(vec![(-1.0, 1.0)])
+        .unwrap();
+    assert_eq!(set.output_range(0), Some((-1.0, 1.0)));
+    let found = fit_gains_and_target(&pid, &set);
+    for (got, want) in found.theta.iter().zip(planted) {
+        assert!((got - want).abs() < 0.05 * want.abs(), "{found:?}");
+    }
+    assert!(found.distance / 400.0 < 1e-2, "{found:?}");
+    // A range must be one per output, and not empty.
+    assert!(set.clone().with_output_ranges(vec![(1.0, -1.0)]).is_none());
+    assert!(set.with_output_ranges(Vec::new()).is_none());
+}
+
+#[test]
+fn a_set_for_an_environment_knows_its_continuous_action_ranges() {
+    let spec = EnvSpec::new("Pendulum-v1", &EnvOptions::default()).unwrap();
+    let set = LabelledHistories::new(&spec, 5, 100);
+    assert_eq!(set.output_range(0), Some((-2.0, 2.0)));
+    let cartpole = EnvSpec::new("CartPole-v1", &EnvOptions::default()).unwrap();
+    assert_eq!(LabelledHistories::new(&cartpole, 5, 100).output_range(0), None);
 }
 
 /// A rule `if 0.3 - hd(h_TrackPos) > 0 then 1 else 0` as a template, and a set labelled by it.
