@@ -96,9 +96,10 @@ const AT_THE_END: f64 = 0.01;
 /// When the environment clips the output to `range`, a program asking for more than the end
 /// of the range gets the end, and so matches an oracle at that end however far beyond it
 /// asks: a PID controller whose gains saturate it at large errors, as a swing-up's must. Such
-/// histories are left out and the gains solved again (a few times, as the fit moves which
-/// histories saturate), and the fit with the least clipped distance to the targets is
-/// returned; the first, over every history, is among those compared.
+/// histories are left out and the gains solved again (up to 16 times, as the
+/// fit moves which histories saturate), and the fit with the least clipped distance to the
+/// targets is returned; the first, over every history, is among those compared, so leaving
+/// histories out never makes the fit worse.
 ///
 /// # Panics
 /// If `targets.len() != batch.len()` or `theta` is shorter than the template's parameters.
@@ -140,7 +141,13 @@ pub fn least_squares(
         .solve(&active, ridge)
         .unwrap_or_else(|| vec![0.0; linear.len()]);
     if let Some((low, high)) = range {
-        let near = AT_THE_END * (high - low);
+        // An unbounded range has no end to come near: only outputs beyond a finite end clip.
+        let width = high - low;
+        let near = if width.is_finite() {
+            AT_THE_END * width
+        } else {
+            0.0
+        };
         let mut best = design.clipped_distance(&gains, low, high);
         let mut current = gains.clone();
         for _ in 0..CENSORING_ROUNDS {

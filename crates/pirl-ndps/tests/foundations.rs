@@ -87,16 +87,15 @@ fn least_squares_recovers_gains_that_saturate_a_clipped_output() {
     let batch = HistoryBatch::from_histories(1, 5, &histories);
     let planted = [4.0, 0.2];
     let mut workspace = Workspace::new();
-    let mut targets = vec![0.0; batch.len()];
-    compiled.eval(&batch, &planted, &mut workspace, &mut targets);
-    let saturated = targets.iter().filter(|t| t.abs() >= 1.0).count();
+    let mut outputs = vec![0.0; batch.len()];
+    compiled.eval(&batch, &planted, &mut workspace, &mut outputs);
+    let saturated = outputs.iter().filter(|t| t.abs() >= 1.0).count();
     assert!(saturated > 150, "{saturated} of 400 labels saturate");
-    targets.iter_mut().for_each(|t| *t = t.clamp(-1.0, 1.0));
-    let fit = |range| {
+    let fit = |targets: &[f64], range| {
         least_squares(
             &compiled,
             &batch,
-            &targets,
+            targets,
             &[0.0, 0.0],
             &[0, 1],
             0.0,
@@ -104,13 +103,20 @@ fn least_squares_recovers_gains_that_saturate_a_clipped_output() {
             &mut Workspace::new(),
         )
     };
+    let clipped: Vec<f64> = outputs.iter().map(|t| t.clamp(-1.0, 1.0)).collect();
     // Unclipped, the saturated labels pull the gain down to what fits a straight line through
     // the clipped ones.
-    let unclipped = fit(None);
+    let unclipped = fit(&clipped, None);
     assert!(unclipped[0] < 2.0, "{unclipped:?}");
-    let clipped = fit(Some((-1.0, 1.0)));
-    for (got, want) in clipped.iter().zip(planted) {
-        assert!((got - want).abs() < 1e-8, "{clipped:?}");
+    let fitted = fit(&clipped, Some((-1.0, 1.0)));
+    for (got, want) in fitted.iter().zip(planted) {
+        assert!((got - want).abs() < 1e-8, "{fitted:?}");
+    }
+    // A range open above clips only below, and no label comes near its top.
+    let floored: Vec<f64> = outputs.iter().map(|t| t.max(0.0)).collect();
+    let fitted = fit(&floored, Some((0.0, f64::INFINITY)));
+    for (got, want) in fitted.iter().zip(planted) {
+        assert!((got - want).abs() < 1e-8, "{fitted:?}");
     }
 }
 
