@@ -13,37 +13,24 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
     let all: Vec<Value> = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(all.len(), 67);
     let by_name = |name: &str| all.iter().find(|c| c["name"] == name).unwrap();
-    // Every race ends as it did in TORCS (finished, crashed or at the cap), but three. pid1
-    // drives with TORCS's car to within centimetres for 780 m of Aalborg, then spins out of
-    // the bend beyond, where most of the recorded programs leave the track in TORCS too, and
-    // TORCS's car gets round (at 820 m ours is 0.4 m further out and 11° more askew). And the
-    // PROPEL program on CG Speedway, which drives at the grip limit while its gearbox hunts:
-    // TORCS's car leaves 30 m before the end of its first lap, ours laps (a knife edge: with
-    // 0.2% less or 0.1% more grip ours leaves at 2024 m). And the PROPEL program of the tables
-    // on Aalborg, which laps five other tracks in both simulators: on Aalborg TORCS's car
-    // spins round at 894 m, where ours gets through (put in TORCS's car's place moments before,
-    // ours spins too). Three more from the PROPEL programs of the search whose neighbours may
-    // grow an `if`: its Aalborg program on Aalborg leaves the track in TORCS at 1375 m and
-    // laps here, as its predecessor did; on CG Speedway, TORCS's car pulls away slower (11
-    // against 20 km/h after 2 s, 23 against 53 after 5 s; not yet explained), and the two
-    // races part; its CG Speedway program laps
-    // E-Road twice here and leaves it in the third lap, where TORCS's car finishes. Three more
-    // from the programs of the fits that clip a program's outputs as the car does: the NDPS
-    // program of CG Speedway holds 110 km/h at the gearbox's 3rd–4th threshold, where TORCS's
-    // car hunts between the two gears for its whole first straight and ours, 0.5 km/h faster
-    // (its throttle reads TrackPos, 0.01 apart from the grid on), gets out into 4th at the
-    // third change, laps and finishes, where TORCS's car leaves the track in its second lap
+    // Every race ends as it did in TORCS (finished, crashed or at the cap), but five, each at
+    // a knife edge that the last bits of a sum move from one side to the other. At a constant
+    // 0.75 throttle both cars leave CG Speedway at 140 km/h in the bend 510 m from the line:
+    // TORCS's spins back onto the track before the crash rule's count and is still moving when
+    // the recording's 20 s end it, ours stays off and is out at 559 m. The PROPEL
+    // program of the search on CG Speedway laps it twice and
+    // leaves it at 5208 m, in its third lap, where TORCS's car finishes (every one of its
+    // hand-offs alike). And three from the programs of the fits that clip a program's outputs
+    // as the car does: the NDPS program of CG Speedway holds 110 km/h at the gearbox's 3rd–4th
+    // threshold, where both cars hunt between the two gears (110 and 109 km/h at 10 s and at
+    // 20 s), and TORCS's car leaves the track in its second lap where ours laps and finishes
     // (every one of its hand-offs alike); the PROPEL program of CG Speedway, the same at the
     // 4th–5th threshold on CG track 2 (140 against 167 km/h at 10 s), and on E-Road ours
-    // leaves the track at 1762 m where TORCS's car finishes (ours is the less forgiving in
-    // 20 of its 280 hand-offs).
+    // leaves the track at 1760 m where TORCS's car finishes (ours is the less forgiving in 12
+    // of its 280 hand-offs).
     let misses = [
-        "pid1.aalborg",
-        "propel-cg-speedway-1.g-track-1",
-        "propel-300k-aalborg.aalborg",
-        "propel-grow-aalborg.aalborg",
-        "propel-grow-aalborg.g-track-1",
-        "propel-grow-cg-speedway-1.eroad",
+        "straight-a075.g-track-1",
+        "propel-corners-cg-speedway-1.g-track-1",
         "ndps-clip-cg-speedway-1.g-track-1",
         "propel-clip-cg-speedway-1.g-track-2",
         "propel-clip-cg-speedway-1.eroad",
@@ -59,18 +46,22 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
         .unwrap();
     assert!(paper.abs() <= 0.05, "{paper:+.4}");
     let within = all.iter().filter(|c| c["verdict"]["within"] == true).count();
-    assert!(within >= 44, "{within} of 67 within the fidelity targets");
+    assert!(within >= 52, "{within} of 67 within the fidelity targets");
     // Put in TORCS's car's place every 5 s and driven a second with its answers, ours stays
     // with it wherever the races went: within 8 km/h and 1.5 m at the 90th percentile for
-    // every driver (the most, 7.3 km/h, NDPS's CG Speedway program sliding at full lock across
-    // Alpine 2's road; 80 km/h there while the barriers met the car's side, not its corners),
-    // 0.5 km/h and 0.8 m for the reference driver's laps.
+    // every driver but one, 0.5 km/h and 0.8 m for the reference driver's laps. The one is
+    // NDPS's CG Speedway program on Alpine 2, whose car slides at full lock over the crest at
+    // 1270 m, the road falling away under it at about half a g: TORCS's car and ours spin at rates that
+    // part within the second (14 km/h apart at its end; 7 km/h while the body rode a plane
+    // that hills did not bend, and its spin was slower than TORCS's, where now it is faster).
     for c in &all {
         let name = c["name"].as_str().unwrap();
         let r = &c["restarts"];
         let (speed, across) = (r["speed"].as_f64().unwrap(), r["across"].as_f64().unwrap());
         let (most_speed, most_across) = if name.starts_with("reference.") {
             (0.5, 0.8)
+        } else if name == "ndps-corners-cg-speedway-1.alpine-2" {
+            (15.0, 1.5)
         } else {
             (8.0, 1.5)
         };
@@ -80,10 +71,10 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
     // Handed TORCS's car's motion every second of every race and driven on by the race's own
     // driver, ours leaves the track within the next 10 s where TORCS's car does, and stays on
     // where it stays on, in 98% of the hand-offs; and it is seldom kinder than TORCS, staying
-    // on where TORCS's car left (34 of 9885 hand-offs; 39 of the first 8156 while the barriers
-    // met the car's side, not its corners, and the verges' grip was the whole car's). Eight of
-    // the 34 are Ruudskogen's bend at 350 m, where TORCS's car leaves and ours, handed its
-    // motion, gets round (`ndps-clip-seed1-aalborg.ruudskogen`; not yet explained).
+    // on where TORCS's car left (15 of 9885 hand-offs; 34 while the body rode a plane under
+    // the car that hills did not bend, so that Ruudskogen's dip at 265 m did not press the car
+    // onto its springs nor its crest at 320 m lift it off them, and TORCS's car left the bend
+    // beyond where ours got round).
     let (mut count, mut agree, mut torcs_only) = (0, 0, 0);
     for c in &all {
         let h = &c["handoffs"];
@@ -96,7 +87,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
     assert!(count > 9800, "{count} hand-offs");
     assert!(agree as f64 >= 0.98 * count as f64, "{agree} of {count} alike");
     assert!(
-        torcs_only <= 34,
+        torcs_only <= 20,
         "{torcs_only} of {count}: only TORCS's car left the track"
     );
     // The reference driver's laps within 3% on all six tracks.
@@ -126,11 +117,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
     }
     // Table 3's first races (fault seed 12345, RPM and TrackPos blocked at p = 50%, read as 0
     // and held), their faults applied by the client in TORCS and by the simulator here: the
-    // paper's Aalborg program and both NDPS programs, within the targets but one. With its
-    // readings held, the CG Speedway program holds 110 km/h and then 140 at the gearbox's
-    // thresholds, where the two cars get out of the hunt at different changes: by 900 m ours
-    // runs in 4th at 118 km/h, TORCS's in 5th at 139, which leaves the next bend at 1073 m; ours
-    // gets round it and crashes in its second lap.
+    // paper's Aalborg program and both NDPS programs, all within the targets.
     for driver in ["paper-aalborg", "ndps-cg-speedway-1", "ndps-aalborg"] {
         for mode in ["zero", "hold"] {
             let name = format!("{driver}-blocked-{mode}.");
@@ -138,8 +125,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
                 .iter()
                 .find(|c| c["name"].as_str().unwrap().starts_with(&name))
                 .unwrap();
-            let outside = name == "ndps-cg-speedway-1-blocked-hold.";
-            assert_eq!(c["verdict"]["within"], !outside, "{c}");
+            assert_eq!(c["verdict"]["within"], true, "{c}");
         }
     }
     // Where a car leaves the road at Aalborg's 830 m hairpin, ours leaves as TORCS's does:

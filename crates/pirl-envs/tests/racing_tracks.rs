@@ -468,3 +468,51 @@ fn a_barriers_normal_is_square_to_the_chord_of_its_verge_span_by_span() {
         );
     }
 }
+
+#[test]
+fn the_road_is_as_high_as_torcs_builds_it_across_the_road_a_kerb_and_the_verges() {
+    // A straight 100 m long and 10 m wide, banked so that its left edge stands 1 m above its
+    // right and rising 2 m along; a kerb 1 m wide on the left that rises 0.1 m to its outer
+    // edge, a verge beyond it that carries on the banking (`tangent`), and on the right a verge
+    // that lies level (TORCS's default). TORCS's `RtTrackHeightL`: the right edge's height, the
+    // banking's rise across, a kerb's ramp, and a side at the height of the edge it starts from.
+    let text = r#"<params name="banked">
+  <section name="Main Track">
+    <attnum name="width" unit="m" val="10"/>
+    <section name="Left Side"><attnum name="width" unit="m" val="4"/><attstr name="banking type" val="tangent"/></section>
+    <section name="Right Side"><attnum name="width" unit="m" val="4"/></section>
+    <section name="Left Border"><attnum name="width" unit="m" val="1"/><attstr name="style" val="curb"/><attnum name="height" unit="m" val="0.1"/></section>
+    <section name="Track Segments">
+      <section name="s1"><attstr name="type" val="str"/><attnum name="lg" unit="m" val="100"/>
+        <attstr name="profil" val="linear"/>
+        <attnum name="z start left" unit="m" val="1"/><attnum name="z start right" unit="m" val="0"/>
+        <attnum name="z end left" unit="m" val="3"/><attnum name="z end right" unit="m" val="2"/>
+      </section>
+    </section>
+  </section>
+</params>"#;
+    let top = params::read_text(text, "banked.xml", |_| None).unwrap();
+    let track = Track::from_params(&top, "banked.xml").unwrap();
+    let height = |along: f64, to_middle: f64| track.surface_at(0, along, to_middle).height;
+    let bank = 1.0f64.atan2(10.0).tan();
+    assert!(
+        (height(50.0, -5.0) - 1.0).abs() < 1e-12,
+        "the right edge, halfway up"
+    );
+    assert!((height(50.0, 0.0) - 1.5).abs() < 1e-12, "the centre");
+    assert!((height(50.0, 5.0) - 2.0).abs() < 1e-12, "the left edge");
+    let kerb_top = 2.0 + bank + 0.1f64.atan2(1.0);
+    assert!(
+        (height(50.0, 6.0) - kerb_top).abs() < 1e-12,
+        "the kerb's outer edge"
+    );
+    assert!(
+        (height(50.0, 5.5) - (2.0 + 0.5 * bank + 0.5 * 0.1f64.atan2(1.0))).abs() < 1e-12,
+        "halfway up the kerb"
+    );
+    assert!(
+        (height(50.0, 8.0) - (2.0 + 3.0 * bank)).abs() < 1e-12,
+        "the banked verge"
+    );
+    assert!((height(50.0, -8.0) - 1.0).abs() < 1e-12, "the level verge");
+}

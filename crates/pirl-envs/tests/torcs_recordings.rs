@@ -221,6 +221,59 @@ fn the_road_rises_and_falls_under_the_car_as_in_torcs() {
 }
 
 #[test]
+fn the_body_follows_the_hills_as_in_torcs() {
+    // TORCS moves the body up and down in the world over a road whose heights rise and fall
+    // under it: a dip presses the car onto its springs, a crest lifts it off them. Put in
+    // TORCS's car's motion every second of each reference lap and driven on with the recorded
+    // answers, ours must rise and fall at TORCS's vertical speed and ride as high over the
+    // road, apart from the 4 to 6 mm TORCS's body stands lower on every track, even at rest.
+    let all = recordings(&recordings_dir()).unwrap();
+    for recording in all.iter().filter(|r| r.name.starts_with("reference.")) {
+        let rows = recording.rows().unwrap();
+        let mut race = recording.race().unwrap();
+        let (mut climb, mut height, mut torcs_climb) = (Vec::new(), Vec::new(), 0.0f64);
+        for k in (1..rows.len().saturating_sub(25)).step_by(50) {
+            if rows[k..=k + 25].iter().any(|r| r.readings.track_pos.abs() > 0.9) {
+                continue;
+            }
+            let Some(ours) = Recording::replay_from(&mut race, &rows, k, 25) else {
+                continue;
+            };
+            // From the tenth message on, once the springs have taken up the downforce.
+            for (ours, row) in ours.iter().zip(&rows[k + 1..]).skip(10) {
+                let torcs = &row.readings;
+                climb.push((ours.speed[2] - torcs.speed[2]).abs());
+                height.push(ours.z - torcs.z);
+                torcs_climb = torcs_climb.max(torcs.speed[2].abs());
+            }
+        }
+        let share = |v: &mut Vec<f64>, p: f64| {
+            v.sort_by(f64::total_cmp);
+            v[((v.len() - 1) as f64 * p) as usize]
+        };
+        let bias = share(&mut height, 0.5);
+        let mut height: Vec<f64> = height.iter().map(|h| (h - bias).abs()).collect();
+        let (climb, height) = (share(&mut climb, 0.9), share(&mut height, 0.9));
+        let name = &recording.name;
+        assert!(
+            climb > 0.0 && climb < 0.25,
+            "{name}: vertical speed off by {climb} km/h at 90%"
+        );
+        assert!(
+            (0.003..0.007).contains(&bias),
+            "{name}: {bias} m higher than TORCS's"
+        );
+        assert!(height < 0.003, "{name}: height off by {height} m at 90%");
+        if name.ends_with("ruudskogen") {
+            assert!(
+                torcs_climb > 10.0,
+                "{name}: TORCS's car climbs at most {torcs_climb} km/h"
+            );
+        }
+    }
+}
+
+#[test]
 fn a_restart_puts_the_car_where_the_recording_has_it() {
     // Restarted from a recorded message, the car reads as TORCS's did there, and drives on
     // with the recorded answers from it.

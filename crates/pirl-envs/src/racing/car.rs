@@ -17,9 +17,11 @@
 //! under it does: a wheel on the kerb or the grass as the kerb or the grass.
 //!
 //! Each wheel's load is its suspension's force (`suspension`: TORCS's springs, dampers and
-//! anti-roll bars, and the body's heave, roll and pitch over the road's ripple), so load moves
-//! between the wheels as the body rolls and pitches, and jumps on a rough surface. Gravity
-//! pulls along slopes and across banking; beyond the sides are TORCS's barriers, which the
+//! anti-roll bars, and the body's heave, roll and pitch over the road's heights under the
+//! wheels), so load moves between the wheels as the body rolls and pitches, grows in a dip and
+//! falls away over a crest, and jumps on a rough surface. Gravity pulls down the slope and the
+//! banking of the road under the four wheels, as TORCS takes them from the wheels' heights;
+//! beyond the sides are TORCS's barriers, which the
 //! body meets at its four corners: a corner's speed into a barrier is taken by the barrier's
 //! friction and thrown back by its rebound, and the same impulse turns the car, with damage by
 //! the speed of the impact. The state advances in TORCS's 2 ms substeps.
@@ -573,10 +575,9 @@ pub struct Ground {
     /// Each corner of the body (front right, front left, rear right, rear left) that is
     /// beyond the barrier, with the barrier.
     pub contacts: [Option<BarrierContact>; 4],
-    /// The pull of gravity along the surface (slope and banking), world frame (m/s²).
-    pub gravity: [f64; 2],
-    /// The road's height under each wheel over the road's plane (its ripple), front right,
-    /// front left, rear right, rear left (m).
+    /// The road's height under each wheel (its ripple included), front right, front left, rear
+    /// right, rear left (m): the suspension rides on it, and gravity pulls the car down its
+    /// slope and banking.
     pub road: [f64; 4],
 }
 
@@ -599,7 +600,6 @@ impl Ground {
             friction: [friction; 4],
             rolling: [rolling; 4],
             contacts: [None; 4],
-            gravity: [0.0; 2],
             road: [0.0; 4],
         }
     }
@@ -647,9 +647,9 @@ impl CarState {
         }
     }
 
-    /// Lets the body settle on its suspension over `road` (the road's height under each wheel)
-    /// for `substeps` substeps of `dt`, the car held where it stands, as TORCS does before a
-    /// race with the brakes on.
+    /// Stands the body on `road` (the road's height under each wheel) and lets it settle on
+    /// its suspension for `substeps` substeps of `dt`, the car held where it stands, as TORCS
+    /// does before a race with the brakes on.
     pub fn settle(&mut self, spec: &CarSpec, road: &[f64; 4], substeps: usize, dt: f64) {
         let forces = BodyForces {
             wheels: std::array::from_fn(|k| spec.wheel_position(k)),
@@ -657,6 +657,7 @@ impl CarState {
             downforce: [0.0; 2],
             mass: spec.mass + self.fuel,
         };
+        (self.body, self.rides) = spec.chassis.standing_on(road, &forces.wheels);
         for _ in 0..substeps {
             let loads = spec
                 .chassis
@@ -846,10 +847,12 @@ impl CarState {
             fy += wy;
             torque += -wx * y + wy * x;
         }
-        let (sy, cy) = self.yaw.sin_cos();
+        // Gravity down the road under the wheels, in the car's frame, as TORCS takes the
+        // road's slope and banking from the heights under the four wheels.
+        let [fr, fl, rr, rl] = ground.road;
         let pull = [
-            ground.gravity[0] * cy + ground.gravity[1] * sy,
-            -ground.gravity[0] * sy + ground.gravity[1] * cy,
+            G * (rr + rl - fr - fl) / (2.0 * wheelbase),
+            G * (fr + rr - fl - rl) / (2.0 * track),
         ];
         // Rolling resistance opposes the motion and never reverses it.
         let resisting: f64 = loads.iter().zip(ground.rolling).map(|(l, r)| l.tyre * r).sum();

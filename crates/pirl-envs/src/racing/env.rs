@@ -35,8 +35,6 @@ pub const COUNTDOWN: usize = 49;
 /// How far the grid is behind the start line (m): SCR's `distRaced`, which counts from the
 /// grid as TORCS's does, reads this at the line.
 pub const GRID_BEHIND_LINE: f64 = 5.0;
-/// Standard gravity.
-const G: f64 = 9.80665;
 /// The substeps TORCS runs before the race with the brakes on, in which the car settles on its
 /// suspension (one, then a second's worth).
 const SETTLING_SUBSTEPS: usize = 501;
@@ -372,6 +370,7 @@ impl Racing {
             snapshot.rpm / 10.0,
             snapshot.wheel_spin,
         );
+        self.ride_along();
         self.record = RaceRecord::default();
         // TORCS's clock, 2 ms at a time from the green light, calling the driver as it does.
         self.clock = 0.0;
@@ -579,36 +578,73 @@ impl Racing {
             || eliminated
     }
 
-    /// The surface under each wheel, the barriers the body's corners are into, and the pull
-    /// of the road's slope and banking.
+    /// The surface under each wheel and the road's height there, and the barriers the body's
+    /// corners are into.
     fn ground(&self) -> Ground {
-        let location = self.location;
-        let segment = &self.track.segments[location.segment];
-        let along = self.track.along_segment(&location);
-        // Downhill along the track, and down the banking across it.
-        let slope = self.track.slope_at(&location);
-        let banking = segment.profile.banking(along, segment.length, self.track.width);
-        let (s, c) = location.heading.sin_cos();
-        let (down, across) = (-G * slope, -G * banking.sin());
-        // What is under each wheel: the wheel's place in the track's frame, from the car's
-        // (a wheel stands within 2.5 m of the centre of gravity, where the track's bend is
-        // negligible), and the surface there with its ripple.
-        let (ys, yc) = (self.state.yaw - location.heading).sin_cos();
-        let under: [SurfaceAt; 4] = std::array::from_fn(|k| {
-            let [x, y] = self.car.wheel_position(k);
-            self.track.surface_at(
-                location.segment,
-                along + x * yc - y * ys,
-                location.to_middle + x * ys + y * yc,
-            )
-        });
+        let under = self.under_wheels();
         Ground {
             friction: under.map(|u| u.surface.friction),
             rolling: under.map(|u| u.surface.rolling),
             contacts: self.barrier_contacts(),
-            gravity: [down * c - across * s, down * s + across * c],
-            road: under.map(|u| u.ripple),
+            road: under.map(|u| u.height),
         }
+    }
+
+    /// What is under each wheel: the wheel's place on the track, found from the car's segment
+    /// as TORCS finds it, and the surface there with the road's height. (A wheel found in none
+    /// of the segments near, which a wheel 2.5 m from the centre of gravity always is in, would
+    /// be taken where the car's segment runs on beyond its end.)
+    fn under_wheels(&self) -> [SurfaceAt; 4] {
+        let location = self.location;
+        let (s, c) = self.state.yaw.sin_cos();
+        let [px, py] = self.state.position;
+        let (ys, yc) = (self.state.yaw - location.heading).sin_cos();
+        let along = self.track.along_segment(&location);
+        std::array::from_fn(|k| {
+            let [x, y] = self.car.wheel_position(k);
+            let wheel = [px + x * c - y * s, py + x * s + y * c];
+            match self.track.locate_beside(wheel, location.segment) {
+                Some(at) => self
+                    .track
+                    .surface_at(at.segment, self.track.along_segment(&at), at.to_middle),
+                None => self.track.surface_at(
+                    location.segment,
+                    along + x * yc - y * ys,
+                    location.to_middle + x * ys + y * yc,
+                ),
+            }
+        })
+    }
+
+    /// Sets the body rising or falling, pitching and rolling as the road under the wheels does
+    /// under the car moving at its velocity (the road's own heights, without the ripple its
+    /// springs take up), as it would be after driving there: a car put in motion over a hill
+    /// follows the road rather than flying off it or into it.
+    fn ride_along(&mut self) {
+        let wheels: [[f64; 2]; 4] = std::array::from_fn(|k| self.car.wheel_position(k));
+        let road = |race: &Self| {
+            let (body, _) = race
+                .car
+                .chassis
+                .standing_on(&race.under_wheels().map(|u| u.height - u.ripple), &wheels);
+            body
+        };
+        let now = road(self);
+        let (position, yaw, location) = (self.state.position, self.state.yaw, self.location);
+        let (s, c) = yaw.sin_cos();
+        let [vx, vy] = self.state.velocity;
+        self.state.position = [
+            position[0] + (vx * c - vy * s) * SUBSTEP,
+            position[1] + (vx * s + vy * c) * SUBSTEP,
+        ];
+        self.state.yaw += self.state.yaw_rate * SUBSTEP;
+        self.location = self.track.locate(self.state.position, location.segment);
+        let next = road(self);
+        (self.state.position, self.state.yaw, self.location) = (position, yaw, location);
+        let body = &mut self.state.body;
+        body.heave = (next.height - now.height) / SUBSTEP;
+        body.pitch_rate = (next.pitch - now.pitch) / SUBSTEP;
+        body.roll_rate = (next.roll - now.roll) / SUBSTEP;
     }
 
     /// The body's corners beyond a barrier, each located on the track as TORCS locates them:
@@ -672,11 +708,19 @@ impl Racing {
         r.race_pos = 1.0;
         // SCR's `rpm` is ten times the engine's speed in rad/s.
         r.rpm = self.state.engine * 10.0;
-        r.speed = [self.state.velocity[0] * 3.6, self.state.velocity[1] * 3.6, 0.0];
+        r.speed = [
+            self.state.velocity[0] * 3.6,
+            self.state.velocity[1] * 3.6,
+            self.state.body.heave * 3.6,
+        ];
         r.wheel_spin = self.state.wheel_spin;
         // Over the road under the centre of gravity, its ripple included, as TORCS measures it.
         let along = self.track.along_segment(&location);
-        r.z = self.state.body.height - self.track.ripple_at(location.segment, along, location.to_middle);
+        r.z = self.state.body.height
+            - self
+                .track
+                .surface_at(location.segment, along, location.to_middle)
+                .height;
         r.focus = [-1.0; 5];
         if r.track_pos.abs() > 1.0 {
             r.track = [-1.0; 19];

@@ -59,6 +59,24 @@ impl Profile {
         centre(self.knots[k]) * (1.0 - u) + centre(self.knots[k + 1]) * u
     }
 
+    /// The road's height `along` metres into a segment `length` long and `to_middle` metres
+    /// left of the centre of a road `width` wide, as TORCS's `RtTrackHeightL` finds it on its
+    /// span: the right edge's height, straight along the span, and from there the banking's
+    /// rise across, the banking's angle itself straight along the span.
+    pub fn height_at(&self, along: f64, length: f64, to_middle: f64, width: f64) -> f64 {
+        let (k, u, _) = self.span(along, length);
+        let ([l0, r0], [l1, r1]) = (self.knots[k], self.knots[k + 1]);
+        let right = r0 * (1.0 - u) + r1 * u;
+        // A span banked alike at both ends (most are) rises across as its ends do, without
+        // the trigonometry of a banking that changes along it.
+        let rise = if l0 - r0 == l1 - r1 {
+            (l0 - r0) / width
+        } else {
+            self.banking(along, length, width).tan()
+        };
+        right + (width / 2.0 + to_middle) * rise
+    }
+
     /// The road's slope (rise per metre) `along` metres into a segment `length` long and
     /// `to_middle` metres left of the centre of a road `width` wide: where the banking
     /// changes, the road rises or falls more towards one edge than at the centre.

@@ -10,8 +10,9 @@
 //! spin follows their grip, and the engine's speed follows the wheels: on a rough surface the
 //! engine speed a driver reads jumps from step to step, as it does in TORCS.
 //!
-//! Heights are measured from the road's plane under the car (its slope and banking act on the
-//! body as gravity's pull along the road), so the road under each wheel is its ripple alone.
+//! Heights are the track's, as TORCS's are: the body moves up and down in the world, and the
+//! road's height under each wheel (its profile, a kerb, the ripple) rises and falls under it as
+//! the car drives on, so a dip presses the car onto its springs and a crest lifts it off them.
 
 use super::params::Section;
 
@@ -203,10 +204,11 @@ impl WheelRide {
     }
 }
 
-/// The body's vertical motion: its height over the road's plane, roll and pitch.
+/// The body's vertical motion in the track's frame, as TORCS moves it: its height, roll and
+/// pitch, over a road whose heights (`Chassis::loads`) rise and fall under it.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Body {
-    /// Height of the centre of gravity over the road's plane (m).
+    /// Height of the centre of gravity (m, the track's heights' frame).
     pub height: f64,
     /// Its speed up (m/s).
     pub heave: f64,
@@ -257,10 +259,34 @@ pub struct BodyForces {
 }
 
 impl Chassis {
-    /// The body standing at its ride height with the wheels carrying their static loads.
+    /// The body standing at its ride height on level ground at height 0, with the wheels
+    /// carrying their static loads.
     pub fn at_rest(&self) -> (Body, [WheelRide; 4]) {
         let body = Body {
             height: self.cg_height + self.suspension[0].ride_height,
+            ..Body::default()
+        };
+        let rides = std::array::from_fn(|k| WheelRide::at_rest(&self.suspension[k / 2]));
+        (body, rides)
+    }
+
+    /// The body standing at its ride height over the plane through `road` (the road's height
+    /// under each wheel, the wheels at `wheels` from the centre of gravity, forward and to the
+    /// left), pitched and rolled with it, the wheels carrying their static loads.
+    pub fn standing_on(&self, road: &[f64; 4], wheels: &[[f64; 2]; 4]) -> (Body, [WheelRide; 4]) {
+        let [fr, fl, rr, rl] = *road;
+        let [[x_fr, y_fr], [x_fl, y_fl], [x_rr, y_rr], [x_rl, y_rl]] = *wheels;
+        // Positive pitch is nose down, positive roll the left side up.
+        let sin_pitch = (rr + rl - fr - fl) / (x_fr + x_fl - x_rr - x_rl);
+        let sin_roll = (fl + rl - fr - rr) / (y_fl + y_rl - y_fr - y_rr);
+        let under = (0..4)
+            .map(|k| road[k] + wheels[k][0] * sin_pitch - wheels[k][1] * sin_roll)
+            .sum::<f64>()
+            / 4.0;
+        let body = Body {
+            height: under + self.cg_height + self.suspension[0].ride_height,
+            pitch: sin_pitch.asin(),
+            roll: sin_roll.asin(),
             ..Body::default()
         };
         let rides = std::array::from_fn(|k| WheelRide::at_rest(&self.suspension[k / 2]));

@@ -75,6 +75,10 @@ pub struct Segment {
     pub surface: Surface,
     /// The surfaces of the left and the right border.
     pub border_surfaces: [Surface; 2],
+    /// For a left and a right border that is a kerb (TORCS's `curb` style), how high it rises
+    /// at its outer edge (its `height`): TORCS ramps a kerb up from the road's edge, and its
+    /// ripple with it. `None` for a flat border.
+    pub kerbs: [Option<f64>; 2],
     /// The surfaces of the left and the right side, the verge beyond the border.
     pub side_surfaces: [Surface; 2],
     /// The barriers beyond the left and the right side.
@@ -122,6 +126,10 @@ pub struct Track {
     pub segments: Vec<Segment>,
     /// The length of the centre line.
     pub length: f64,
+    /// Whether the left and the right verge carry on the road's banking (TORCS's `banking
+    /// type` of a side, `tangent`) rather than lying level from the road's edge (`level`, its
+    /// default).
+    pub verges_banked: [bool; 2],
 }
 
 /// How far beyond its ends a segment still answers for a point (m): more than the largest gap
@@ -160,6 +168,13 @@ impl Ripple {
         }
         self.amplitude * (self.wave_number * across).sin() * (self.wave_number * along).sin()
     }
+
+    /// The ripple on a kerb, `outward` of the way from the road's edge to the kerb's outer
+    /// edge and `along` metres from the start of the span: TORCS's wave along the kerb alone,
+    /// growing from nothing at the road's edge.
+    pub fn along_kerb(&self, outward: f64, along: f64) -> f64 {
+        self.amplitude * (self.wave_number * along).sin() * outward
+    }
 }
 
 /// What a surface is, for a car on it (TORCS's `tTrackSurface`).
@@ -173,13 +188,16 @@ pub struct Surface {
     pub ripple: Ripple,
 }
 
-/// The surface at a point, and the height of its ripple there.
+/// The surface at a point, and the road's height there.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SurfaceAt {
     /// The surface.
     pub surface: Surface,
     /// Its ripple's height at the point (m).
     pub ripple: f64,
+    /// The road's height at the point (m, in the track's frame), as TORCS's `RtTrackHeightL`
+    /// gives it: the profile's, a kerb's rise and the ripple included.
+    pub height: f64,
 }
 
 /// A barrier whose surface the track does not describe: TORCS's defaults.
@@ -270,6 +288,20 @@ impl Track {
         let mut surface = main.string("surface").map_or(asphalt, |n| surfaces.of_surface(n));
         let mut side_surfaces = side_sections.map(|name| side_surface(main.section(name), verge));
         let mut border_surfaces = border_sections.map(|name| side_surface(main.section(name), verge));
+        // A border's style and height carry on from segment to segment until one gives its own,
+        // from the main track's, as TORCS's `addSides` reads them.
+        let kerb_of = |section: Option<&Section>, (curb, height): (bool, f64)| {
+            let curb = section
+                .and_then(|s| s.string("style"))
+                .map_or(curb, |style| style == "curb");
+            (curb, section.and_then(|s| s.number("height")).unwrap_or(height))
+        };
+        let mut kerb_styles = border_sections.map(|name| kerb_of(main.section(name), (false, 0.0)));
+        let verges_banked = side_sections.map(|name| {
+            main.section(name)
+                .and_then(|s| s.string("banking type"))
+                .is_some_and(|t| t != "level")
+        });
         let global_step = main.number("profil steps length").unwrap_or(0.0);
         let mut elevation = Elevation::default();
         let mut segments = Vec::new();
@@ -293,11 +325,13 @@ impl Track {
             for k in 0..2 {
                 side_surfaces[k] = side_surface(section.section(side_sections[k]), side_surfaces[k]);
                 border_surfaces[k] = side_surface(section.section(border_sections[k]), border_surfaces[k]);
+                kerb_styles[k] = kerb_of(section.section(border_sections[k]), kerb_styles[k]);
             }
             barriers = [
                 barrier(section.section("Left Barrier"), barriers[0]),
                 barrier(section.section("Right Barrier"), barriers[1]),
             ];
+            let kerbs = kerb_styles.map(|(curb, height)| curb.then_some(height));
             let kind = section.string("type").ok_or_else(|| at("has no `type`"))?;
             // The pieces of this TORCS segment: shape, length, end heading, end point.
             let mut pieces: Vec<(SegmentShape, f64, f64, [f64; 2])> = Vec::new();
@@ -398,6 +432,7 @@ impl Track {
                     borders,
                     surface,
                     border_surfaces,
+                    kerbs,
                     side_surfaces,
                     barriers,
                     bound: ([0.0, 0.0], 0.0),
@@ -415,6 +450,7 @@ impl Track {
             width,
             segments,
             length: start,
+            verges_banked,
         };
         for i in 0..track.segments.len() {
             track.segments[i].bound = track.bounding_circle(i);
@@ -515,9 +551,33 @@ impl Track {
         let piece = &self.segments[segment];
         let (surface, across) = self.band_at(piece, along, to_middle);
         let in_span = piece.profile.into_span(along, piece.length);
+        let half = self.width / 2.0;
+        let edge = to_middle.clamp(-half, half);
+        let mut height = piece.profile.height_at(along, piece.length, edge, self.width);
+        let beyond = to_middle.abs() - half;
+        let ripple = if beyond > 0.0 {
+            let side = usize::from(to_middle < 0.0);
+            if self.verges_banked[side] {
+                let bank = piece.profile.banking(along, piece.length, self.width);
+                height += (to_middle - edge) * bank.tan();
+            }
+            let border = piece.borders[side];
+            match piece.kerbs[side] {
+                // TORCS's kerb: a ramp up to its height at the outer edge, its ripple a wave
+                // along that grows with the ramp.
+                Some(kerb) if beyond <= border => {
+                    height += beyond * kerb.atan2(border);
+                    surface.ripple.along_kerb(beyond / border, in_span)
+                }
+                _ => surface.ripple.height(across, in_span),
+            }
+        } else {
+            surface.ripple.height(across, in_span)
+        };
         SurfaceAt {
             surface,
-            ripple: surface.ripple.height(across, in_span),
+            ripple,
+            height: height + ripple,
         }
     }
 
@@ -613,6 +673,18 @@ impl Track {
             .into_iter()
             .filter_map(|offset| self.project((hint + offset) % n, p))
             .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(location, _)| location)
+    }
+
+    /// Where `p` is, for a point within a segment or two of segment `hint` (a wheel of a car
+    /// located in `hint`): in the first of `hint`, the segment after it, the one before, and
+    /// the next ones out, whose length it falls within, as TORCS finds the segment under a
+    /// wheel by walking from the car's. `None` if it falls within none of them.
+    pub fn locate_beside(&self, p: [f64; 2], hint: usize) -> Option<Location> {
+        let n = self.segments.len();
+        [0, 1, n.saturating_sub(1), 2, n.saturating_sub(2)]
+            .into_iter()
+            .find_map(|offset| self.project((hint + offset) % n, p))
             .map(|(location, _)| location)
     }
 
