@@ -11,7 +11,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
     let out = pirl(&["fidelity", "--json"], "");
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let all: Vec<Value> = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(all.len(), 67);
+    assert_eq!(all.len(), 71);
     let by_name = |name: &str| all.iter().find(|c| c["name"] == name).unwrap();
     // Every race ends as it did in TORCS (finished, crashed or at the cap), but five, each at
     // a knife edge that the last bits of a sum move from one side to the other. At a constant
@@ -46,7 +46,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
         .unwrap();
     assert!(paper.abs() <= 0.05, "{paper:+.4}");
     let within = all.iter().filter(|c| c["verdict"]["within"] == true).count();
-    assert!(within >= 52, "{within} of 67 within the fidelity targets");
+    assert!(within >= 55, "{within} of 71 within the fidelity targets");
     // Put in TORCS's car's place every 5 s and driven a second with its answers, ours stays
     // with it wherever the races went: within 8 km/h and 1.5 m at the 90th percentile for
     // every driver but one, 0.5 km/h and 0.8 m for the reference driver's laps. The one is
@@ -71,10 +71,10 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
     // Handed TORCS's car's motion every second of every race and driven on by the race's own
     // driver, ours leaves the track within the next 10 s where TORCS's car does, and stays on
     // where it stays on, in 98% of the hand-offs; and it is seldom kinder than TORCS, staying
-    // on where TORCS's car left (15 of 9885 hand-offs; 34 while the body rode a plane under
-    // the car that hills did not bend, so that Ruudskogen's dip at 265 m did not press the car
-    // onto its springs nor its crest at 320 m lift it off them, and TORCS's car left the bend
-    // beyond where ours got round).
+    // on where TORCS's car left (15 of 10426 hand-offs; 34 of the first 9885 while the body
+    // rode a plane under the car that hills did not bend, so that Ruudskogen's dip at 265 m did
+    // not press the car onto its springs nor its crest at 320 m lift it off them, and TORCS's
+    // car left the bend beyond where ours got round).
     let (mut count, mut agree, mut torcs_only) = (0, 0, 0);
     for c in &all {
         let h = &c["handoffs"];
@@ -84,7 +84,7 @@ fn every_race_ends_as_torcss_and_the_reference_driver_laps_within_three_percent(
         torcs_only += n("torcs_only");
         assert_eq!(n("agree") + n("ours_only") + n("torcs_only"), n("count"), "{h}");
     }
-    assert!(count > 9800, "{count} hand-offs");
+    assert!(count > 10400, "{count} hand-offs");
     assert!(agree as f64 >= 0.98 * count as f64, "{agree} of {count} alike");
     assert!(
         torcs_only <= 20,

@@ -21,7 +21,7 @@ fn replay(name: &str) -> (Vec<Row>, Vec<Readings>) {
 #[test]
 fn every_recording_reads_and_replays() {
     let all = recordings(&recordings_dir()).unwrap();
-    assert_eq!(all.len(), 67);
+    assert_eq!(all.len(), 71);
     for recording in &all {
         let rows = recording.rows().unwrap();
         let answered = rows.iter().filter(|r| r.action.is_some()).count();
