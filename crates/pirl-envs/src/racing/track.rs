@@ -546,7 +546,9 @@ impl Track {
     /// The surface at a point of `segment`, `along` metres into it and `to_middle` metres left
     /// of the centre line, as TORCS finds the band of road a wheel is on (the main track, else
     /// the border beside it, else the side beyond: the outermost band there is, even past the
-    /// barrier), with the height of its ripple there.
+    /// barrier), with the height of its ripple there and the road's height (TORCS's
+    /// `RtTrackHeightL`: the banked road, a kerb's ramp, a verge level from the road's edge or
+    /// banked on with it).
     pub fn surface_at(&self, segment: usize, along: f64, to_middle: f64) -> SurfaceAt {
         let piece = &self.segments[segment];
         let (surface, across) = self.band_at(piece, along, to_middle);
