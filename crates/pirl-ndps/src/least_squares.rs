@@ -96,10 +96,10 @@ const AT_THE_END: f64 = 0.01;
 /// When the environment clips the output to `range`, a program asking for more than the end
 /// of the range gets the end, and so matches an oracle at that end however far beyond it
 /// asks: a PID controller whose gains saturate it at large errors, as a swing-up's must. Such
-/// histories are left out and the gains solved again (up to 16 times, as the
-/// fit moves which histories saturate), and the fit with the least clipped distance to the
-/// targets is returned; the first, over every history, is among those compared, so leaving
-/// histories out never makes the fit worse.
+/// histories are left out and the gains solved again (up to 16 times, as the fit moves which
+/// histories saturate), and the fit with the least clipped distance to the targets is
+/// returned; the first, over every history, is among those compared, so leaving histories
+/// out never makes the fit worse.
 ///
 /// # Panics
 /// If `targets.len() != batch.len()` or `theta` is shorter than the template's parameters.

@@ -626,9 +626,10 @@ impl Controls {
 
 impl CarState {
     /// A car at rest at `position` facing `yaw`, in neutral with the engine idling, standing
-    /// at its ride height.
+    /// at its ride height on level ground at height 0.
     pub fn at_rest(spec: &CarSpec, position: [f64; 2], yaw: f64) -> Self {
-        let (body, rides) = spec.chassis.at_rest();
+        let wheels = std::array::from_fn(|k| spec.wheel_position(k));
+        let (body, rides) = spec.chassis.standing_on(&[0.0; 4], &wheels);
         Self {
             position,
             yaw,

@@ -591,9 +591,8 @@ impl Racing {
     }
 
     /// What is under each wheel: the wheel's place on the track, found from the car's segment
-    /// as TORCS finds it, and the surface there with the road's height. (A wheel found in none
-    /// of the segments near, which a wheel 2.5 m from the centre of gravity always is in, would
-    /// be taken where the car's segment runs on beyond its end.)
+    /// as TORCS finds it, and the surface there with the road's height. (A wheel within none of
+    /// the segments near is taken where the car's segment runs on beyond its end.)
     fn under_wheels(&self) -> [SurfaceAt; 4] {
         let location = self.location;
         let (s, c) = self.state.yaw.sin_cos();

@@ -259,17 +259,6 @@ pub struct BodyForces {
 }
 
 impl Chassis {
-    /// The body standing at its ride height on level ground at height 0, with the wheels
-    /// carrying their static loads.
-    pub fn at_rest(&self) -> (Body, [WheelRide; 4]) {
-        let body = Body {
-            height: self.cg_height + self.suspension[0].ride_height,
-            ..Body::default()
-        };
-        let rides = std::array::from_fn(|k| WheelRide::at_rest(&self.suspension[k / 2]));
-        (body, rides)
-    }
-
     /// The body standing at its ride height over the plane through `road` (the road's height
     /// under each wheel, the wheels at `wheels` from the centre of gravity, forward and to the
     /// left), pitched and rolled with it, the wheels carrying their static loads.
