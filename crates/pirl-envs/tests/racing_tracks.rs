@@ -516,3 +516,60 @@ fn the_road_is_as_high_as_torcs_builds_it_across_the_road_a_kerb_and_the_verges(
     );
     assert!((height(50.0, -8.0) - 1.0).abs() < 1e-12, "the level verge");
 }
+
+#[test]
+fn every_range_finder_reading_ends_on_the_tracks_edge_and_stays_on_the_track_before_it() {
+    // Rays from every 20 m of the track but the line itself, where the loop closes within
+    // centimetres, not exactly (the last segment's edge and the first one's are 1 cm apart on
+    // Alpine 2, 7 cm on Ruudskogen); elsewhere, neighbouring segments' edges meet within a
+    // tenth of a millimetre.
+    const TOLERANCE: f64 = 1e-3;
+    for name in [
+        "g-track-1",
+        "g-track-2",
+        "eroad",
+        "aalborg",
+        "alpine-2",
+        "ruudskogen",
+    ] {
+        let track = shipped(name);
+        let half = track.width / 2.0;
+        let angles: Vec<f64> = (0..19).map(|k| (k as f64 - 9.0) * 10f64.to_radians()).collect();
+        let mut readings = vec![0.0; angles.len()];
+        let mut hits = 0;
+        for step in 1..(track.length / 20.0) as usize {
+            for across in [-0.8 * half, 0.0, 0.6 * half] {
+                let from_start = step as f64 * 20.0;
+                let i = track
+                    .segments
+                    .iter()
+                    .rposition(|s| s.start <= from_start)
+                    .unwrap();
+                let p = track.point(i, from_start - track.segments[i].start, across);
+                let here = track.locate(p, i);
+                let absolute: Vec<f64> = angles.iter().map(|a| here.heading + a).collect();
+                track.edge_distances(p, &absolute, 200.0, &mut readings);
+                for (angle, &reading) in absolute.iter().zip(&readings) {
+                    let (dy, dx) = angle.sin_cos();
+                    let at = |t: f64| [p[0] + t * dx, p[1] + t * dy];
+                    for k in 1..10 {
+                        let inside = track.locate(at(reading * k as f64 / 10.0), here.segment);
+                        assert!(
+                            inside.to_middle.abs() < half + TOLERANCE,
+                            "{name} at {from_start} m, {across} m across, ray {angle}: off the track before its reading {reading}"
+                        );
+                    }
+                    if reading < 200.0 {
+                        let edge = track.locate(at(reading), here.segment);
+                        assert!(
+                            (edge.to_middle.abs() - half).abs() < TOLERANCE,
+                            "{name} at {from_start} m, {across} m across, ray {angle}: {reading} m reaches {edge:?}"
+                        );
+                        hits += 1;
+                    }
+                }
+            }
+        }
+        assert!(hits > 1000, "{name}: {hits}");
+    }
+}

@@ -87,6 +87,12 @@ pub struct Segment {
     pub profile: Profile,
     /// A circle holding the whole segment with its sides, to skip it quickly.
     bound: ([f64; 2], f64),
+    /// For an arc, its angular extent seen from its centre: the unit direction to its middle,
+    /// and the cosine of the angle from there to either end, the closure slack included. A
+    /// point on a circle about the centre lies within the arc if its direction is that close to
+    /// the middle's; the range finders test every hit so, where an angle by `atan2` for each
+    /// cost most of a step.
+    extent: ([f64; 2], f64),
 }
 
 impl Segment {
@@ -436,6 +442,7 @@ impl Track {
                     side_surfaces,
                     barriers,
                     bound: ([0.0, 0.0], 0.0),
+                    extent: ([0.0, 0.0], -1.0),
                 });
                 start += length;
                 (origin, heading) = (end, end_heading);
@@ -454,6 +461,7 @@ impl Track {
         };
         for i in 0..track.segments.len() {
             track.segments[i].bound = track.bounding_circle(i);
+            track.segments[i].extent = angular_extent(&track.segments[i]);
         }
         Ok(track)
     }
@@ -814,13 +822,28 @@ impl Track {
                     return None;
                 }
                 let root = discriminant.sqrt();
+                let (middle, cos_half) = segment.extent;
                 [-b - root, -b + root].into_iter().filter(|t| *t > 0.0).find(|t| {
-                    let q = [p[0] + t * d[0], p[1] + t * d[1]];
-                    self.project(i, q).is_some()
+                    // The hit's direction from the centre, times r.
+                    let v = [w[0] + t * d[0], w[1] + t * d[1]];
+                    v[0] * middle[0] + v[1] * middle[1] >= cos_half * r
                 })
             }
         }
     }
+}
+
+/// An arc's angular extent from its centre (`Segment::extent`); nothing for a straight.
+fn angular_extent(segment: &Segment) -> ([f64; 2], f64) {
+    let SegmentShape::Arc { center, radius, left } = segment.shape else {
+        return ([0.0, 0.0], -1.0);
+    };
+    let sign = if left { 1.0 } else { -1.0 };
+    let sweep = segment.length / radius;
+    let start = (segment.origin[1] - center[1]).atan2(segment.origin[0] - center[0]);
+    let (s, c) = (start + sign * sweep / 2.0).sin_cos();
+    let half = (sweep / 2.0 + CLOSURE_SLACK / radius).min(PI);
+    ([c, s], half.cos())
 }
 
 /// The surfaces a track file defines (through `&default-surfaces;`), by name.
