@@ -151,7 +151,9 @@ def search(
         fitter: ``smt`` (MaxSMT with Z3, NDPS-SMT) or ``bayes`` (Bayesian optimisation).
         budget: ``paper`` (Table 6's search), ``quick`` (a tenth of its episodes and
             templates, for environments stepped in Python) or ``smoke`` (a pipeline check);
-            ``overrides`` changes single fields (``max_iterations``, ``reward_episodes``, …).
+            ``overrides`` changes single fields (``max_iterations``, ``reward_episodes``, …;
+            ``tuning``: that many evaluations of the objective tune the program found, its
+            structure kept, 0 or absent not at all, as the paper's search).
         seed: the search's seed: the same seed gives the same program, whatever the threads.
         sensors: a Gymnasium environment's observation channel names, as programs read them.
         actions: a Box action space's output names (default ``a0``, ``a1``, …).

@@ -137,6 +137,20 @@ def test_the_search_stops_when_the_hook_says_so_and_raises_the_oracles_errors():
         pirl.search("CartPole-v0", linear_oracle, overrides={"window": 10**6})
 
 
+def test_a_tuned_search_reports_its_tuning_as_one_more_step_and_does_no_worse():
+    plain = pirl.search("CartPole-v0", linear_oracle, budget="smoke", fitter="bayes", seed=3)
+    tuned = pirl.search(
+        "CartPole-v0", linear_oracle, budget="smoke", fitter="bayes", seed=3, overrides={"tuning": 6}
+    )
+    assert len(tuned.log) == len(plain.log) + 1
+    assert tuned.log[-1]["candidates"] == 6 and tuned.log[-1]["tuned"]
+    assert tuned.reward >= plain.reward
+    untuned = pirl.search(
+        "CartPole-v0", linear_oracle, budget="smoke", fitter="bayes", seed=3, overrides={"tuning": 0}
+    )
+    assert untuned.program == plain.program
+
+
 def test_ctrl_c_stops_a_search_and_the_session_searches_again():
     script = textwrap.dedent(
         """

@@ -9,6 +9,12 @@ pub fn episodes(text: &str) -> Result<usize, String> {
     whole_in(text, 1..=1_000_000)
 }
 
+/// Programs a tuning scores, each over its episodes: none at all is a choice too; beyond a
+/// million, a run takes days.
+pub fn evaluations(text: &str) -> Result<usize, String> {
+    whole_in(text, 0..=1_000_000)
+}
+
 /// Laps of a race.
 pub fn laps(text: &str) -> Result<usize, String> {
     whole_in(text, 1..=1_000)

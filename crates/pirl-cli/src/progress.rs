@@ -78,10 +78,17 @@ impl Observer for Reporter {
     }
 
     fn iteration(&mut self, stage: &str, step: &Iteration) {
-        let line = format!(
-            "{stage} iteration {}: {} histories, {} candidates, distance {:.1}, reward {:.2}: {}",
-            step.iteration, step.histories, step.candidates, step.distance, step.reward, step.program
-        );
+        let line = if step.tuned {
+            format!(
+                "{stage} tuning: {} programs tried, distance {:.1}, reward {:.2}: {}",
+                step.candidates, step.distance, step.reward, step.program
+            )
+        } else {
+            format!(
+                "{stage} iteration {}: {} histories, {} candidates, distance {:.1}, reward {:.2}: {}",
+                step.iteration, step.histories, step.candidates, step.distance, step.reward, step.program
+            )
+        };
         match &self.work {
             Some(bar) => bar.suspend(|| eprintln!("{line}")),
             None => eprintln!("{line}"),

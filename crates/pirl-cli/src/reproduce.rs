@@ -66,6 +66,11 @@ enum Table {
         /// What the searches maximise over the races they must finish.
         #[arg(long, value_enum, default_value_t)]
         objective: ObjectiveArg,
+        /// Races each search but Naive's tries when it tunes its program's constants on the
+        /// lap time, its structure kept (default: 120, 4 with --quick); 0 returns them as
+        /// imitation fitted them, the paper's searches.
+        #[arg(long, value_parser = crate::args::evaluations)]
+        tune: Option<usize>,
     },
 }
 
@@ -92,6 +97,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             sketch,
             grip_margin,
             objective,
+            tune,
             ..
         } => {
             let tables = RacingTables {
@@ -101,6 +107,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
                 sketch: sketch.as_ref().map(read_source).transpose()?,
                 grip_margin: *grip_margin,
                 objective: (*objective).into(),
+                tuning: *tune,
             };
             let report = tables.run(&mut pipeline).map_err(crate::experiment_error)?;
             let json = serde_json::to_string(&report)?;

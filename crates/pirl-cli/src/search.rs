@@ -14,7 +14,7 @@ use pirl_experiments::racing::{grip_perturbations, race_search, race_spec, RaceO
 use pirl_experiments::record::search_into;
 use pirl_lang::{Sketch, Style};
 use pirl_ndps::paper::{self, ClassicFitter};
-use pirl_ndps::{Runner, SearchConfig, StopReason};
+use pirl_ndps::{Runner, SearchConfig, StopReason, Tuning};
 use pirl_neural::{env_spec, load_oracle, NeuralPolicy};
 use std::path::PathBuf;
 
@@ -57,6 +57,12 @@ pub struct Args {
     /// lap-time, as the racing tables).
     #[arg(long, value_enum)]
     objective: Option<ObjectiveArg>,
+    /// Races (or episodes) the program found is tuned with on the objective, its θ moved
+    /// around the values imitation fitted (default: 120 for a race, as the racing tables
+    /// tune; none for the other tasks, as Table 6); 0 returns θ as imitation fitted them, the
+    /// paper's search.
+    #[arg(long, value_parser = crate::args::evaluations)]
+    tune: Option<usize>,
     /// Every template parameter is searched within ±this (default: 2).
     #[arg(long, value_parser = crate::args::positive)]
     bound: Option<f64>,
@@ -173,6 +179,14 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         max_iterations: args.iterations.unwrap_or(paper_config.max_iterations),
         reward_episodes: args.reward_episodes.unwrap_or(paper_config.reward_episodes),
         bound: args.bound.unwrap_or(paper_config.bound),
+        tuning: match args.tune {
+            None => paper_config.tuning.clone(),
+            Some(0) => None,
+            Some(evaluations) => Some(Tuning {
+                evaluations,
+                ..paper::RACING_TUNING
+            }),
+        },
         ..paper_config
     };
     let stage = spec.id().to_string();

@@ -172,7 +172,10 @@ fn racing_runs_end_to_end_and_its_ablations_search_differently() {
         );
         assert!(search_log(&dir, &format!("{track}-naive"))
             .iter()
-            .all(|s| s["histories"] == 0));
+            .all(|s| s["histories"] == 0 && s["tuned"] == false));
+        // Every search but Naive's ends by tuning its program.
+        assert_eq!(ndps.last().unwrap()["tuned"], true, "{ndps:?}");
+        assert!(ndps[..ndps.len() - 1].iter().all(|s| s["tuned"] == false));
         // NoSketch searches the unrestricted grammar, which has no PID terms (`?t - peek(h, -1)`,
         // `peek(h, -2) - peek(h, -1)`): no subtraction at all.
         let nosketch =
@@ -191,6 +194,12 @@ fn racing_runs_end_to_end_and_its_ablations_search_differently() {
             .map(|o| o.body.to_text(pirl_lang::Style::Paper))
             .collect();
         assert_eq!(start["program"], ndps_text.join("; "), "{rounds}");
+        // ... and its score, NDPS's own: round 0 neither searches nor tunes.
+        let ndps_best = search_log(&dir, &format!("{track}-ndps"))
+            .iter()
+            .map(|s| s["reward"].as_f64().unwrap())
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert_eq!(start["reward"].as_f64(), Some(ndps_best), "{rounds}");
         assert_eq!(rounds.lines().count(), 2, "the start and one round: {rounds}");
     }
     let report: serde_json::Value =

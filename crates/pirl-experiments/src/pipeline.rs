@@ -347,6 +347,10 @@ pub fn search_key(
         "objective": format!("{:?}", config.objective),
         "ridge": config.ridge,
         "perturbations": format!("{:?}", config.perturbations),
+        "tuning": config.tuning.as_ref().map(|t| serde_json::json!({
+            "evaluations": t.evaluations,
+            "reach": t.reach,
+        })),
         "seed": config.seed,
     })
 }

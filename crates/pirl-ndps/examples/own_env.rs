@@ -128,6 +128,7 @@ fn run() -> (String, StopReason, f64, f64) {
         objective: std::sync::Arc::new(MeanReturn),
         ridge: 0.0,
         perturbations: Vec::new(),
+        tuning: None,
         seed: 0,
     };
     let mut oracle = thermostat;

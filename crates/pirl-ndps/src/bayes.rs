@@ -215,7 +215,8 @@ impl Surrogate {
     }
 }
 
-fn gaussian(rng: &mut SplitMix64) -> f64 {
+/// A standard normal draw (Box–Muller).
+pub(crate) fn gaussian(rng: &mut SplitMix64) -> f64 {
     let u1 = rng.next_f64().max(1e-300);
     (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * rng.next_f64()).cos()
 }

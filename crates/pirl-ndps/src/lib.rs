@@ -30,6 +30,7 @@ mod round;
 mod run;
 mod scale;
 mod search;
+mod tune;
 
 pub use bayes::{minimize, BayesConfig, Minimum};
 pub use distance::{continuous_distance, discrete_distance, Weighting};
@@ -43,6 +44,7 @@ pub use round::{Rounded, Rounding};
 pub use run::{Hook, Runner};
 pub use scale::parameter_scales;
 pub use search::{Candidate, Found, Iteration, Part, Perturbation, SearchConfig, SearchError, StopReason};
+pub use tune::Tuning;
 
 /// The search's revision: raised whenever a change to the search makes it answer differently
 /// on the same configuration, oracle and environment, so that a stage kept on disk from an

@@ -38,25 +38,18 @@ pub(crate) fn naive_search(
     let mut log = Vec::new();
     let mut stop = StopReason::Budget;
     for (i, combo) in combos.iter().take(combinations).enumerate() {
-        let sizes: Vec<usize> = combo.iter().map(|&t| templates[t].params).collect();
-        let total: usize = sizes.iter().sum();
-        let candidate_of = |theta: &[f64]| {
-            let mut at = 0;
-            let parts = combo
+        let unfitted = Candidate {
+            parts: combo
                 .iter()
-                .zip(&sizes)
-                .map(|(&t, &n)| {
-                    let part = Part {
-                        template: templates[t].clone(),
-                        theta: theta[at..at + n].to_vec(),
-                        distance: 0.0,
-                    };
-                    at += n;
-                    part
+                .map(|&t| Part {
+                    template: templates[t].clone(),
+                    theta: vec![0.0; templates[t].params],
+                    distance: 0.0,
                 })
-                .collect();
-            Candidate { parts }
+                .collect(),
         };
+        let total = unfitted.theta().len();
+        let candidate_of = |theta: &[f64]| unfitted.with_theta(theta);
         let mut failure = None;
         let found = minimize(
             // Once a stop is asked for, the remaining evaluations cost nothing.
@@ -94,6 +87,7 @@ pub(crate) fn naive_search(
             iteration: i,
             histories: 0,
             candidates: found.evaluations,
+            tuned: false,
             distance: f64::NAN,
             program: candidate.log_text(),
             reward: value,

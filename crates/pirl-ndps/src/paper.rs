@@ -3,7 +3,7 @@
 //! plain [`SearchConfig`], to adjust field by field (the racing ablations do: NoAug sets
 //! `update_episodes` to 0, NoIF takes the sketch without `if`s).
 
-use crate::{BayesConfig, BayesFitter, Fitter, MaxSmtFitter, MaxSmtOptions, SearchConfig, Weighting};
+use crate::{BayesConfig, BayesFitter, Fitter, MaxSmtFitter, MaxSmtOptions, SearchConfig, Tuning, Weighting};
 use pirl_core::{MeanReturn, Objective};
 use pirl_lang::Sketch;
 use std::sync::Arc;
@@ -42,6 +42,7 @@ pub fn classic(fitter: ClassicFitter, sketch: Sketch, seed: u64) -> SearchConfig
         objective: Arc::new(MeanReturn),
         ridge: 0.0,
         perturbations: Vec::new(),
+        tuning: None,
         seed,
     }
 }
@@ -96,6 +97,14 @@ pub const RACING_BAYES: BayesConfig = BayesConfig {
 /// where NDPS races one.
 pub const RACING_NAIVE_COMBINATIONS: usize = 64;
 
+/// The racing searches' tuning of the program found: 120 races, each parameter within twice
+/// its fitted size. (On the tables' Aalborg oracles of seeds 0–2, the programs imitation found
+/// all left the track or crawled; with their θ tuned so, they lapped.)
+pub const RACING_TUNING: Tuning = Tuning {
+    evaluations: 120,
+    reach: 1.0,
+};
+
 /// [`RACING_BAYES`] on the smoke budget.
 pub const RACING_SMOKE_BAYES: BayesConfig = BayesConfig {
     initial: 4,
@@ -109,7 +118,8 @@ pub const RACING_SMOKE_BAYES: BayesConfig = BayesConfig {
 /// `pirl_envs::racing::race`): histories from one
 /// race of the oracle and one of each program, 80 templates at the start with 256 combinations
 /// simulated, pools of 80 all simulated, at most 20 iterations with a patience of 6, θ by
-/// Bayesian optimisation (least squares for the PID gains, with a small ridge).
+/// Bayesian optimisation (least squares for the PID gains, with a small ridge), and the
+/// program found tuned on the objective ([`RACING_TUNING`], a step beyond the paper's).
 pub fn racing(sketch: Sketch, objective: Arc<dyn Objective>, seed: u64) -> SearchConfig {
     SearchConfig {
         sketch,
@@ -130,6 +140,7 @@ pub fn racing(sketch: Sketch, objective: Arc<dyn Objective>, seed: u64) -> Searc
         objective,
         ridge: 1e-2,
         perturbations: Vec::new(),
+        tuning: Some(RACING_TUNING),
         seed,
     }
 }
@@ -144,6 +155,10 @@ pub fn racing_smoke(sketch: Sketch, objective: Arc<dyn Objective>, seed: u64) ->
         max_iterations: 1,
         patience: 0,
         fitter: Arc::new(BayesFitter(RACING_SMOKE_BAYES)),
+        tuning: Some(Tuning {
+            evaluations: 4,
+            ..RACING_TUNING
+        }),
         ..racing(sketch, objective, seed)
     }
 }

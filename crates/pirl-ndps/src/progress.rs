@@ -13,6 +13,8 @@ pub enum Phase {
     Fitting,
     /// Simulating fitted candidates for their reward.
     Simulating,
+    /// Tuning the program found on the objective (`Tuning`).
+    Tuning,
 }
 
 impl Phase {
@@ -22,6 +24,7 @@ impl Phase {
             Phase::Histories => "collecting histories",
             Phase::Fitting => "fitting templates",
             Phase::Simulating => "simulating candidates",
+            Phase::Tuning => "tuning the program",
         }
     }
 }

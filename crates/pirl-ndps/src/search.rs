@@ -18,7 +18,9 @@
 //! taken (`k = 1` is the argmin), and the loop may go on for `patience` iterations without
 //! improving, each restarting from the best program with the histories its rollouts added
 //! (`patience = 0` is `until R_prev >= R`). The search also ends once a program reaches the
-//! environment's maximum return (CartPole's step limit), which nothing can better. Fits within
+//! environment's maximum return (CartPole's step limit), which nothing can better. Beyond the
+//! paper, a search with `tuning` then climbs from the answer's θ on the objective itself, its
+//! structure kept (`crate::tune`). Fits within
 //! a pool run in parallel; each is seeded by its place in the pool, so results do not depend on
 //! the thread count.
 //!
@@ -37,6 +39,7 @@ use crate::histories::{HistoryError, LabelledHistories};
 use crate::progress::{Phase, Tally, Work};
 use crate::round::{round_program, Rounded, Rounding};
 use crate::scale::parameter_scales;
+use crate::tune::{tune, Tuning};
 use pirl_core::{episode_seed, rollout, ActionSpace, Env, EnvError, EnvFactory, Episode, Objective, Oracle};
 use pirl_lang::{
     BindError, Expr, Header, Output, Program, ProgramPolicy, Shape, Sketch, Template, TemplateError,
@@ -132,6 +135,9 @@ pub struct SearchConfig {
     pub perturbations: Vec<Perturbation>,
     /// Least squares' relative ridge on linear gains (0: exact).
     pub ridge: f64,
+    /// Whether the program found has its θ tuned on the objective at the end, and how
+    /// ([`Tuning`]; `None`: the paper's search, θ as imitation fitted them).
+    pub tuning: Option<Tuning>,
     /// The seed of histories, rewards and fits.
     pub seed: u64,
 }
@@ -207,6 +213,31 @@ impl Candidate {
             .join("; ")
     }
 
+    /// Every part's θ, one after another in the parts' order.
+    pub fn theta(&self) -> Vec<f64> {
+        self.parts.iter().flat_map(|p| p.theta.iter().copied()).collect()
+    }
+
+    /// The candidate with every part's θ taken in turn from `theta` (as [`Candidate::theta`]
+    /// lists them, as many values), its distances unknown (0).
+    pub fn with_theta(&self, theta: &[f64]) -> Self {
+        let mut at = 0;
+        let parts = self
+            .parts
+            .iter()
+            .map(|part| {
+                let n = part.theta.len();
+                at += n;
+                Part {
+                    template: part.template.clone(),
+                    theta: theta[at - n..at].to_vec(),
+                    distance: 0.0,
+                }
+            })
+            .collect();
+        Self { parts }
+    }
+
     /// The candidate with part `j` replaced.
     fn with(&self, j: usize, part: Part) -> Self {
         let mut parts = self.parts.clone();
@@ -222,8 +253,12 @@ pub struct Iteration {
     pub iteration: usize,
     /// Labelled histories at this point.
     pub histories: usize,
-    /// Candidates fitted.
+    /// Candidates fitted (for the tuning step, the programs it tried).
     pub candidates: usize,
+    /// Whether the step tuned the program found (`SearchConfig::tuning`: a search's last
+    /// step) rather than searched.
+    #[serde(default)]
+    pub tuned: bool,
     /// The chosen candidate's distance.
     pub distance: f64,
     /// The chosen program, in the paper's notation.
@@ -373,6 +408,41 @@ pub(crate) fn search(
             if stale > config.patience {
                 stop = stop.or(Some(StopReason::Patience));
             }
+        }
+    }
+    // Tuning, the one step after the loop, is the search's last: a stop skips it, and so does
+    // a program that nothing betters.
+    let tuning = config
+        .tuning
+        .as_ref()
+        .filter(|_| stop != Some(StopReason::Interrupted) && !unbeatable(best_reward));
+    if let Some(tuning) = tuning {
+        let step = log.last().map_or(0, |last| last.iteration + 1);
+        match tune(
+            spec,
+            (&best, best_reward),
+            (&sensors, &set),
+            config,
+            tuning,
+            (watch, step),
+        ) {
+            Ok((tuned, reward)) => {
+                best = with_distances(tuned, &sensors, &set, config)?;
+                best_reward = reward;
+                let entry = Iteration {
+                    tuned: true,
+                    ..step_log(step, &set, tuning.evaluations, &best, best_reward)
+                };
+                if report(&entry).is_break() {
+                    stop = Some(StopReason::Interrupted);
+                }
+                log.push(entry);
+            }
+            Err(_) if pirl_core::stop::requested() => {}
+            Err(e) => return Err(e),
+        }
+        if pirl_core::stop::requested() {
+            stop = Some(StopReason::Interrupted);
         }
     }
     let stop = stop.expect("the loop ends with a reason");
@@ -850,6 +920,7 @@ fn step_log(
         iteration,
         histories: set.len(),
         candidates,
+        tuned: false,
         distance: chosen.distance(),
         program: chosen.log_text(),
         reward,

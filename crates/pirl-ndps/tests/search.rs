@@ -7,7 +7,7 @@ use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::Sketch;
 use pirl_ndps::{
     BayesConfig, BayesFitter, Fitter, Found, Iteration, MaxSmtFitter, MaxSmtOptions, MeanReturn,
-    Perturbation, Phase, Runner, SearchConfig, StopReason, Weighting, Work,
+    Perturbation, Phase, Runner, SearchConfig, StopReason, Tuning, Weighting, Work,
 };
 use pirl_neural::NeuralPolicy;
 use std::ops::ControlFlow;
@@ -33,6 +33,7 @@ fn config(fitter: Arc<dyn Fitter>) -> SearchConfig {
         objective: std::sync::Arc::new(MeanReturn),
         ridge: 0.0,
         perturbations: Vec::new(),
+        tuning: None,
         seed: 7,
     }
 }
@@ -142,6 +143,70 @@ fn every_reward_is_also_measured_in_the_perturbations() {
     );
     let (again, _) = run(&oracle, &perturbed);
     assert_eq!(again, found, "the same seed gives the same program");
+}
+
+/// A program's text with its numbers left out: its structure.
+fn structure(program: &str) -> String {
+    program
+        .chars()
+        .filter(|c| !c.is_ascii_digit() && !matches!(c, '.' | '-'))
+        .collect()
+}
+
+#[test]
+fn tuning_keeps_the_programs_structure_and_never_makes_it_worse() {
+    let oracle = common::cartpole_oracle(2_000, "tuned");
+    let untuned = SearchConfig {
+        max_iterations: 1,
+        ..config(Arc::new(quick_bayes()))
+    };
+    let tuning = Tuning {
+        evaluations: 12,
+        reach: 1.0,
+    };
+    let tuned = SearchConfig {
+        tuning: Some(tuning.clone()),
+        ..untuned.clone()
+    };
+    let (before, _) = run(&oracle, &untuned);
+    assert!(
+        before.reward < 200.0,
+        "the tiny budget leaves room: {}",
+        before.reward
+    );
+    let (after, seen) = run(&oracle, &tuned);
+    assert_eq!(seen, after.log, "the tuning is reported as a step");
+    assert_eq!(after.log.len(), before.log.len() + 1, "{:?}", after.log);
+    assert_eq!(
+        after.log[..before.log.len()],
+        before.log[..],
+        "the search before it is the same"
+    );
+    let step = after.log.last().unwrap();
+    assert_eq!(step.iteration, before.log.last().unwrap().iteration + 1);
+    assert_eq!(step.candidates, tuning.evaluations);
+    assert!(step.tuned && before.log.iter().all(|s| !s.tuned));
+    assert!(
+        after.reward >= before.reward,
+        "{} < {}",
+        after.reward,
+        before.reward
+    );
+    assert_eq!(after.reward, step.reward);
+    let tuned_structure = structure(&step.program);
+    assert!(
+        before
+            .log
+            .iter()
+            .any(|s| s.reward == before.reward && structure(&s.program) == tuned_structure),
+        "{} is none of {:?}",
+        step.program,
+        before.log
+    );
+    assert_eq!(after.stop, before.stop);
+    let (again, _) = run(&oracle, &tuned);
+    assert_eq!(again, after, "the same seed tunes the same");
+    eprintln!("tuned {} -> {}: {}", before.reward, after.reward, step.program);
 }
 
 #[test]

@@ -175,7 +175,7 @@ impl<'h> Propel<'h> {
         start: Program,
         q: Option<QNetwork>,
     ) -> Result<Propelled, PropelError> {
-        let (reward, found) = project(&self.config, &*env, &start, Residual::Zero, Some(0))?;
+        let (reward, found) = project(&self.config, &*env, &start, Residual::Zero, Projection::ScoreOnly)?;
         let Some(found) = found else {
             return Err(PropelError::Stopped);
         };
@@ -217,7 +217,7 @@ impl<'h> Propel<'h> {
             let Some((residual, lift_return, q)) = lift(&self.config, &env, &state, round)? else {
                 return Ok(interrupted(state));
             };
-            let (reward, found) = project(&self.config, &*env, &state.best, residual, None)?;
+            let (reward, found) = project(&self.config, &*env, &state.best, residual, Projection::Search)?;
             let Some(found) = found else {
                 return Ok(interrupted(state));
             };
@@ -387,22 +387,37 @@ fn unsuitable(config: &PropelConfig, env: &Arc<dyn EnvFactory + Send>) -> Propel
     ))
 }
 
+/// What a projection does with its start.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Projection {
+    /// Scores it and nothing more, as the projection's search scores its programs: no
+    /// iteration, and no tuning (`SearchConfig::tuning`), so that round 0 is the start itself.
+    ScoreOnly,
+    /// Searches from it, tuning the answer if the projection's search tunes.
+    Search,
+}
+
 /// A projection of `program` plus `residual` back onto programs: NDPS from `program` imitating
-/// the mixed policy (at most `iterations` iterations if given). The answer's score, and the
-/// answer, `None` if a stop request ended it before its end.
+/// the mixed policy, or only `program`'s score. The answer's score, and the answer, `None` if a
+/// stop request ended it before its end.
 fn project(
     config: &PropelConfig,
     env: &dyn EnvFactory,
     program: &Program,
     residual: Residual,
-    iterations: Option<usize>,
+    projection: Projection,
 ) -> Result<(f64, Option<pirl_ndps::Found>), PropelError> {
     let probe = env.make();
     let mut mixed = MixedPolicy::new(program, residual, probe.observation_space(), probe.action_space())?;
-    let mut runner = Runner::new(config.projection.clone()).with_start(program.clone());
-    if let Some(limit) = iterations {
-        runner = runner.with_iteration_limit(limit);
-    }
+    let search = match projection {
+        Projection::ScoreOnly => pirl_ndps::SearchConfig {
+            max_iterations: 0,
+            tuning: None,
+            ..config.projection.clone()
+        },
+        Projection::Search => config.projection.clone(),
+    };
+    let runner = Runner::new(search).with_start(program.clone());
     let found = match runner.run(env, &mut mixed) {
         Ok(found) => found,
         Err(pirl_ndps::SearchError::Stopped { .. }) => return Ok((f64::NEG_INFINITY, None)),

@@ -23,7 +23,7 @@ use pirl_core::{
 };
 use pirl_lang::{Sketch, MAX_WINDOW};
 use pirl_ndps::paper::{self, ClassicFitter};
-use pirl_ndps::{Found, Iteration, Runner, SearchConfig, StopReason, Weighting};
+use pirl_ndps::{Found, Iteration, Runner, SearchConfig, StopReason, Tuning, Weighting};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyList};
 use std::ops::ControlFlow;
@@ -216,6 +216,14 @@ fn config(
                         "override `{key}` must be a whole number up to {MAX_OVERRIDE}, not {value}"
                     ))
                 })?;
+            if key == "tuning" {
+                // Races or episodes of tuning the program found; 0: none, the paper's search.
+                config.tuning = (count > 0).then_some(Tuning {
+                    evaluations: count,
+                    ..paper::RACING_TUNING
+                });
+                continue;
+            }
             let field = match key.as_str() {
                 "window" => &mut config.window,
                 "capacity" => &mut config.capacity,
@@ -229,7 +237,7 @@ fn config(
                 "max_iterations" => &mut config.max_iterations,
                 "patience" => &mut config.patience,
                 _ => return Err(pirl_error(format!(
-                    "unknown override `{key}`; known: window, capacity, create_episodes, update_episodes, reward_episodes, initial_templates, initial_simulated, pool_size, simulated_per_iteration, max_iterations, patience"
+                    "unknown override `{key}`; known: window, capacity, create_episodes, update_episodes, reward_episodes, initial_templates, initial_simulated, pool_size, simulated_per_iteration, max_iterations, patience, tuning"
                 ))),
             };
             *field = count;
@@ -287,8 +295,8 @@ pub struct SearchResult {
     reward: f64,
     /// Why the search ended: `budget`, `patience`, `ceiling` or `interrupted`.
     stop: String,
-    /// Every step, as dicts of `iteration`, `histories`, `candidates`, `distance`, `program`
-    /// and `reward`.
+    /// Every step, as dicts of `iteration`, `histories`, `candidates`, `tuned`, `distance`,
+    /// `program` and `reward`.
     log: Vec<Py<PyDict>>,
 }
 
@@ -297,6 +305,7 @@ fn step_dict<'py>(py: Python<'py>, step: &Iteration) -> PyResult<Bound<'py, PyDi
     d.set_item("iteration", step.iteration)?;
     d.set_item("histories", step.histories)?;
     d.set_item("candidates", step.candidates)?;
+    d.set_item("tuned", step.tuned)?;
     d.set_item("distance", step.distance)?;
     d.set_item("program", &step.program)?;
     d.set_item("reward", step.reward)?;

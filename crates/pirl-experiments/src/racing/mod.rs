@@ -4,8 +4,10 @@
 //! `Racing-v0` from the 29 sensors, and five searches find programs: NDPS over the PID sketch,
 //! and the ablations NoIF (the sketch without conditionals), NoAug (no history augmentation),
 //! NoSketch (the unrestricted grammar, same budget) and Naive (no oracle: θ chosen for the lap
-//! time directly). Beyond the paper, lift and project (PROPEL, `pirl_propel`) starts from the
-//! NDPS program and improves it. Every driver races 3 laps from a standing start; the oracle,
+//! time directly). Beyond the paper, every search but Naive's ends by tuning its program's θ on
+//! the lap time (`pirl_ndps::Tuning`: the structure imitation chose, θ moved around the fitted
+//! values), and lift and project (PROPEL, `pirl_propel`) starts from the NDPS program and
+//! improves it. Every driver races 3 laps from a standing start; the oracle,
 //! NDPS and PROPEL also race with RPM and TrackPos blocked (Table 3, Figure 4 for the first two)
 //! and on two tracks they never saw (Tables 4–5).
 //!
@@ -33,7 +35,7 @@ use pirl_core::{EnvFactory, Objective};
 use pirl_envs::racing::race::RaceScore;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{Program, Sketch, PID_SKETCH, UNRESTRICTED_SKETCH};
-use pirl_ndps::{paper, Perturbation, Runner, SearchConfig};
+use pirl_ndps::{paper, Perturbation, Runner, SearchConfig, Tuning};
 use pirl_neural::{NeuralPolicy, OracleConfig};
 use pirl_propel::store::LoopIdentity;
 use pirl_propel::PropelConfig;
@@ -61,6 +63,10 @@ pub struct RacingTables {
     pub grip_margin: f64,
     /// What the searches maximise.
     pub objective: RaceObjective,
+    /// Programs each search but Naive's tries when it tunes the program it found
+    /// (`pirl_ndps::Tuning`): `None` the budget's own (120 races, 4 on the smoke budget), 0
+    /// no tuning, the paper's searches.
+    pub tuning: Option<usize>,
 }
 
 /// What a racing search maximises over a program's races, all of which it must finish.
@@ -322,6 +328,16 @@ impl RacingTables {
         Ok(SearchConfig {
             update_episodes: usize::from(variant != Variant::NoAug),
             initial_simulated,
+            // The Naive search has nothing but the objective to begin with.
+            tuning: match self.tuning {
+                _ if variant == Variant::Naive => None,
+                None => search.tuning.clone(),
+                Some(0) => None,
+                Some(evaluations) => Some(Tuning {
+                    evaluations,
+                    ..paper::RACING_TUNING
+                }),
+            },
             perturbations: grip_perturbations(track, false, self.grip_margin)?,
             ..search
         })

@@ -221,7 +221,10 @@ impl RacingReport {
                 "Ours, with the paper's figure in parentheses. Every race is {} laps from a \
                  standing start (seed {}); a lap time is the race's average lap. Seed {}, {} \
                  budgets; a variant whose program does not finish the race is reported as the \
-                 paper reports a search that ran out of budget, TIMEOUT, with where it crashed.",
+                 paper reports a search that ran out of budget, TIMEOUT, with where it crashed. \
+                 Beyond the paper, every search but Naive's ends by tuning its program's \
+                 constants on the lap time, its structure kept (each search's record logs the \
+                 tuning as its last step).",
                 self.laps, self.evaluation_seed, self.seed, self.budget
             ),
             tables: vec![
