@@ -14,7 +14,7 @@ use pirl_experiments::racing::{grip_perturbations, race_search, race_spec, RaceO
 use pirl_experiments::record::search_into;
 use pirl_lang::{Sketch, Style};
 use pirl_ndps::paper::{self, ClassicFitter};
-use pirl_ndps::{Runner, SearchConfig, StopReason, Tuning};
+use pirl_ndps::{Runner, SearchConfig, StopReason};
 use pirl_neural::{env_spec, load_oracle, NeuralPolicy};
 use std::path::PathBuf;
 
@@ -179,14 +179,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         max_iterations: args.iterations.unwrap_or(paper_config.max_iterations),
         reward_episodes: args.reward_episodes.unwrap_or(paper_config.reward_episodes),
         bound: args.bound.unwrap_or(paper_config.bound),
-        tuning: match args.tune {
-            None => paper_config.tuning.clone(),
-            Some(0) => None,
-            Some(evaluations) => Some(Tuning {
-                evaluations,
-                ..paper::RACING_TUNING
-            }),
-        },
+        tuning: args.tune.map_or(paper_config.tuning.clone(), paper::tuning_with),
         ..paper_config
     };
     let stage = spec.id().to_string();

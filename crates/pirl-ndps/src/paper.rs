@@ -97,13 +97,23 @@ pub const RACING_BAYES: BayesConfig = BayesConfig {
 /// where NDPS races one.
 pub const RACING_NAIVE_COMBINATIONS: usize = 64;
 
-/// The racing searches' tuning of the program found: 120 races, each parameter within twice
-/// its fitted size. (On the tables' Aalborg oracles of seeds 0–2, the programs imitation found
-/// all left the track or crawled; with their θ tuned so, they lapped.)
+/// The racing searches' tuning of the program found: 120 races, each parameter between
+/// nothing and twice its fitted value (`reach` 1; farther for one fitted near 0). On the
+/// tables' Aalborg oracles of seeds 0–2, the programs imitation found all left the track or
+/// crawled; tuned so, they lapped.
 pub const RACING_TUNING: Tuning = Tuning {
     evaluations: 120,
     reach: 1.0,
 };
+
+/// [`RACING_TUNING`] with `evaluations` programs tried instead of 120; none for 0, the paper's
+/// search.
+pub fn tuning_with(evaluations: usize) -> Option<Tuning> {
+    (evaluations > 0).then_some(Tuning {
+        evaluations,
+        ..RACING_TUNING
+    })
+}
 
 /// [`RACING_BAYES`] on the smoke budget.
 pub const RACING_SMOKE_BAYES: BayesConfig = BayesConfig {

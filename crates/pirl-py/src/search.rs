@@ -23,7 +23,7 @@ use pirl_core::{
 };
 use pirl_lang::{Sketch, MAX_WINDOW};
 use pirl_ndps::paper::{self, ClassicFitter};
-use pirl_ndps::{Found, Iteration, Runner, SearchConfig, StopReason, Tuning, Weighting};
+use pirl_ndps::{Found, Iteration, Runner, SearchConfig, StopReason, Weighting};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyList};
 use std::ops::ControlFlow;
@@ -218,10 +218,7 @@ fn config(
                 })?;
             if key == "tuning" {
                 // Races or episodes of tuning the program found; 0: none, the paper's search.
-                config.tuning = (count > 0).then_some(Tuning {
-                    evaluations: count,
-                    ..paper::RACING_TUNING
-                });
+                config.tuning = paper::tuning_with(count);
                 continue;
             }
             let field = match key.as_str() {

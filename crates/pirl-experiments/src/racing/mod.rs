@@ -35,7 +35,7 @@ use pirl_core::{EnvFactory, Objective};
 use pirl_envs::racing::race::RaceScore;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{Program, Sketch, PID_SKETCH, UNRESTRICTED_SKETCH};
-use pirl_ndps::{paper, Perturbation, Runner, SearchConfig, Tuning};
+use pirl_ndps::{paper, Perturbation, Runner, SearchConfig};
 use pirl_neural::{NeuralPolicy, OracleConfig};
 use pirl_propel::store::LoopIdentity;
 use pirl_propel::PropelConfig;
@@ -332,11 +332,7 @@ impl RacingTables {
             tuning: match self.tuning {
                 _ if variant == Variant::Naive => None,
                 None => search.tuning.clone(),
-                Some(0) => None,
-                Some(evaluations) => Some(Tuning {
-                    evaluations,
-                    ..paper::RACING_TUNING
-                }),
+                Some(evaluations) => paper::tuning_with(evaluations),
             },
             perturbations: grip_perturbations(track, false, self.grip_margin)?,
             ..search
