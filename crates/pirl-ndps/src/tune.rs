@@ -36,7 +36,7 @@ pub struct Tuning {
     /// How far each parameter may move: within ±`reach` times its own size, or times a tenth
     /// of its scale (`parameter_scales`: a term worth a tenth of an action) where that is
     /// larger, so that a parameter fitted at 0 may move too. 1 lets a gain fall to nothing
-    /// or double.
+    /// or double; 0 (or a negative or non-finite reach) moves nothing.
     pub reach: f64,
 }
 
@@ -66,10 +66,16 @@ pub(crate) fn tune(
         scales
             .extend(parameter_scales(&part.template.expr, sensors, set).map_err(crate::fit::FitError::from)?);
     }
+    // A negative or non-finite reach leaves nothing to move.
+    let reach = if tuning.reach.is_finite() {
+        tuning.reach.max(0.0)
+    } else {
+        0.0
+    };
     let half_widths: Vec<f64> = start
         .iter()
         .zip(&scales)
-        .map(|(t, s)| tuning.reach * t.abs().max(0.1 * s))
+        .map(|(t, s)| reach * t.abs().max(0.1 * s))
         .collect();
     let tally = Tally::start(watch, iteration, Phase::Tuning, tuning.evaluations);
     let mut rng = SplitMix64::new(episode_seed(config.seed, TUNING_SALT));
