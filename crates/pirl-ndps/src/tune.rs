@@ -30,8 +30,8 @@ use pirl_core::{episode_seed, SplitMix64};
 /// How a search tunes the program it found.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Tuning {
-    /// Programs scored by the objective (each over the search's reward episodes), the found
-    /// program first.
+    /// Programs tried, each scored by the objective over the search's reward episodes (the
+    /// found program's score is known already).
     pub evaluations: usize,
     /// How far each parameter may move: within ±`reach` times its own size, or times a tenth
     /// of its scale (`parameter_scales`: a term worth a tenth of an action) where that is
