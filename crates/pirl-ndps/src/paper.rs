@@ -165,10 +165,7 @@ pub fn racing_smoke(sketch: Sketch, objective: Arc<dyn Objective>, seed: u64) ->
         max_iterations: 1,
         patience: 0,
         fitter: Arc::new(BayesFitter(RACING_SMOKE_BAYES)),
-        tuning: Some(Tuning {
-            evaluations: 4,
-            ..RACING_TUNING
-        }),
+        tuning: tuning_with(4),
         ..racing(sketch, objective, seed)
     }
 }

@@ -313,7 +313,7 @@ pub struct Found {
 }
 
 /// Who watches the search's work, and in which step it is.
-type Watching<'w> = (&'w (dyn Fn(&Work) + Sync), usize);
+pub(crate) type Watching<'w> = (&'w (dyn Fn(&Work) + Sync), usize);
 
 /// Seeds of reward episodes are drawn apart from those of history collection.
 const REWARD_SALT: u64 = 0x5eed_0000_4e3d_0001;

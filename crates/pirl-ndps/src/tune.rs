@@ -22,9 +22,9 @@
 
 use crate::bayes::gaussian;
 use crate::histories::LabelledHistories;
-use crate::progress::{Phase, Tally, Work};
+use crate::progress::{Phase, Tally};
 use crate::scale::parameter_scales;
-use crate::search::{score, Candidate, SearchConfig, SearchError};
+use crate::search::{score, Candidate, SearchConfig, SearchError, Watching};
 use pirl_core::{episode_seed, SplitMix64};
 
 /// How a search tunes the program it found.
@@ -58,7 +58,7 @@ pub(crate) fn tune(
     (sensors, set): (&[String], &LabelledHistories),
     config: &SearchConfig,
     tuning: &Tuning,
-    (watch, iteration): (&(dyn Fn(&Work) + Sync), usize),
+    (watch, iteration): Watching,
 ) -> Result<(Candidate, f64), SearchError> {
     let start = best.theta();
     let mut scales = Vec::with_capacity(start.len());
