@@ -71,6 +71,11 @@ enum Table {
         /// imitation fitted them, the paper's searches.
         #[arg(long, value_parser = crate::args::evaluations)]
         tune: Option<usize>,
+        /// The tuning races every program it tries with the tyres' grip this fraction below
+        /// and above the car's too, and keeps the best over all three races (0: on the car
+        /// alone).
+        #[arg(long, default_value_t = pirl_experiments::racing::TUNING_GRIP_MARGIN, value_parser = crate::args::fraction)]
+        tune_grip_margin: f64,
     },
 }
 
@@ -98,6 +103,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             grip_margin,
             objective,
             tune,
+            tune_grip_margin,
             ..
         } => {
             let tables = RacingTables {
@@ -108,6 +114,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
                 grip_margin: *grip_margin,
                 objective: (*objective).into(),
                 tuning: *tune,
+                tuning_grip_margin: *tune_grip_margin,
             };
             let report = tables.run(&mut pipeline).map_err(crate::experiment_error)?;
             let json = serde_json::to_string(&report)?;

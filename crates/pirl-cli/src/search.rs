@@ -10,7 +10,9 @@ use crate::show::read_source;
 use crate::{experiment_error, InputError, Interrupted};
 use pirl_core::{ActionSpace, EnvFactory};
 use pirl_envs::DEFAULT_TRACK;
-use pirl_experiments::racing::{grip_perturbations, race_search, race_spec, RaceObjective};
+use pirl_experiments::racing::{
+    grip_perturbations, race_search, race_spec, tuning_with_grip_margin, RaceObjective, TUNING_GRIP_MARGIN,
+};
 use pirl_experiments::record::search_into;
 use pirl_lang::{Sketch, Style};
 use pirl_ndps::paper::{self, ClassicFitter};
@@ -63,6 +65,11 @@ pub struct Args {
     /// paper's search.
     #[arg(long, value_parser = crate::args::evaluations)]
     tune: Option<usize>,
+    /// For a race: the tuning races every program it tries with the tyres' grip this
+    /// fraction below and above the car's too (default: 0.1, as the racing tables; 0: on the
+    /// car alone).
+    #[arg(long, value_parser = crate::args::fraction)]
+    tune_grip_margin: Option<f64>,
     /// Every template parameter is searched within ±this (default: 2).
     #[arg(long, value_parser = crate::args::positive)]
     bound: Option<f64>,
@@ -146,21 +153,32 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         let brake = manifest.config.brake.unwrap_or(true);
         let spec = race_spec(track, brake).map_err(experiment_error)?;
         let margin = args.grip_margin.unwrap_or(0.0);
+        let search = race_search(
+            &spec,
+            args.objective.unwrap_or_default().into(),
+            sketch,
+            args.seed,
+            false,
+        );
+        let tuning = tuning_with_grip_margin(
+            args.tune.map_or(search.tuning.clone(), paper::tuning_with),
+            track,
+            brake,
+            args.tune_grip_margin.unwrap_or(TUNING_GRIP_MARGIN),
+        )
+        .map_err(experiment_error)?;
         let config = SearchConfig {
             perturbations: grip_perturbations(track, brake, margin).map_err(experiment_error)?,
-            ..race_search(
-                &spec,
-                args.objective.unwrap_or_default().into(),
-                sketch,
-                args.seed,
-                false,
-            )
+            tuning,
+            ..search
         };
         (spec, config)
     } else {
-        if args.grip_margin.is_some() || args.objective.is_some() {
+        if args.grip_margin.is_some() || args.objective.is_some() || args.tune_grip_margin.is_some() {
             return Err(InputError(
-                "--grip-margin and --objective are for a race; this oracle's env is not one".into(),
+                "--grip-margin, --tune-grip-margin and --objective are for a race; this oracle's \
+                 env is not one"
+                    .into(),
             )
             .into());
         }
@@ -172,14 +190,16 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             ActionSpace::Discrete { .. } => FitterArg::Smt,
             ActionSpace::Continuous(_) => FitterArg::Bayes,
         });
-        let config = paper::classic(fitter.into(), sketch, args.seed);
+        let config = SearchConfig {
+            tuning: args.tune.and_then(paper::tuning_with),
+            ..paper::classic(fitter.into(), sketch, args.seed)
+        };
         (spec, config)
     };
     let config = SearchConfig {
         max_iterations: args.iterations.unwrap_or(paper_config.max_iterations),
         reward_episodes: args.reward_episodes.unwrap_or(paper_config.reward_episodes),
         bound: args.bound.unwrap_or(paper_config.bound),
-        tuning: args.tune.map_or(paper_config.tuning.clone(), paper::tuning_with),
         ..paper_config
     };
     let stage = spec.id().to_string();

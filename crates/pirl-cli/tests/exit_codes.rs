@@ -75,7 +75,7 @@ fn programs_and_their_files() {
 #[test]
 fn arguments_out_of_their_range() {
     let cartpole = example("cartpole.pirl");
-    let cases: [&[&str]; 15] = [
+    let cases: [&[&str]; 16] = [
         &["eval", "--policy", &cartpole, "--episodes", "0"],
         &["eval", "--policy", &cartpole, "--episodes", "1000000000000"],
         &["eval", "--policy", &cartpole, "--max-steps", "0"],
@@ -84,6 +84,7 @@ fn arguments_out_of_their_range() {
         &["race", "--block", "rpm", "--block-p", "2"],
         &["race", "--grip", "0"],
         &["reproduce", "racing", "--grip-margin", "1"],
+        &["reproduce", "racing", "--tune-grip-margin", "NaN"],
         &[
             "search",
             "--oracle",

@@ -194,16 +194,19 @@ fn racing_runs_end_to_end_and_its_ablations_search_differently() {
             .map(|o| o.body.to_text(pirl_lang::Style::Paper))
             .collect();
         assert_eq!(start["program"], ndps_text.join("; "), "{rounds}");
-        // ... and its score, NDPS's own: round 0 neither searches nor tunes.
-        let ndps_best = search_log(&dir, &format!("{track}-ndps"))
-            .iter()
-            .map(|s| s["reward"].as_f64().unwrap())
-            .fold(f64::NEG_INFINITY, f64::max);
-        assert_eq!(start["reward"].as_f64(), Some(ndps_best), "{rounds}");
+        // ... and its score, NDPS's own (its tuning's, the last step: a tuning for a margin of
+        // grip may score less than a step before it): round 0 neither searches nor tunes.
+        let ndps_answer = search_log(&dir, &format!("{track}-ndps")).last().unwrap()["reward"].as_f64();
+        assert_eq!(start["reward"].as_f64(), ndps_answer, "{rounds}");
         assert_eq!(rounds.lines().count(), 2, "the start and one round: {rounds}");
     }
     let report: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("racing.json")).unwrap()).unwrap();
+    assert_eq!(report["tuning_grip_margin"], 0.1);
+    assert!(
+        printed.contains("raced with 10% less and 10% more grip too"),
+        "{printed}"
+    );
     // Seven drivers and the paper's printed program on each training track; DRL, NDPS, PROPEL
     // and the paper's program on each transfer track.
     let table1 = report["table1"].as_array().unwrap();

@@ -72,6 +72,7 @@ fn a_search_writes_a_program_that_eval_runs() {
         ("--env", "Acrobot-v1", "trained on CartPole-v0"),
         ("--grip-margin", "0.03", "are for a race"),
         ("--objective", "reward-per-step", "are for a race"),
+        ("--tune-grip-margin", "0.1", "are for a race"),
     ] {
         let oracle = oracle.to_str().unwrap();
         let args = [

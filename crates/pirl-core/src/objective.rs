@@ -27,6 +27,13 @@ pub trait Objective: Send + Sync + std::fmt::Debug {
     fn describe(&self, score: f64) -> String {
         format!("score {score:.2}")
     }
+
+    /// How a program ranks by its scores in several environments, one by [`Objective::score`]
+    /// in each, for a climb that keeps a margin over environments a little different from
+    /// its own (`pirl_ndps::Tuning::perturbations`): higher is better. By default their mean.
+    fn rank_across(&self, scores: &[f64]) -> f64 {
+        scores.iter().sum::<f64>() / scores.len().max(1) as f64
+    }
 }
 
 /// The mean return over the episodes: Gymnasium's measure, and Table 6's.

@@ -350,6 +350,7 @@ pub fn search_key(
         "tuning": config.tuning.as_ref().map(|t| serde_json::json!({
             "evaluations": t.evaluations,
             "reach": t.reach,
+            "perturbations": format!("{:?}", t.perturbations),
         })),
         "seed": config.seed,
     })

@@ -104,6 +104,7 @@ pub const RACING_NAIVE_COMBINATIONS: usize = 64;
 pub const RACING_TUNING: Tuning = Tuning {
     evaluations: 120,
     reach: 1.0,
+    perturbations: Vec::new(),
 };
 
 /// [`RACING_TUNING`] with `evaluations` programs tried instead of 120; none for 0, the paper's

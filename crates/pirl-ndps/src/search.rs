@@ -889,11 +889,21 @@ pub(crate) fn score_program(
     program: &Program,
     config: &SearchConfig,
 ) -> Result<f64, SearchError> {
-    let env = spec.make();
-    let policy = ProgramPolicy::new(program, env.observation_space(), env.action_space())?;
     let envs: Vec<&dyn EnvFactory> = std::iter::once(spec)
         .chain(config.perturbations.iter().map(|p| &*p.env as &dyn EnvFactory))
         .collect();
+    score_in(&envs, program, config)
+}
+
+/// A program's score by the search's objective over the search's reward episodes in each of
+/// `envs` together (the first's spaces bind it).
+pub(crate) fn score_in(
+    envs: &[&dyn EnvFactory],
+    program: &Program,
+    config: &SearchConfig,
+) -> Result<f64, SearchError> {
+    let env = envs[0].make();
+    let policy = ProgramPolicy::new(program, env.observation_space(), env.action_space())?;
     // The same seeded episodes in each environment, in this order whatever the thread count.
     let episodes: Vec<Vec<Episode>> = envs
         .par_iter()

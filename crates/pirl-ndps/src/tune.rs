@@ -19,16 +19,26 @@
 //! where a model of the values (Bayesian optimisation's) sees little but the tiers. Tuning the
 //! racing tables' Aalborg programs with 120 races each, it lapped in every trial, where
 //! Bayesian optimisation of the same box left some crawling.
+//!
+//! Climbing on the car exactly as simulated leaves a program at that car's limit, past a car
+//! a little different's (real TORCS's, or the same car on another track): tuned on CG
+//! Speedway 1 alone, the racing tables' programs of seeds 0–2 crashed there with 0.95 of the
+//! grip, and on both tracks they had never seen. A tuning given `perturbations` scores every
+//! try in them too, and so climbs to programs that keep a margin, ranked by the objective's
+//! `rank_across` of its scores (for a race: the races finished first, then the worst).
 
 use crate::bayes::gaussian;
 use crate::histories::LabelledHistories;
 use crate::progress::{Phase, Tally};
 use crate::scale::parameter_scales;
-use crate::search::{score, Candidate, SearchConfig, SearchError, Watching};
+use crate::search::{
+    program_of, score, score_in, score_program, Candidate, Perturbation, SearchConfig, SearchError, Watching,
+};
 use pirl_core::{episode_seed, SplitMix64};
+use rayon::prelude::*;
 
 /// How a search tunes the program it found.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct Tuning {
     /// Programs tried, each scored by the objective over the search's reward episodes (the
     /// found program's score is known already).
@@ -38,6 +48,12 @@ pub struct Tuning {
     /// larger, so that a parameter fitted at 0 may move too. 1 lets a gain fall to nothing
     /// or double; 0 (or a negative or non-finite reach) moves nothing.
     pub reach: f64,
+    /// Environments each try is also scored in, beside the search's own (with its
+    /// perturbations), each by the search's objective; a try ranks by the objective's
+    /// `rank_across` of these scores (none: by the search's objective alone). A program tuned
+    /// with them may score less than the one found by the search's objective: the price of
+    /// its margin.
+    pub perturbations: Vec<Perturbation>,
 }
 
 /// The first step, as a fraction of each parameter's box half-width.
@@ -49,9 +65,9 @@ const GROWTH: f64 = 1.5;
 /// Seeds of the tuning's draws are drawn apart from those of fits.
 const TUNING_SALT: u64 = 0x7a4e_0000_5eed_0002;
 
-/// `best` (whose score is `reward`) with its θ tuned by `tuning`, and its score, or `best`
-/// itself if no tuned θ scored better. A stop request ends the tuning early with the best θ
-/// scored by then.
+/// `best` (whose score is `reward`) with its θ tuned by `tuning`, and its score by the
+/// search's objective, or `best` itself if no tuned θ scored better on the tuning's. A stop
+/// request ends the tuning early with the best θ scored by then.
 pub(crate) fn tune(
     spec: &dyn pirl_core::EnvFactory,
     (best, reward): (&Candidate, f64),
@@ -79,9 +95,15 @@ pub(crate) fn tune(
         .collect();
     let tally = Tally::start(watch, iteration, Phase::Tuning, tuning.evaluations);
     let mut rng = SplitMix64::new(episode_seed(config.seed, TUNING_SALT));
-    let (mut theta, mut top) = (start.clone(), reward);
+    let found = if tuning.perturbations.is_empty() {
+        reward
+    } else {
+        tuning_score(spec, best, config, tuning)?
+    };
+    let (mut theta, mut top) = (start.clone(), found);
     let mut step = FIRST_STEP;
-    // The found program's score is known: every evaluation is a try.
+    // The found program's score is known (in the perturbations, scored above): every
+    // evaluation is a try.
     for _ in 0..tuning.evaluations {
         if pirl_core::stop::requested() {
             break;
@@ -92,7 +114,7 @@ pub(crate) fn tune(
             .zip(&half_widths)
             .map(|((t, s), w)| (t + step * w * gaussian(&mut rng)).clamp(s - w, s + w))
             .collect();
-        let tried_score = score(spec, &best.with_theta(&tried), config)?;
+        let tried_score = tuning_score(spec, &best.with_theta(&tried), config, tuning)?;
         tally.tick();
         if tried_score >= top {
             (theta, top) = (tried, tried_score);
@@ -101,9 +123,41 @@ pub(crate) fn tune(
             step *= GROWTH.powf(-0.25);
         }
     }
-    Ok(if top > reward {
-        (best.with_theta(&theta), top)
+    if top <= found {
+        return Ok((best.clone(), reward));
+    }
+    let tuned = best.with_theta(&theta);
+    let tuned_reward = if tuning.perturbations.is_empty() {
+        top
     } else {
-        (best.clone(), reward)
-    })
+        score(spec, &tuned, config)?
+    };
+    Ok((tuned, tuned_reward))
+}
+
+/// `candidate`'s score by the tuning: by the search's objective, or with perturbations the
+/// objective's rank of that and its score in each of them.
+fn tuning_score(
+    spec: &dyn pirl_core::EnvFactory,
+    candidate: &Candidate,
+    config: &SearchConfig,
+    tuning: &Tuning,
+) -> Result<f64, SearchError> {
+    if tuning.perturbations.is_empty() {
+        return score(spec, candidate, config);
+    }
+    let program = program_of(spec, candidate, config);
+    let (own, perturbed) = rayon::join(
+        || score_program(spec, &program, config),
+        || {
+            tuning
+                .perturbations
+                .par_iter()
+                .map(|p| score_in(&[&*p.env], &program, config))
+                .collect::<Result<Vec<f64>, _>>()
+        },
+    );
+    let mut scores = perturbed?;
+    scores.insert(0, own?);
+    Ok(config.objective.rank_across(&scores))
 }

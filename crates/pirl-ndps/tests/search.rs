@@ -109,19 +109,23 @@ fn the_search_ends_no_worse_than_it_starts_and_repeats_itself() {
     }
 }
 
-#[test]
-fn every_reward_is_also_measured_in_the_perturbations() {
-    let oracle = common::cartpole_oracle(5_000, "perturbed");
-    let plain = config(Arc::new(quick_bayes()));
-    // The same CartPole, cut off after 10 steps: its episodes return at most 10.
-    let short = EnvSpec::new(
+/// The same CartPole, cut off after 10 steps: its episodes return at most 10.
+fn short_cartpole() -> EnvSpec {
+    EnvSpec::new(
         "CartPole-v0",
         &EnvOptions {
             max_steps: Some(10),
             ..EnvOptions::default()
         },
     )
-    .unwrap();
+    .unwrap()
+}
+
+#[test]
+fn every_reward_is_also_measured_in_the_perturbations() {
+    let oracle = common::cartpole_oracle(5_000, "perturbed");
+    let plain = config(Arc::new(quick_bayes()));
+    let short = short_cartpole();
     let perturbed = SearchConfig {
         perturbations: vec![Perturbation {
             name: "10 steps".into(),
@@ -155,7 +159,7 @@ fn structure(program: &str) -> String {
 
 #[test]
 fn tuning_keeps_the_programs_structure_and_never_makes_it_worse() {
-    let oracle = common::cartpole_oracle(2_000, "tuned");
+    let oracle = common::cartpole_oracle(2_000, "tuned-margin");
     let untuned = SearchConfig {
         max_iterations: 1,
         ..config(Arc::new(quick_bayes()))
@@ -163,6 +167,7 @@ fn tuning_keeps_the_programs_structure_and_never_makes_it_worse() {
     let tuning = Tuning {
         evaluations: 12,
         reach: 1.0,
+        perturbations: Vec::new(),
     };
     let tuned = SearchConfig {
         tuning: Some(tuning.clone()),
@@ -207,6 +212,52 @@ fn tuning_keeps_the_programs_structure_and_never_makes_it_worse() {
     let (again, _) = run(&oracle, &tuned);
     assert_eq!(again, after, "the same seed tunes the same");
     eprintln!("tuned {} -> {}: {}", before.reward, after.reward, step.program);
+}
+
+#[test]
+fn a_tunings_perturbations_rank_its_tries_and_the_step_reports_the_searchs_own_score() {
+    let oracle = common::cartpole_oracle(2_000, "tuned");
+    let tuning = Tuning {
+        evaluations: 12,
+        reach: 1.0,
+        perturbations: Vec::new(),
+    };
+    let untuned = SearchConfig {
+        max_iterations: 1,
+        ..config(Arc::new(quick_bayes()))
+    };
+    let alone = SearchConfig {
+        tuning: Some(tuning.clone()),
+        ..untuned.clone()
+    };
+    let with = |env: EnvSpec| SearchConfig {
+        tuning: Some(Tuning {
+            perturbations: vec![Perturbation {
+                name: "another CartPole".into(),
+                env: Arc::new(env),
+            }],
+            ..tuning.clone()
+        }),
+        ..untuned.clone()
+    };
+    let (before, _) = run(&oracle, &untuned);
+    let (tuned_alone, _) = run(&oracle, &alone);
+    assert!(
+        tuned_alone.reward > before.reward,
+        "the budget leaves room to climb"
+    );
+    // In the same CartPole again the mean ranks every try as CartPole alone does; cut off at
+    // 10 steps it adds 10 to every try that stands 10 steps: the same climb either way, and
+    // the step reports its program's score in CartPole, not the mean.
+    for env in [
+        EnvSpec::new("CartPole-v0", &EnvOptions::default()).unwrap(),
+        short_cartpole(),
+    ] {
+        let (found, _) = run(&oracle, &with(env));
+        assert_eq!(found.program, tuned_alone.program);
+        assert_eq!(found.reward, tuned_alone.reward);
+        assert_eq!(found.log.last().unwrap().reward, tuned_alone.reward);
+    }
 }
 
 #[test]

@@ -308,6 +308,19 @@ impl Objective for RaceScore {
         end_a == end_b && (a - b).abs() <= margin * b.abs().max(1e-9)
     }
 
+    /// The races finished first, then the worst race: of two programs that each finish some
+    /// of their races, the one that finishes more ranks higher, and among those that finish
+    /// as many, the one whose worst race is better. By the worst race alone, a program
+    /// that laps the car as simulated but leaves the track with less grip would rank with
+    /// one that laps nowhere, and by the mean, the finished races' laps would outweigh how
+    /// far the others got.
+    fn rank_across(&self, scores: &[f64]) -> f64 {
+        let finishes = scores.iter().filter(|s| finished(**s)).count();
+        let worst = scores.iter().copied().reduce(f64::min).unwrap_or(CRASHED);
+        // Each finish is worth more than any score is.
+        finishes as f64 * 10.0 * CRASHED.abs() + worst
+    }
+
     fn describe(&self, score: f64) -> String {
         match (finished(score), self.by) {
             (false, _) => "the race was not finished".to_string(),
@@ -327,6 +340,25 @@ mod tests {
             length,
             terminated,
         }
+    }
+
+    #[test]
+    fn across_environments_more_finishes_rank_higher_then_the_worst_race() {
+        let objective = RaceScore::lap_time(3, 30_000);
+        let score = |length, terminated, reward| objective.score(&[race(length, terminated, reward)]);
+        let (fast, slow) = (score(8_000, false, 1e5), score(9_000, false, 1e5));
+        let (near, far) = (score(500, true, 1e3), score(3_000, true, 1e4));
+        let cut_off = score(30_000, false, 1e4);
+        let rank = |scores: &[f64]| objective.rank_across(scores);
+        // Two finishes and a crash rank above one finish, however fast, and far crashes.
+        assert!(rank(&[slow, slow, near]) > rank(&[fast, far, far]));
+        assert!(rank(&[fast, far, far]) > rank(&[far, far, far]));
+        // As many finishes: the worst race decides, a longer crash above a shorter one.
+        assert!(rank(&[slow, slow, far]) > rank(&[fast, fast, near]));
+        assert!(rank(&[fast, slow, slow]) < rank(&[slow, slow, slow].map(|s| s + 0.5)));
+        assert!(rank(&[slow, cut_off]) > rank(&[fast, far]));
+        // One race each: its score, shifted.
+        assert!((rank(&[fast]) - rank(&[slow]) - (fast - slow)).abs() < 1e-6);
     }
 
     #[test]

@@ -6,7 +6,7 @@
 //! NoSketch (the unrestricted grammar, same budget) and Naive (no oracle: θ chosen for the lap
 //! time directly). Beyond the paper, every search but Naive's ends by tuning its program's θ on
 //! the lap time (`pirl_ndps::Tuning`: the structure imitation chose, θ moved around the fitted
-//! values), and lift and project (PROPEL, `pirl_propel`) starts from the NDPS program and
+//! values) with a tenth less and a tenth more grip too ([`TUNING_GRIP_MARGIN`]), and lift and project (PROPEL, `pirl_propel`) starts from the NDPS program and
 //! improves it. Every driver races 3 laps from a standing start; the oracle,
 //! NDPS and PROPEL also race with RPM and TrackPos blocked (Table 3, Figure 4 for the first two)
 //! and on two tracks they never saw (Tables 4–5).
@@ -35,7 +35,7 @@ use pirl_core::{EnvFactory, Objective};
 use pirl_envs::racing::race::RaceScore;
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{Program, Sketch, PID_SKETCH, UNRESTRICTED_SKETCH};
-use pirl_ndps::{paper, Perturbation, Runner, SearchConfig};
+use pirl_ndps::{paper, Perturbation, Runner, SearchConfig, Tuning};
 use pirl_neural::{NeuralPolicy, OracleConfig};
 use pirl_propel::store::LoopIdentity;
 use pirl_propel::PropelConfig;
@@ -67,6 +67,31 @@ pub struct RacingTables {
     /// (`pirl_ndps::Tuning`): `None` the budget's own (120 races, 4 on the smoke budget), 0
     /// no tuning, the paper's searches.
     pub tuning: Option<usize>,
+    /// The tuning races every program it tries with the tyres' grip this fraction below and
+    /// above the car's too ([`TUNING_GRIP_MARGIN`] in the tables; 0: on the car alone).
+    pub tuning_grip_margin: f64,
+}
+
+/// The grip margin the tables' tunings race with: a tenth below and above the car's grip.
+/// Tuned on the car alone, the NDPS programs of seeds 0–2 on CG Speedway 1 crashed there with
+/// 0.95 of its grip and on both tracks they had never seen; tuned with this margin, they
+/// lapped it with 0.9–1.1 of the grip, and both transfer tracks in real TORCS.
+pub const TUNING_GRIP_MARGIN: f64 = 0.1;
+
+/// `tuning` with the race on `track` (with the brake as an action if `brake`) with the tyres'
+/// grip a fraction `margin` below and above the car's among its environments
+/// ([`grip_perturbations`]).
+pub fn tuning_with_grip_margin(
+    tuning: Option<Tuning>,
+    track: &str,
+    brake: bool,
+    margin: f64,
+) -> Result<Option<Tuning>> {
+    let perturbations = grip_perturbations(track, brake, margin)?;
+    Ok(tuning.map(|tuning| Tuning {
+        perturbations,
+        ..tuning
+    }))
 }
 
 /// What a racing search maximises over a program's races, all of which it must finish.
@@ -329,11 +354,16 @@ impl RacingTables {
             update_episodes: usize::from(variant != Variant::NoAug),
             initial_simulated,
             // The Naive search has nothing but the objective to begin with.
-            tuning: match self.tuning {
-                _ if variant == Variant::Naive => None,
-                None => search.tuning.clone(),
-                Some(evaluations) => paper::tuning_with(evaluations),
-            },
+            tuning: tuning_with_grip_margin(
+                match self.tuning {
+                    _ if variant == Variant::Naive => None,
+                    None => search.tuning.clone(),
+                    Some(evaluations) => paper::tuning_with(evaluations),
+                },
+                track,
+                false,
+                self.tuning_grip_margin,
+            )?,
             perturbations: grip_perturbations(track, false, self.grip_margin)?,
             ..search
         })
@@ -388,6 +418,7 @@ impl RacingTables {
             budget: budget_name(self.quick),
             laps: LAPS,
             evaluation_seed: EVALUATION_SEED,
+            tuning_grip_margin: self.tuning_grip_margin,
             ..RacingReport::default()
         };
         pipeline.always(
@@ -539,5 +570,46 @@ mod tests {
             let error = grip_perturbations("g-track-1", false, margin).unwrap_err();
             assert!(error.to_string().contains("grip margin"), "{error}");
         }
+    }
+
+    #[test]
+    fn the_tables_tune_with_a_tenth_less_and_a_tenth_more_grip_and_naive_does_not_tune() {
+        let tables = RacingTables {
+            seed: 0,
+            quick: false,
+            track: None,
+            sketch: None,
+            grip_margin: 0.0,
+            objective: RaceObjective::LapTime,
+            tuning: None,
+            tuning_grip_margin: TUNING_GRIP_MARGIN,
+        };
+        let guide = Guide::new(&tables).unwrap();
+        let spec = race_spec("aalborg", false).unwrap();
+        let config =
+            |tables: &RacingTables, variant| tables.search_config("aalborg", &spec, variant, &guide).unwrap();
+        let tuning = config(&tables, Variant::Ndps).tuning.unwrap();
+        assert_eq!(tuning.evaluations, paper::RACING_TUNING.evaluations);
+        let names: Vec<&str> = tuning.perturbations.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, ["grip 0.9", "grip 1.1"]);
+        assert!(
+            config(&tables, Variant::Ndps).perturbations.is_empty(),
+            "the search itself races the car alone"
+        );
+        assert!(config(&tables, Variant::Naive).tuning.is_none());
+        let alone = RacingTables {
+            tuning_grip_margin: 0.0,
+            ..tables.clone()
+        };
+        assert!(config(&alone, Variant::Propel)
+            .tuning
+            .unwrap()
+            .perturbations
+            .is_empty());
+        let key = |tables: &RacingTables| {
+            let config = config(tables, Variant::Ndps);
+            search_key(&config, PID_SKETCH, &serde_json::Value::Null, &spec)
+        };
+        assert_ne!(key(&tables), key(&alone), "the margin is in the stage's key");
     }
 }

@@ -111,6 +111,9 @@ pub struct RacingReport {
     pub laps: usize,
     /// The seed of the races (and the first fault seed).
     pub evaluation_seed: u64,
+    /// The grip margin the searches' tunings raced every program they tried with (0: the car
+    /// alone).
+    pub tuning_grip_margin: f64,
     /// Tables 1 and 2: every driver's race on its training track.
     pub table1: Vec<Entry>,
     /// How closely each program copies the oracle.
@@ -223,9 +226,18 @@ impl RacingReport {
                  budgets; a variant whose program does not finish the race is reported as the \
                  paper reports a search that ran out of budget, TIMEOUT, with where it crashed. \
                  Beyond the paper, every search but Naive's ends by tuning its program's \
-                 constants on the lap time, its structure kept (each search's record logs the \
-                 tuning as its last step).",
-                self.laps, self.evaluation_seed, self.seed, self.budget
+                 constants on the lap time, its structure kept, {} (each search's record logs \
+                 the tuning as its last step).",
+                self.laps,
+                self.evaluation_seed,
+                self.seed,
+                self.budget,
+                if self.tuning_grip_margin > 0.0 {
+                    let percent = pirl_core::trimmed_decimal(self.tuning_grip_margin * 100.0, 2);
+                    format!("each program it tries raced with {percent}% less and {percent}% more grip too")
+                } else {
+                    "on the car alone".to_string()
+                }
             ),
             tables: vec![
                 self.table1(),
