@@ -72,8 +72,8 @@ enum Table {
         #[arg(long, value_parser = crate::args::evaluations)]
         tune: Option<usize>,
         /// The tuning races every program it tries with the tyres' grip this fraction below
-        /// and above the car's too, and keeps the best over all three races (0: on the car
-        /// alone).
+        /// and above the car's too, and keeps the program that finishes the most of the three
+        /// races, then the one whose worst race is best (0: on the car alone).
         #[arg(long, default_value_t = pirl_experiments::racing::TUNING_GRIP_MARGIN, value_parser = crate::args::fraction)]
         tune_grip_margin: f64,
     },

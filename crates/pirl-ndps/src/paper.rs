@@ -97,10 +97,12 @@ pub const RACING_BAYES: BayesConfig = BayesConfig {
 /// where NDPS races one.
 pub const RACING_NAIVE_COMBINATIONS: usize = 64;
 
-/// The racing searches' tuning of the program found: 120 races, each parameter between
-/// nothing and twice its fitted value (`reach` 1; farther for one fitted near 0). On the
-/// tables' Aalborg oracles of seeds 0–2, the programs imitation found all left the track or
-/// crawled; tuned so, they lapped.
+/// The racing searches' tuning of the program found: 120 programs tried, each parameter
+/// between nothing and twice its fitted value (`reach` 1; farther for one fitted near 0). On
+/// the tables' Aalborg oracles of seeds 0–2, the programs imitation found all left the track or
+/// crawled; tuned so, they lapped. The racing tables race each try with a little less and a
+/// little more grip too (`pirl_experiments::racing::tuning_with_grip_margin`), which this
+/// crate, knowing no race, leaves to them.
 pub const RACING_TUNING: Tuning = Tuning {
     evaluations: 120,
     reach: 1.0,

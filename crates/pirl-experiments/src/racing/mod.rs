@@ -6,8 +6,9 @@
 //! NoSketch (the unrestricted grammar, same budget) and Naive (no oracle: θ chosen for the lap
 //! time directly). Beyond the paper, every search but Naive's ends by tuning its program's θ on
 //! the lap time (`pirl_ndps::Tuning`: the structure imitation chose, θ moved around the fitted
-//! values) with a tenth less and a tenth more grip too ([`TUNING_GRIP_MARGIN`]), and lift and project (PROPEL, `pirl_propel`) starts from the NDPS program and
-//! improves it. Every driver races 3 laps from a standing start; the oracle,
+//! values) with a tenth less and a tenth more grip too ([`TUNING_GRIP_MARGIN`]), and lift and
+//! project (PROPEL, `pirl_propel`) starts from the NDPS program and improves it. Every driver
+//! races 3 laps from a standing start; the oracle,
 //! NDPS and PROPEL also race with RPM and TrackPos blocked (Table 3, Figure 4 for the first two)
 //! and on two tracks they never saw (Tables 4–5).
 //!
@@ -74,8 +75,9 @@ pub struct RacingTables {
 
 /// The grip margin the tables' tunings race with: a tenth below and above the car's grip.
 /// Tuned on the car alone, the NDPS programs of seeds 0–2 on CG Speedway 1 crashed there with
-/// 0.95 of its grip and on both tracks they had never seen; tuned with this margin, they
-/// lapped it with 0.9–1.1 of the grip, and both transfer tracks in real TORCS.
+/// 0.95 of its grip and on both tracks they had never seen; tuned with this margin, 5 of the 6
+/// CG Speedway programs of NDPS and PROPEL over those seeds lapped both transfer tracks in
+/// real TORCS, and all 12 of NDPS's and PROPEL's programs lapped their training tracks there.
 pub const TUNING_GRIP_MARGIN: f64 = 0.1;
 
 /// `tuning` with the race on `track` (with the brake as an action if `brake`) with the tyres'
