@@ -159,7 +159,7 @@ fn structure(program: &str) -> String {
 
 #[test]
 fn tuning_keeps_the_programs_structure_and_never_makes_it_worse() {
-    let oracle = common::cartpole_oracle(2_000, "tuned-margin");
+    let oracle = common::cartpole_oracle(2_000, "tuned");
     let untuned = SearchConfig {
         max_iterations: 1,
         ..config(Arc::new(quick_bayes()))
@@ -216,7 +216,7 @@ fn tuning_keeps_the_programs_structure_and_never_makes_it_worse() {
 
 #[test]
 fn a_tunings_perturbations_rank_its_tries_and_the_step_reports_the_searchs_own_score() {
-    let oracle = common::cartpole_oracle(2_000, "tuned");
+    let oracle = common::cartpole_oracle(2_000, "tuned-margin");
     let tuning = Tuning {
         evaluations: 12,
         reach: 1.0,
