@@ -351,6 +351,7 @@ pub fn search_key(
             "evaluations": t.evaluations,
             "reach": t.reach,
             "perturbations": format!("{:?}", t.perturbations),
+            "starts": t.starts,
         })),
         "seed": config.seed,
     })

@@ -102,11 +102,14 @@ pub const RACING_NAIVE_COMBINATIONS: usize = 64;
 /// the tables' Aalborg oracles of seeds 0–2, the programs imitation found all left the track or
 /// crawled; tuned so, they lapped. The racing tables race each try with a little less and a
 /// little more grip too (`pirl_experiments::racing::tuning_with_grip_margin`), which this
-/// crate, knowing no race, leaves to them.
+/// crate, knowing no race, leaves to them. It climbs from two starts, the answer and the best
+/// other step of the search: with the margin, the tables' CG Speedway 1 answers of seeds 0 and
+/// 1 tuned to 71.77 and 68.74 s a lap, their next-best steps to 52.04 and 58.25 s.
 pub const RACING_TUNING: Tuning = Tuning {
     evaluations: 120,
     reach: 1.0,
     perturbations: Vec::new(),
+    starts: 2,
 };
 
 /// [`RACING_TUNING`] with `evaluations` programs tried instead of 120; none for 0, the paper's

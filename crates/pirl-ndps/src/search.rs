@@ -371,6 +371,8 @@ pub(crate) fn search(
         }
     };
     let mut log = vec![step_log(0, &set, fitted, &best, best_reward)];
+    // Every step's program, for a tuning from more than the answer.
+    let mut chosen_programs = vec![(best.clone(), best_reward)];
     // From here on a stop returns the best program so far.
     let mut stop = report(&log[0]).is_break().then_some(StopReason::Interrupted);
     // A program at the environment's maximum return cannot be bettered.
@@ -401,6 +403,7 @@ pub(crate) fn search(
             stop = Some(StopReason::Interrupted);
         }
         log.push(entry);
+        chosen_programs.push((chosen.clone(), chosen_reward));
         if better(&*config.objective, (&chosen, chosen_reward), (&best, best_reward)) {
             (best, best_reward, stale) = (chosen, chosen_reward, 0);
         } else {
@@ -418,9 +421,11 @@ pub(crate) fn search(
         .filter(|_| stop != Some(StopReason::Interrupted) && !unbeatable(best_reward));
     if let Some(tuning) = tuning {
         let step = log.last().map_or(0, |last| last.iteration + 1);
+        let others = other_starts(&best, chosen_programs, tuning.starts);
         match tune(
             spec,
             (&best, best_reward),
+            &others,
             (&sensors, &set),
             config,
             tuning,
@@ -660,6 +665,27 @@ pub(crate) fn first_choices(outputs: usize, wanted: usize, available: usize) -> 
             .collect();
     }
     choices
+}
+
+/// The programs a tuning climbs from besides `best` (the search's answer): the best others of
+/// `chosen` (every step's, with their scores) by score, each program once, `starts − 1` of
+/// them (none for 0 or 1).
+fn other_starts(best: &Candidate, mut chosen: Vec<(Candidate, f64)>, starts: usize) -> Vec<(Candidate, f64)> {
+    // Stable: of equal scores the earlier step's comes first.
+    chosen.sort_by(|a, b| b.1.total_cmp(&a.1));
+    let mut texts = vec![best.log_text()];
+    let mut others = Vec::new();
+    for (candidate, reward) in chosen {
+        if texts.len() >= starts.max(1) {
+            break;
+        }
+        let text = candidate.log_text();
+        if !texts.contains(&text) {
+            texts.push(text);
+            others.push((candidate, reward));
+        }
+    }
+    others
 }
 
 /// Whether `a` (a candidate and its score) is better than `b` under `objective`: the higher
@@ -934,5 +960,55 @@ fn step_log(
         distance: chosen.distance(),
         program: chosen.log_text(),
         reward,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{other_starts, Candidate, Part};
+    use pirl_lang::{Expr, Template};
+
+    /// A one-part candidate, the constant `value` (the template `?0`).
+    fn constant(value: f64) -> Candidate {
+        Candidate {
+            parts: vec![Part {
+                template: Template {
+                    expr: Expr::Param(0),
+                    params: 1,
+                },
+                theta: vec![value],
+                distance: 0.0,
+            }],
+        }
+    }
+
+    #[test]
+    fn a_tuning_starts_from_the_answer_then_the_best_other_steps_each_once() {
+        // The answer is not the best by score (a simpler program among close ones, say), and
+        // a step may choose the same program again.
+        let steps = vec![
+            (constant(1.0), -3.0),
+            (constant(2.0), -1.0),
+            (constant(3.0), -2.0),
+            (constant(2.0), -1.0),
+            (constant(4.0), -2.0),
+        ];
+        let named = |starts: Vec<(Candidate, f64)>| -> Vec<(String, f64)> {
+            starts.into_iter().map(|(c, r)| (c.log_text(), r)).collect()
+        };
+        let answer = constant(3.0);
+        assert_eq!(
+            named(other_starts(&answer, steps.clone(), 3)),
+            named(vec![(constant(2.0), -1.0), (constant(4.0), -2.0)]),
+            "best by score first, each program once and never the answer, ties to the earlier step"
+        );
+        for starts in [0, 1] {
+            assert!(other_starts(&answer, steps.clone(), starts).is_empty());
+        }
+        assert_eq!(
+            other_starts(&answer, steps, 10).len(),
+            3,
+            "as many as there are programs"
+        );
     }
 }

@@ -26,6 +26,16 @@
 //! grip, and on both tracks they had never seen. A tuning given `perturbations` scores every
 //! try in them too, and so climbs to programs that keep a margin, ranked by the objective's
 //! `rank_across` of its scores (for a race: the races finished first, then the worst).
+//!
+//! Which program a tuning climbs from matters as much: the search's answer is the best of its
+//! steps by score, or among close scores the one with fewer `if`s, and a margin may suit
+//! another structure better. On the racing tables' CG Speedway 1 oracles of seeds 0 and 1
+//! the answer steered without an `if`, a step with one scored 0.1–0.5 s a lap slower, and
+//! tuned with a margin the answer lapped in 71.77 and 68.74 s by the step count, the step
+//! with the `if` in 52.04 and 58.25 s. A tuning with more than one of `starts` shares half
+//! its budget among climbs from the answer and the best other steps, and gives the other half
+//! to the climb that ranks best by then: one round of successive halving (Jamieson and
+//! Talwalkar, 2016), for the price of one scoring of each start.
 
 use crate::bayes::gaussian;
 use crate::histories::LabelledHistories;
@@ -54,6 +64,10 @@ pub struct Tuning {
     /// with them may score less than the one found by the search's objective: the price of
     /// its margin.
     pub perturbations: Vec<Perturbation>,
+    /// Programs the tuning climbs from: the search's answer and, for more than 1, the best
+    /// others of its steps (by score, distinct). Half the budget is shared among them, and
+    /// the other half continues the climb that ranks best by then. 0 or 1: the answer alone.
+    pub starts: usize,
 }
 
 /// The first step, as a fraction of each parameter's box half-width.
@@ -65,74 +79,159 @@ const GROWTH: f64 = 1.5;
 /// Seeds of the tuning's draws are drawn apart from those of fits.
 const TUNING_SALT: u64 = 0x7a4e_0000_5eed_0002;
 
-/// `best` (whose score is `reward`) with its θ tuned by `tuning`, and its score by the
-/// search's objective, or `best` itself if no tuned θ scored better on the tuning's. A stop
+/// The best of the search's answer `best` (whose score is `reward`) and the `others` it
+/// climbs from too (each with its score by the search's objective), its θ tuned by `tuning`,
+/// and its score by the search's objective; `best` itself if nothing scored better on the
+/// tuning's. With others, half the budget is shared among the climbs and the other half
+/// continues the one that ranks best by then (one round of successive halving). A stop
 /// request ends the tuning early with the best θ scored by then.
 pub(crate) fn tune(
     spec: &dyn pirl_core::EnvFactory,
     (best, reward): (&Candidate, f64),
+    others: &[(Candidate, f64)],
     (sensors, set): (&[String], &LabelledHistories),
     config: &SearchConfig,
     tuning: &Tuning,
     (watch, iteration): Watching,
 ) -> Result<(Candidate, f64), SearchError> {
-    let start = best.theta();
-    let mut scales = Vec::with_capacity(start.len());
-    for part in &best.parts {
-        scales
-            .extend(parameter_scales(&part.template.expr, sensors, set).map_err(crate::fit::FitError::from)?);
-    }
+    let starts = std::iter::once((best, reward)).chain(others.iter().map(|(c, r)| (c, *r)));
     // A negative or non-finite reach leaves nothing to move.
     let reach = if tuning.reach.is_finite() {
         tuning.reach.max(0.0)
     } else {
         0.0
     };
-    let half_widths: Vec<f64> = start
-        .iter()
-        .zip(&scales)
-        .map(|(t, s)| reach * t.abs().max(0.1 * s))
-        .collect();
-    let tally = Tally::start(watch, iteration, Phase::Tuning, tuning.evaluations);
-    let mut rng = SplitMix64::new(episode_seed(config.seed, TUNING_SALT));
-    let found = if tuning.perturbations.is_empty() {
-        reward
-    } else {
-        tuning_score(spec, best, config, tuning)?
-    };
-    let (mut theta, mut top) = (start.clone(), found);
-    let mut step = FIRST_STEP;
-    // The found program's score is known (in the perturbations, scored above): every
-    // evaluation is a try.
-    for _ in 0..tuning.evaluations {
-        if pirl_core::stop::requested() {
-            break;
-        }
-        let tried: Vec<f64> = theta
-            .iter()
-            .zip(&start)
-            .zip(&half_widths)
-            .map(|((t, s), w)| (t + step * w * gaussian(&mut rng)).clamp(s - w, s + w))
-            .collect();
-        let tried_score = tuning_score(spec, &best.with_theta(&tried), config, tuning)?;
-        tally.tick();
-        if tried_score >= top {
-            (theta, top) = (tried, tried_score);
-            step = (step * GROWTH).min(1.0);
+    let mut climbs = Vec::with_capacity(1 + others.len());
+    for (index, (start, start_reward)) in starts.enumerate() {
+        let score = if tuning.perturbations.is_empty() {
+            start_reward
         } else {
-            step *= GROWTH.powf(-0.25);
-        }
+            tuning_score(spec, start, config, tuning)?
+        };
+        let salt = TUNING_SALT.wrapping_add(index as u64);
+        climbs.push(Climb::new(
+            start,
+            score,
+            (sensors, set),
+            reach,
+            episode_seed(config.seed, salt),
+        )?);
     }
-    if top <= found {
+    let found = climbs[0].top;
+    let tally = Tally::start(watch, iteration, Phase::Tuning, tuning.evaluations);
+    let tries = |climb: &mut Climb, count: usize| -> Result<(), SearchError> {
+        for _ in 0..count {
+            if pirl_core::stop::requested() {
+                break;
+            }
+            climb.try_once(spec, config, tuning)?;
+            tally.tick();
+        }
+        Ok(())
+    };
+    let shared = if climbs.len() > 1 {
+        tuning.evaluations / 2 / climbs.len()
+    } else {
+        0
+    };
+    for climb in &mut climbs {
+        tries(climb, shared)?;
+    }
+    // The first climb that ranks best: a tie goes to the search's answer.
+    let leader = (1..climbs.len()).fold(0, |leader, i| {
+        if climbs[i].top > climbs[leader].top {
+            i
+        } else {
+            leader
+        }
+    });
+    let winner = &mut climbs[leader];
+    tries(winner, tuning.evaluations - shared * (1 + others.len()))?;
+    if leader == 0 && winner.top <= found {
         return Ok((best.clone(), reward));
     }
-    let tuned = best.with_theta(&theta);
+    let tuned = winner.start.with_theta(&winner.theta);
     let tuned_reward = if tuning.perturbations.is_empty() {
-        top
+        winner.top
     } else {
         score(spec, &tuned, config)?
     };
     Ok((tuned, tuned_reward))
+}
+
+/// A (1+1) evolution strategy's climb from one program's θ.
+struct Climb<'c> {
+    /// The program climbed from.
+    start: &'c Candidate,
+    /// Its θ, the centre of the box.
+    origin: Vec<f64>,
+    /// How far each parameter may move from its origin.
+    half_widths: Vec<f64>,
+    /// The best θ so far, and its score by the tuning.
+    theta: Vec<f64>,
+    top: f64,
+    /// The next try's step, as a fraction of each half-width.
+    step: f64,
+    rng: SplitMix64,
+}
+
+impl<'c> Climb<'c> {
+    /// A climb from `start`, whose score by the tuning is `score`, within ±`reach` of its θ
+    /// (times a tenth of each parameter's scale in `set` where that is larger).
+    fn new(
+        start: &'c Candidate,
+        score: f64,
+        (sensors, set): (&[String], &LabelledHistories),
+        reach: f64,
+        seed: u64,
+    ) -> Result<Self, SearchError> {
+        let origin = start.theta();
+        let mut scales = Vec::with_capacity(origin.len());
+        for part in &start.parts {
+            scales.extend(
+                parameter_scales(&part.template.expr, sensors, set).map_err(crate::fit::FitError::from)?,
+            );
+        }
+        let half_widths = origin
+            .iter()
+            .zip(&scales)
+            .map(|(t, s)| reach * t.abs().max(0.1 * s))
+            .collect();
+        Ok(Self {
+            start,
+            theta: origin.clone(),
+            origin,
+            half_widths,
+            top: score,
+            step: FIRST_STEP,
+            rng: SplitMix64::new(seed),
+        })
+    }
+
+    /// Scores one try around the best θ so far, keeps it if it scores at least as well, and
+    /// widens or narrows the step by the one-fifth rule.
+    fn try_once(
+        &mut self,
+        spec: &dyn pirl_core::EnvFactory,
+        config: &SearchConfig,
+        tuning: &Tuning,
+    ) -> Result<(), SearchError> {
+        let tried: Vec<f64> = self
+            .theta
+            .iter()
+            .zip(&self.origin)
+            .zip(&self.half_widths)
+            .map(|((t, o), w)| (t + self.step * w * gaussian(&mut self.rng)).clamp(o - w, o + w))
+            .collect();
+        let tried_score = tuning_score(spec, &self.start.with_theta(&tried), config, tuning)?;
+        if tried_score >= self.top {
+            (self.theta, self.top) = (tried, tried_score);
+            self.step = (self.step * GROWTH).min(1.0);
+        } else {
+            self.step *= GROWTH.powf(-0.25);
+        }
+        Ok(())
+    }
 }
 
 /// `candidate`'s score by the tuning: by the search's objective, or with perturbations the

@@ -168,6 +168,7 @@ fn tuning_keeps_the_programs_structure_and_never_makes_it_worse() {
         evaluations: 12,
         reach: 1.0,
         perturbations: Vec::new(),
+        starts: 1,
     };
     let tuned = SearchConfig {
         tuning: Some(tuning.clone()),
@@ -221,6 +222,7 @@ fn a_tunings_perturbations_rank_its_tries_and_the_step_reports_the_searchs_own_s
         evaluations: 12,
         reach: 1.0,
         perturbations: Vec::new(),
+        starts: 1,
     };
     let untuned = SearchConfig {
         max_iterations: 1,
@@ -258,6 +260,48 @@ fn a_tunings_perturbations_rank_its_tries_and_the_step_reports_the_searchs_own_s
         assert_eq!(found.reward, tuned_alone.reward);
         assert_eq!(found.log.last().unwrap().reward, tuned_alone.reward);
     }
+}
+
+#[test]
+fn a_tuning_from_two_starts_spends_its_budget_and_keeps_a_steps_structure() {
+    let oracle = common::cartpole_oracle(2_000, "tuned-starts");
+    let untuned = SearchConfig {
+        max_iterations: 3,
+        ..config(Arc::new(quick_bayes()))
+    };
+    let tuning = Tuning {
+        evaluations: 12,
+        reach: 1.0,
+        perturbations: Vec::new(),
+        starts: 2,
+    };
+    let tuned = SearchConfig {
+        tuning: Some(tuning.clone()),
+        ..untuned.clone()
+    };
+    let (before, _) = run(&oracle, &untuned);
+    let (after, _) = run(&oracle, &tuned);
+    assert_eq!(after.log[..before.log.len()], before.log[..]);
+    let step = after.log.last().unwrap();
+    assert!(step.tuned);
+    assert_eq!(step.candidates, tuning.evaluations, "the starts share the budget");
+    assert!(
+        after.reward >= before.reward,
+        "{} < {}",
+        after.reward,
+        before.reward
+    );
+    assert!(
+        before
+            .log
+            .iter()
+            .any(|s| structure(&s.program) == structure(&step.program)),
+        "{} is no step's structure: {:?}",
+        step.program,
+        before.log
+    );
+    let (again, _) = run(&oracle, &tuned);
+    assert_eq!(again, after, "the same seed tunes the same");
 }
 
 #[test]
