@@ -104,7 +104,7 @@ pub const RACING_NAIVE_COMBINATIONS: usize = 64;
 /// little more grip too (`pirl_experiments::racing::tuning_with_grip_margin`), which this
 /// crate, knowing no race, leaves to them. It climbs from two starts, the answer and the best
 /// other step of the search: with the margin, the tables' CG Speedway 1 answers of seeds 0 and
-/// 1 tuned to 71.77 and 68.74 s a lap, their next-best steps to 52.04 and 58.25 s.
+/// 1 tuned alone to 71.77 and 68.74 s a lap, from both starts to 52.04 and 58.25 s.
 pub const RACING_TUNING: Tuning = Tuning {
     evaluations: 120,
     reach: 1.0,

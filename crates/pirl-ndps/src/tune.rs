@@ -30,12 +30,13 @@
 //! Which program a tuning climbs from matters as much: the search's answer is the best of its
 //! steps by score, or among close scores the one with fewer `if`s, and a margin may suit
 //! another structure better. On the racing tables' CG Speedway 1 oracles of seeds 0 and 1
-//! the answer steered without an `if`, a step with one scored 0.1–0.5 s a lap slower, and
-//! tuned with a margin the answer lapped in 71.77 and 68.74 s by the step count, the step
-//! with the `if` in 52.04 and 58.25 s. A tuning with more than one of `starts` shares half
-//! its budget among climbs from the answer and the best other steps, and gives the other half
-//! to the climb that ranks best by then: one round of successive halving (Jamieson and
-//! Talwalkar, 2016), for the price of one scoring of each start.
+//! the answer had one `if` fewer than a step that lapped 0.08 and 0.46 s faster (scores the
+//! race objective calls close); tuned with a margin from the answer alone, they lapped in
+//! 71.77 and 68.74 s by the step count; from both, the climb from that step won, in 52.04 and
+//! 58.25 s. A tuning with more than one of `starts` shares half its budget among climbs from
+//! the answer and the best other steps, and gives the other half to the climb that ranks best
+//! by then: one round of successive halving (Jamieson and Talwalkar, 2016), for the price of
+//! one scoring of each start.
 
 use crate::bayes::gaussian;
 use crate::histories::LabelledHistories;
