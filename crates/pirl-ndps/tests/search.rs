@@ -157,23 +157,30 @@ fn structure(program: &str) -> String {
         .collect()
 }
 
-#[test]
-fn tuning_keeps_the_programs_structure_and_never_makes_it_worse() {
-    let oracle = common::cartpole_oracle(2_000, "tuned");
+/// A search of `max_iterations` without tuning, a tuning of 12 tries from `starts` programs,
+/// and the same search with that tuning.
+fn tuning_configs(max_iterations: usize, starts: usize) -> (SearchConfig, Tuning, SearchConfig) {
     let untuned = SearchConfig {
-        max_iterations: 1,
+        max_iterations,
         ..config(Arc::new(quick_bayes()))
     };
     let tuning = Tuning {
         evaluations: 12,
         reach: 1.0,
         perturbations: Vec::new(),
-        starts: 1,
+        starts,
     };
     let tuned = SearchConfig {
         tuning: Some(tuning.clone()),
         ..untuned.clone()
     };
+    (untuned, tuning, tuned)
+}
+
+#[test]
+fn tuning_keeps_the_programs_structure_and_never_makes_it_worse() {
+    let oracle = common::cartpole_oracle(2_000, "tuned");
+    let (untuned, tuning, tuned) = tuning_configs(1, 1);
     let (before, _) = run(&oracle, &untuned);
     assert!(
         before.reward < 200.0,
@@ -218,20 +225,7 @@ fn tuning_keeps_the_programs_structure_and_never_makes_it_worse() {
 #[test]
 fn a_tunings_perturbations_rank_its_tries_and_the_step_reports_the_searchs_own_score() {
     let oracle = common::cartpole_oracle(2_000, "tuned-margin");
-    let tuning = Tuning {
-        evaluations: 12,
-        reach: 1.0,
-        perturbations: Vec::new(),
-        starts: 1,
-    };
-    let untuned = SearchConfig {
-        max_iterations: 1,
-        ..config(Arc::new(quick_bayes()))
-    };
-    let alone = SearchConfig {
-        tuning: Some(tuning.clone()),
-        ..untuned.clone()
-    };
+    let (untuned, tuning, alone) = tuning_configs(1, 1);
     let with = |env: EnvSpec| SearchConfig {
         tuning: Some(Tuning {
             perturbations: vec![Perturbation {
@@ -265,20 +259,7 @@ fn a_tunings_perturbations_rank_its_tries_and_the_step_reports_the_searchs_own_s
 #[test]
 fn a_tuning_from_two_starts_spends_its_budget_and_keeps_a_steps_structure() {
     let oracle = common::cartpole_oracle(2_000, "tuned-starts");
-    let untuned = SearchConfig {
-        max_iterations: 3,
-        ..config(Arc::new(quick_bayes()))
-    };
-    let tuning = Tuning {
-        evaluations: 12,
-        reach: 1.0,
-        perturbations: Vec::new(),
-        starts: 2,
-    };
-    let tuned = SearchConfig {
-        tuning: Some(tuning.clone()),
-        ..untuned.clone()
-    };
+    let (untuned, tuning, tuned) = tuning_configs(3, 2);
     let (before, _) = run(&oracle, &untuned);
     let (after, _) = run(&oracle, &tuned);
     assert_eq!(after.log[..before.log.len()], before.log[..]);
