@@ -52,7 +52,8 @@ use rayon::prelude::*;
 #[derive(Clone, Debug)]
 pub struct Tuning {
     /// Programs tried, each scored by the objective over the search's reward episodes (the
-    /// found program's score is known already).
+    /// starts' own scores are not counted: the answer's is known already, and with
+    /// perturbations each start is scored in them once more).
     pub evaluations: usize,
     /// How far each parameter may move: within ±`reach` times its own size, or times a tenth
     /// of its scale (`parameter_scales`: a term worth a tenth of an action) where that is
@@ -130,11 +131,8 @@ pub(crate) fn tune(
         }
         Ok(())
     };
-    let shared = if climbs.len() > 1 {
-        tuning.evaluations / 2 / climbs.len()
-    } else {
-        0
-    };
+    // With one start, its climb simply takes both halves.
+    let shared = tuning.evaluations / 2 / climbs.len();
     for climb in &mut climbs {
         tries(climb, shared)?;
     }
