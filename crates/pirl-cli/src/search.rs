@@ -59,10 +59,11 @@ pub struct Args {
     /// lap-time, as the racing tables).
     #[arg(long, value_enum)]
     objective: Option<ObjectiveArg>,
-    /// Races (or episodes) the program found is tuned with on the objective, its θ moved
-    /// around the values imitation fitted (default: 120 for a race, as the racing tables
-    /// tune; none for the other tasks, as Table 6); 0 returns θ as imitation fitted them, the
-    /// paper's search.
+    /// Programs tried in tuning the program found on the objective (each scored as the search
+    /// scores one: a race, or the reward episodes), its θ moved around the values imitation
+    /// fitted (default: 120 for a race, as the racing tables tune; none for the other tasks,
+    /// as Table 6's NDPS rows, whose PROPEL projections tune with 400 in a box twice as wide);
+    /// 0 returns θ as imitation fitted them, the paper's search.
     #[arg(long, value_parser = crate::args::evaluations)]
     tune: Option<usize>,
     /// For a race: the tuning races every program it tries with the tyres' grip this
@@ -161,7 +162,9 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             false,
         );
         let tuning = tuning_with_grip_margin(
-            args.tune.map_or(search.tuning.clone(), paper::tuning_with),
+            args.tune.map_or(search.tuning.clone(), |n| {
+                paper::RACING_TUNING.with_evaluations(n)
+            }),
             track,
             brake,
             args.tune_grip_margin.unwrap_or(TUNING_GRIP_MARGIN),
@@ -191,7 +194,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             ActionSpace::Continuous(_) => FitterArg::Bayes,
         });
         let config = SearchConfig {
-            tuning: args.tune.and_then(paper::tuning_with),
+            tuning: args.tune.and_then(|n| paper::CLASSIC_TUNING.with_evaluations(n)),
             ..paper::classic(fitter.into(), sketch, args.seed)
         };
         (spec, config)

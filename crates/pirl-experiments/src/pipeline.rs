@@ -352,6 +352,7 @@ pub fn search_key(
             "reach": t.reach,
             "perturbations": format!("{:?}", t.perturbations),
             "starts": t.starts,
+            "min_step": t.min_step,
         })),
         "seed": config.seed,
     })

@@ -24,7 +24,7 @@ use pirl_core::{rollout, ActionSpace, EnvFactory, Policy, ReturnStats};
 use pirl_envs::EnvSpec;
 use pirl_lang::{Program, ProgramPolicy, Sketch, Style, CLASSIC_SKETCH, CONTROL_SKETCH};
 use pirl_ndps::paper::{self, ClassicFitter};
-use pirl_ndps::{Runner, SearchConfig};
+use pirl_ndps::{Runner, SearchConfig, Tuning};
 use pirl_neural::{env_spec, Network, NeuralPolicy, OracleConfig};
 use pirl_propel::store::LoopIdentity;
 use pirl_propel::PropelConfig;
@@ -73,6 +73,17 @@ const PROPEL_BUDGET: (usize, usize) = (2, 10_000);
 /// current program), and Table 6 stays under 10 minutes in all.
 const PROJECTION: (usize, usize) = (1, 20);
 const PROPEL_SMOKE_BUDGET: (usize, usize) = (1, 500);
+
+/// The tuning that ends each of PROPEL's projections: the classic tasks' (`CLASSIC_TUNING`), or
+/// a few tries on the smoke budget. Imitation of the mixed policy chooses the structure; the
+/// tuning climbs its θ on the return, which NDPS's rows, the paper's search, leave as fitted.
+pub fn projection_tuning(quick: bool) -> Option<Tuning> {
+    if quick {
+        paper::CLASSIC_TUNING.with_evaluations(4)
+    } else {
+        Some(paper::CLASSIC_TUNING)
+    }
+}
 
 /// The fitters that can fit `actions`: MaxSMT and Bayesian optimisation for discrete actions,
 /// Bayesian optimisation for continuous ones.
@@ -277,6 +288,7 @@ impl Table6 {
         let projection = SearchConfig {
             patience: search.patience.min(PROJECTION.0),
             pool_size: search.pool_size.min(PROJECTION.1),
+            tuning: projection_tuning(self.quick),
             ..search
         };
         let mut best: Option<(&Program, f64)> = None;

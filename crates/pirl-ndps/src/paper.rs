@@ -110,16 +110,25 @@ pub const RACING_TUNING: Tuning = Tuning {
     reach: 1.0,
     perturbations: Vec::new(),
     starts: 2,
+    min_step: 0.0,
 };
 
-/// [`RACING_TUNING`] with `evaluations` programs tried instead of 120; none for 0, the paper's
-/// search.
-pub fn tuning_with(evaluations: usize) -> Option<Tuning> {
-    (evaluations > 0).then_some(Tuning {
-        evaluations,
-        ..RACING_TUNING
-    })
-}
+/// The tuning of the classic tasks' programs (PROPEL's projections in Table 6, and `pirl
+/// search --tune` there): 400 programs tried, each scored over the search's 500 reward
+/// episodes, each parameter within ±2 times its fitted size (`reach` 2), from the answer
+/// alone, the step never below a tenth of the box. A classic episode takes milliseconds
+/// where a race takes seconds, and an `if` between a constant and a PID term (Pendulum-v1's
+/// programs) makes a landscape of ledges: Table 6's NDPS-BOPT program on Pendulum-v1 (seed 0,
+/// −621 over the search's episodes) tuned to −555 in 400 tries with the racing tuning's box,
+/// two starts and a step that narrows without end, and to −194 with this one (−173.9 over
+/// 100 unseen episodes).
+pub const CLASSIC_TUNING: Tuning = Tuning {
+    evaluations: 400,
+    reach: 2.0,
+    perturbations: Vec::new(),
+    starts: 1,
+    min_step: 0.1,
+};
 
 /// [`RACING_BAYES`] on the smoke budget.
 pub const RACING_SMOKE_BAYES: BayesConfig = BayesConfig {
@@ -171,7 +180,7 @@ pub fn racing_smoke(sketch: Sketch, objective: Arc<dyn Objective>, seed: u64) ->
         max_iterations: 1,
         patience: 0,
         fitter: Arc::new(BayesFitter(RACING_SMOKE_BAYES)),
-        tuning: tuning_with(4),
+        tuning: RACING_TUNING.with_evaluations(4),
         ..racing(sketch, objective, seed)
     }
 }

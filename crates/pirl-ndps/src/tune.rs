@@ -70,6 +70,27 @@ pub struct Tuning {
     /// others of its steps (by score, distinct). Half the budget is shared among them, and
     /// the other half continues the climb that ranks best by then. 0 or 1: the answer alone.
     pub starts: usize,
+    /// The least step, as a fraction of each parameter's box half-width (0 to 1), below which
+    /// failures no longer narrow it. An `if`'s condition makes the objective a landscape of
+    /// ledges, on which the one-fifth rule, failing at every ledge's edge, narrows the step to
+    /// nothing and the climb stops near where it started. 0: the step narrows without end.
+    pub min_step: f64,
+}
+
+impl Tuning {
+    /// This tuning with `evaluations` programs tried; none for 0, the paper's search.
+    pub fn with_evaluations(self, evaluations: usize) -> Option<Self> {
+        (evaluations > 0).then_some(Self { evaluations, ..self })
+    }
+
+    /// [`Tuning::min_step`] within 0 to 1 (0 if it is not a number).
+    fn least_step(&self) -> f64 {
+        if self.min_step.is_nan() {
+            0.0
+        } else {
+            self.min_step.clamp(0.0, 1.0)
+        }
+    }
 }
 
 /// The first step, as a fraction of each parameter's box half-width.
@@ -223,13 +244,22 @@ impl<'c> Climb<'c> {
             .map(|((t, o), w)| (t + self.step * w * gaussian(&mut self.rng)).clamp(o - w, o + w))
             .collect();
         let tried_score = tuning_score(spec, &self.start.with_theta(&tried), config, tuning)?;
-        if tried_score >= self.top {
+        let success = tried_score >= self.top;
+        if success {
             (self.theta, self.top) = (tried, tried_score);
-            self.step = (self.step * GROWTH).min(1.0);
-        } else {
-            self.step *= GROWTH.powf(-0.25);
         }
+        self.step = next_step(self.step, success, tuning.least_step());
         Ok(())
+    }
+}
+
+/// The one-fifth rule: the step after a try, wider after a success (at most the whole box),
+/// narrower after a failure (never below `least`).
+fn next_step(step: f64, success: bool, least: f64) -> f64 {
+    if success {
+        (step * GROWTH).min(1.0)
+    } else {
+        (step * GROWTH.powf(-0.25)).max(least)
     }
 }
 
@@ -258,4 +288,33 @@ fn tuning_score(
     let mut scores = perturbed?;
     scores.insert(0, own?);
     Ok(config.objective.rank_across(&scores))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{next_step, Tuning, FIRST_STEP};
+
+    #[test]
+    fn the_step_narrows_on_failures_down_to_the_least_step_and_widens_on_successes_up_to_the_box() {
+        let failures = |least: f64| (0..100).fold(FIRST_STEP, |step, _| next_step(step, false, least));
+        assert!(
+            failures(0.0) < 1e-3,
+            "without a floor the step narrows without end"
+        );
+        assert_eq!(failures(0.1), 0.1);
+        // Four failures undo one success: one try in five succeeding keeps the step.
+        let kept = (0..4).fold(next_step(FIRST_STEP, true, 0.0), |s, _| next_step(s, false, 0.0));
+        assert!((kept - FIRST_STEP).abs() < 1e-12);
+        assert_eq!((0..10).fold(FIRST_STEP, |s, _| next_step(s, true, 0.0)), 1.0);
+        let tuning = |min_step| Tuning {
+            evaluations: 1,
+            reach: 1.0,
+            perturbations: Vec::new(),
+            starts: 1,
+            min_step,
+        };
+        for (given, least) in [(0.1, 0.1), (-1.0, 0.0), (2.0, 1.0), (f64::NAN, 0.0)] {
+            assert_eq!(tuning(given).least_step(), least, "min_step {given}");
+        }
+    }
 }

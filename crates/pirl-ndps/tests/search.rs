@@ -169,6 +169,7 @@ fn tuning_configs(max_iterations: usize, starts: usize) -> (SearchConfig, Tuning
         reach: 1.0,
         perturbations: Vec::new(),
         starts,
+        min_step: 0.0,
     };
     let tuned = SearchConfig {
         tuning: Some(tuning.clone()),

@@ -217,8 +217,9 @@ fn config(
                     ))
                 })?;
             if key == "tuning" {
-                // Races or episodes of tuning the program found; 0: none, the paper's search.
-                config.tuning = paper::tuning_with(count);
+                // Programs tried in tuning the program found, as `pirl search --tune` tunes a
+                // classic task's; 0: none, the paper's search.
+                config.tuning = paper::CLASSIC_TUNING.with_evaluations(count);
                 continue;
             }
             let field = match key.as_str() {

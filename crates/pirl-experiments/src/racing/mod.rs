@@ -360,7 +360,7 @@ impl RacingTables {
                 match self.tuning {
                     _ if variant == Variant::Naive => None,
                     None => search.tuning.clone(),
-                    Some(evaluations) => paper::tuning_with(evaluations),
+                    Some(evaluations) => paper::RACING_TUNING.with_evaluations(evaluations),
                 },
                 track,
                 false,
