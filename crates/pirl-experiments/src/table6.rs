@@ -2,7 +2,8 @@
 //! at 200 steps, as the paper runs it), CartPole-v0 and MountainCar-v0; and beyond the paper,
 //! two tasks with continuous actions (Pendulum-v1 and MountainCarContinuous-v0, a TD3 oracle
 //! and NDPS-BOPT over the continuous-control sketch), and a PROPEL row: lift and project
-//! (`pirl_propel`) from the better NDPS program by its search's score, on every task.
+//! (`pirl_propel`) from the better NDPS program by its search's score, on every task, each
+//! projection ending with a tuning of its program on the return (`projection_tuning`).
 //!
 //! The pipeline's directory receives:
 //! - `oracles/<ENV>/`: each oracle, as `pirl train-oracle` writes it;
@@ -416,12 +417,14 @@ impl Table6 {
                  steps as in the paper. Pendulum-v1 and MountainCarContinuous-v0 are beyond the \
                  paper: a TD3 oracle, and NDPS-BOPT over the continuous-control sketch (MaxSMT \
                  fits discrete actions only). PROPEL is lift and project from the better NDPS \
-                 program by its search's score, {} rounds. Seed {}, {} budgets.",
+                 program by its search's score, {} rounds, each projection ending by tuning its \
+                 program's constants on the return ({} tries). Seed {}, {} budgets.",
                 if self.quick {
                     PROPEL_SMOKE_BUDGET.0
                 } else {
                     PROPEL_BUDGET.0
                 },
+                projection_tuning(self.quick).map_or(0, |t| t.evaluations),
                 self.seed,
                 budget_name(self.quick)
             ),
