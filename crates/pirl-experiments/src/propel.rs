@@ -6,13 +6,12 @@ use crate::error::{ExperimentError, Result};
 use crate::pipeline::{key_of, Pipeline};
 use crate::plot::{LineChart, Series};
 use crate::racing::{race_search, RaceObjective};
-use crate::table6::{classic_search, projection_tuning};
+use crate::table6::classic_projection;
 use crate::{read_programs, Programs};
 use pirl_core::{ActionSpace, EnvFactory};
 use pirl_envs::EnvSpec;
 use pirl_lang::{Program, Sketch, Style};
 use pirl_ndps::paper::ClassicFitter;
-use pirl_ndps::SearchConfig;
 use pirl_neural::{OracleConfig, QNetwork};
 use pirl_propel::store::{self, LoopIdentity, StoreError, ROUNDS_FILE};
 use pirl_propel::{Propel, PropelConfig, PropelError, PropelStop, Propelled};
@@ -28,7 +27,7 @@ pub const ROUNDS_CHART: &str = "rounds.png";
 /// the search `pirl search` runs there (the racing tables' for a race; Table 6's otherwise,
 /// by MaxSMT over the classic sketch for discrete actions and by Bayesian optimisation over
 /// the continuous-control sketch for continuous ones, each projection ending by tuning its
-/// program's θ on the return, `table6::projection_tuning`), or its smoke budget if `smoke`.
+/// program's θ on the return, `table6::classic_projection`), or its smoke budget if `smoke`.
 pub fn propel_config(
     spec: &EnvSpec,
     rounds: usize,
@@ -45,10 +44,7 @@ pub fn propel_config(
             ActionSpace::Discrete { .. } => ClassicFitter::MaxSmt,
             ActionSpace::Continuous(_) => ClassicFitter::Bayes,
         };
-        SearchConfig {
-            tuning: projection_tuning(smoke),
-            ..classic_search(&actions, fitter, seed, smoke).0
-        }
+        classic_projection(&actions, fitter, seed, smoke).0
     };
     Ok(PropelConfig {
         lift_steps,

@@ -3,7 +3,7 @@
 //! two tasks with continuous actions (Pendulum-v1 and MountainCarContinuous-v0, a TD3 oracle
 //! and NDPS-BOPT over the continuous-control sketch), and a PROPEL row: lift and project
 //! (`pirl_propel`) from the better NDPS program by its search's score, on every task, each
-//! projection ending with a tuning of its program on the return (`projection_tuning`).
+//! projection ending with a tuning of its program on the return (`classic_projection`).
 //!
 //! The pipeline's directory receives:
 //! - `oracles/<ENV>/`: each oracle, as `pirl train-oracle` writes it;
@@ -78,7 +78,7 @@ const PROPEL_SMOKE_BUDGET: (usize, usize) = (1, 500);
 /// The tuning that ends each of PROPEL's projections: the classic tasks' (`CLASSIC_TUNING`), or
 /// a few tries on the smoke budget. Imitation of the mixed policy chooses the structure; the
 /// tuning climbs its θ on the return, which NDPS's rows, the paper's search, leave as fitted.
-pub fn projection_tuning(quick: bool) -> Option<Tuning> {
+fn projection_tuning(quick: bool) -> Option<Tuning> {
     if quick {
         paper::CLASSIC_TUNING.with_evaluations(4)
     } else {
@@ -117,6 +117,22 @@ pub fn classic_search(
         paper::classic(fitter, sketch, seed)
     };
     (config, text)
+}
+
+/// PROPEL's projection for `actions` with `fitter`: [`classic_search`] ending with a tuning of
+/// the projected program on the return (`projection_tuning`); and the sketch's text.
+pub fn classic_projection(
+    actions: &ActionSpace,
+    fitter: ClassicFitter,
+    seed: u64,
+    quick: bool,
+) -> (SearchConfig, &'static str) {
+    let (search, text) = classic_search(actions, fitter, seed, quick);
+    let projection = SearchConfig {
+        tuning: projection_tuning(quick),
+        ..search
+    };
+    (projection, text)
 }
 
 /// The fitter's name in file names.
@@ -285,11 +301,10 @@ impl Table6 {
             PROPEL_BUDGET
         };
         let fitter = fitters_for(&task.actions)[0].0;
-        let (search, sketch_text) = classic_search(&task.actions, fitter, self.seed, self.quick);
+        let (search, sketch_text) = classic_projection(&task.actions, fitter, self.seed, self.quick);
         let projection = SearchConfig {
             patience: search.patience.min(PROJECTION.0),
             pool_size: search.pool_size.min(PROJECTION.1),
-            tuning: projection_tuning(self.quick),
             ..search
         };
         let mut best: Option<(&Program, f64)> = None;
