@@ -104,6 +104,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     environments(&mut report, budget)?;
     program_episodes(&mut report, budget)?;
     evaluator(&mut report, args, budget)?;
+    bayesian_optimisation(&mut report, budget)?;
     verification(&mut report, budget)?;
     racing(&mut report, budget)?;
     scr_loopback(&mut report)?;
@@ -264,6 +265,43 @@ fn evaluator(report: &mut Report, args: &Args, budget: Duration) -> anyhow::Resu
             format!("{name}, interpreter"),
             compiled.nodes() as f64 / per_history,
             "node-evaluations per s",
+        );
+    }
+    Ok(())
+}
+
+/// Milliseconds per Bayesian minimisation of a cheap function on the default budget (8 design
+/// points, then 40 by expected improvement over 2,000 candidates each): the surrogate's own
+/// cost, which every template fit of NDPS-BOPT and of the racing searches pays.
+fn bayesian_optimisation(report: &mut Report, budget: Duration) -> anyhow::Result<()> {
+    report.group("Bayesian optimisation, default budget, one core")?;
+    for dimensions in [2, 5] {
+        let low = vec![-1.0; dimensions];
+        let high = vec![1.0; dimensions];
+        let start = vec![0.5; dimensions];
+        let bowl = |x: &[f64]| {
+            x.iter()
+                .enumerate()
+                .map(|(i, v)| (v - 0.1 * i as f64).powi(2))
+                .sum::<f64>()
+        };
+        let per_call = best_time(budget, || {
+            std::hint::black_box(pirl_ndps::minimize(
+                bowl,
+                &low,
+                &high,
+                &start,
+                &pirl_ndps::BayesConfig::default(),
+            ));
+        });
+        report.line(&format!(
+            "{dimensions} parameters            {:>8.1} ms per minimisation",
+            per_call * 1e3
+        ))?;
+        report.value(
+            format!("{dimensions} parameters"),
+            per_call * 1e3,
+            "ms per minimisation",
         );
     }
     Ok(())

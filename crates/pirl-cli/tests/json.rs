@@ -44,7 +44,7 @@ fn bench_reports_every_measurement() {
         "",
     ));
     let groups = report["groups"].as_array().unwrap();
-    assert_eq!(groups.len(), 6, "{report}");
+    assert_eq!(groups.len(), 7, "{report}");
     for group in groups {
         let measurements = group["measurements"].as_array().unwrap();
         assert!(!measurements.is_empty(), "{group}");
@@ -57,6 +57,11 @@ fn bench_reports_every_measurement() {
         .find(|g| g["title"].as_str().unwrap().starts_with("racing"))
         .unwrap();
     assert_eq!(racing["measurements"][0]["name"], "control steps");
+    let bayes = groups
+        .iter()
+        .find(|g| g["title"].as_str().unwrap().starts_with("Bayesian optimisation"))
+        .unwrap();
+    assert_eq!(bayes["measurements"][1]["unit"], "ms per minimisation");
 }
 
 #[test]

@@ -6,7 +6,7 @@
 //! Expected improvement is maximised over uniform candidates and perturbations of the best
 //! points so far. Everything is seeded; the same call gives the same answer.
 
-use crate::linalg::{cholesky, forward, solve};
+use crate::linalg::{cholesky, forward_columns, solve};
 use pirl_core::SplitMix64;
 
 /// How long a minimisation runs.
@@ -124,6 +124,9 @@ struct Surrogate {
 }
 
 const NOISE: f64 = 1e-6;
+/// Candidates scored together: enough columns for the triangular solve to vectorise, few
+/// enough that the kernel block (48 points × 64 candidates) stays in the first-level cache.
+const PREDICTION_BATCH: usize = 64;
 const LENGTHS: [f64; 6] = [0.03, 0.07, 0.15, 0.3, 0.6, 1.2];
 
 fn matern52(a: &[f64], b: &[f64], length: f64) -> f64 {
@@ -173,14 +176,28 @@ impl Surrogate {
             .map(|(_, gp)| gp)
     }
 
-    /// Posterior mean and standard deviation at `x`, in standardised units.
-    fn predict(&self, x: &[f64]) -> (f64, f64) {
-        let n = self.points.len();
-        let k: Vec<f64> = self.points.iter().map(|p| matern52(p, x, self.length)).collect();
-        let mu = k.iter().zip(&self.alpha).map(|(a, b)| a * b).sum::<f64>();
-        let v = forward(&self.chol, n, &k);
-        let variance = (1.0 + NOISE - v.iter().map(|x| x * x).sum::<f64>()).max(1e-12);
-        (mu, variance.sqrt())
+    /// Posterior means and standard deviations at each of `xs`, in standardised units. The
+    /// variances' triangular solves run for all of `xs` at once (`forward_columns`), with each
+    /// one's arithmetic what it would be alone.
+    fn predict(&self, xs: &[Vec<f64>]) -> Vec<(f64, f64)> {
+        let (n, m) = (self.points.len(), xs.len());
+        // k[i][c]: the kernel between point i and candidate c, by rows of points.
+        let mut k = Vec::with_capacity(n * m);
+        for p in &self.points {
+            k.extend(xs.iter().map(|x| matern52(p, x, self.length)));
+        }
+        let means: Vec<f64> = (0..m)
+            .map(|c| (0..n).map(|i| k[i * m + c] * self.alpha[i]).sum::<f64>())
+            .collect();
+        forward_columns(&self.chol, n, &mut k, m);
+        means
+            .into_iter()
+            .enumerate()
+            .map(|(c, mu)| {
+                let explained = (0..n).map(|i| k[i * m + c] * k[i * m + c]).sum::<f64>();
+                (mu, (1.0 + NOISE - explained).max(1e-12).sqrt())
+            })
+            .collect()
     }
 
     /// The candidate of highest expected improvement over the best value so far.
@@ -190,28 +207,34 @@ impl Surrogate {
         let d = xs[0].len();
         let mut order: Vec<usize> = (0..ys.len()).collect();
         order.sort_by(|&a, &b| ys[a].total_cmp(&ys[b]));
-        let mut top: Option<(f64, Vec<f64>)> = None;
-        for c in 0..candidates.max(1) {
-            let candidate: Vec<f64> = if c % 2 == 0 {
-                (0..d).map(|_| rng.next_f64()).collect()
-            } else {
-                // Around one of the three best points, at one of a few radii.
-                let centre = &xs[order[(c / 2) % order.len().min(3)]];
-                let radius = [0.01, 0.05, 0.2][(c / 2) % 3];
-                centre
-                    .iter()
-                    .map(|x| (x + radius * gaussian(rng)).clamp(0.0, 1.0))
-                    .collect()
-            };
-            let (mu, sigma) = self.predict(&candidate);
-            let improvement = best_z - mu - 0.01;
-            let u = improvement / sigma;
-            let ei = improvement * normal_cdf(u) + sigma * normal_pdf(u);
-            if top.as_ref().is_none_or(|(best_ei, _)| ei > *best_ei) {
-                top = Some((ei, candidate));
+        // Drawn first, in the order the draws have always been made, then scored in batches.
+        let drawn: Vec<Vec<f64>> = (0..candidates.max(1))
+            .map(|c| {
+                if c % 2 == 0 {
+                    (0..d).map(|_| rng.next_f64()).collect()
+                } else {
+                    // Around one of the three best points, at one of a few radii.
+                    let centre = &xs[order[(c / 2) % order.len().min(3)]];
+                    let radius = [0.01, 0.05, 0.2][(c / 2) % 3];
+                    centre
+                        .iter()
+                        .map(|x| (x + radius * gaussian(rng)).clamp(0.0, 1.0))
+                        .collect()
+                }
+            })
+            .collect();
+        let mut top: Option<(f64, &Vec<f64>)> = None;
+        for batch in drawn.chunks(PREDICTION_BATCH) {
+            for (candidate, (mu, sigma)) in batch.iter().zip(self.predict(batch)) {
+                let improvement = best_z - mu - 0.01;
+                let u = improvement / sigma;
+                let ei = improvement * normal_cdf(u) + sigma * normal_pdf(u);
+                if top.as_ref().is_none_or(|(best_ei, _)| ei > *best_ei) {
+                    top = Some((ei, candidate));
+                }
             }
         }
-        top.expect("at least one candidate").1
+        top.expect("at least one candidate").1.clone()
     }
 }
 
