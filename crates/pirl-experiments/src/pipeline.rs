@@ -10,9 +10,10 @@ use crate::record::train_fresh;
 use pirl_core::{ActionSpace, EnvFactory, SplitMix64};
 use pirl_lang::Sketch;
 use pirl_ndps::{Iteration, SearchConfig, Watcher};
-use pirl_neural::{load_oracle, NeuralPolicy, OracleConfig, Progress};
+use pirl_neural::{load_oracle, Network, NeuralPolicy, OracleConfig, Progress};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 /// How long one stage took, and whether it was reused from an earlier run.
@@ -131,36 +132,58 @@ impl<'o> Pipeline<'o> {
         make: impl FnOnce(&Path, &mut dyn Observer) -> Result<T>,
     ) -> Result<(T, bool)> {
         let key = key_of(key)?;
-        let record_path = dir.join(STAGE_FILE);
-        if !self.fresh {
-            let earlier = std::fs::read(&record_path)
-                .ok()
-                .and_then(|bytes| serde_json::from_slice::<StageRecord>(&bytes).ok())
-                .filter(|record| record.key == key);
-            if let Some(record) = earlier {
-                if let Some(value) = load(dir) {
-                    self.observer.stage_reused(&name, self.next_place());
-                    self.stages.push(Stage {
-                        stage: name,
-                        seconds: record.seconds,
-                        reused: true,
-                    });
-                    return Ok((value, true));
-                }
-            }
+        if let Some(value) = self.reuse(&name, dir, &key, load) {
+            return Ok((value, true));
         }
-        self.observer.stage_started(&name, self.next_place());
+        self.begin(&name, dir, self.next_place())?;
         let started = Instant::now();
-        std::fs::create_dir_all(dir).map_err(ExperimentError::io(dir))?;
-        // A stage's earlier key goes first: its results are about to change.
-        match std::fs::remove_file(&record_path) {
-            Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-                return Err(ExperimentError::io(&record_path)(e));
-            }
-            _ => {}
-        }
         let value = make(dir, &mut *self.observer)?;
-        let seconds = started.elapsed().as_secs_f64();
+        self.finish(name, dir, key, started.elapsed().as_secs_f64())?;
+        Ok((value, false))
+    }
+
+    /// What `load` reads from `dir` if an earlier run finished the stage `name` there with
+    /// `key` (unless the pipeline is `fresh`), the stage then counted as reused.
+    fn reuse<T>(
+        &mut self,
+        name: &str,
+        dir: &Path,
+        key: &serde_json::Value,
+        load: impl FnOnce(&Path) -> Option<T>,
+    ) -> Option<T> {
+        if self.fresh {
+            return None;
+        }
+        let record = std::fs::read(dir.join(STAGE_FILE))
+            .ok()
+            .and_then(|bytes| serde_json::from_slice::<StageRecord>(&bytes).ok())
+            .filter(|record| &record.key == key)?;
+        let value = load(dir)?;
+        self.observer.stage_reused(name, self.next_place());
+        self.stages.push(Stage {
+            stage: name.to_string(),
+            seconds: record.seconds,
+            reused: true,
+        });
+        Some(value)
+    }
+
+    /// Starts the stage `name` at `place`: said to the observer, its folder made, and its
+    /// earlier key removed first, since its results are about to change.
+    fn begin(&mut self, name: &str, dir: &Path, place: Place) -> Result<()> {
+        self.observer.stage_started(name, place);
+        std::fs::create_dir_all(dir).map_err(ExperimentError::io(dir))?;
+        let record_path = dir.join(STAGE_FILE);
+        match std::fs::remove_file(&record_path) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(ExperimentError::io(&record_path)(e)),
+            _ => Ok(()),
+        }
+    }
+
+    /// Ends the stage `name`, which took `seconds`: its key recorded in `dir`, for a later run
+    /// to reuse it.
+    fn finish(&mut self, name: String, dir: &Path, key: serde_json::Value, seconds: f64) -> Result<()> {
+        let record_path = dir.join(STAGE_FILE);
         let record = serde_json::to_vec_pretty(&StageRecord { key, seconds })?;
         pirl_core::write_atomically(&record_path, &record).map_err(ExperimentError::io(&record_path))?;
         self.stages.push(Stage {
@@ -168,7 +191,7 @@ impl<'o> Pipeline<'o> {
             seconds,
             reused: false,
         });
-        Ok((value, false))
+        Ok(())
     }
 
     /// A stage that is always run (an evaluation, which is cheap beside what it evaluates).
@@ -288,26 +311,108 @@ pub fn templates_fingerprint(sketch: &Sketch, env: &dyn EnvFactory) -> String {
     format!("{:016x}", hash.0)
 }
 
-/// The oracle trained per `config` and `seed` into `dir` as the stage `name` (or reused from
-/// an earlier run's), and the stage's key, which the searches that imitate it include in
-/// theirs.
-pub fn oracle_stage(
+/// One of [`oracle_stages`]: the stage's name, its folder, and the oracle's configuration.
+#[derive(Clone, Debug)]
+pub struct OracleStage {
+    /// What the stage is called in the run's report.
+    pub name: String,
+    /// Where the oracle is kept.
+    pub dir: PathBuf,
+    /// How it is trained.
+    pub config: OracleConfig,
+}
+
+/// The oracles of `stages`, in order, each trained per its configuration and `seed` into its
+/// folder (or reused from an earlier run's), with its stage's key, which the searches that
+/// imitate it include in theirs. Those not reused are trained side by side: a training runs on
+/// one core and needs nothing another makes, so as many train at once as rayon has threads,
+/// each thread taking the next oracle when it is done with one. Each is the oracle it would be
+/// trained alone, to the bit; the observer sees the calling thread's trainings only. Reused
+/// stages are counted first, then the trained ones in order, each with its own time. A stop
+/// request ends the trainings under way at a checkpoint, and those that finished are recorded,
+/// to be reused.
+pub fn oracle_stages(
     pipeline: &mut Pipeline,
-    name: String,
-    dir: &Path,
-    config: &OracleConfig,
+    stages: &[OracleStage],
     seed: u64,
-) -> Result<(NeuralPolicy, serde_json::Value)> {
-    let env = env_fingerprint(&pirl_neural::env_spec(config)?);
-    let key = key_of(&OracleKey { config, seed, env })?;
-    let (network, _) = pipeline.stage(
-        name,
-        dir,
-        &key,
-        |dir| load_oracle(dir).ok().map(|(_, network)| network),
-        |dir, observer| Ok(train_fresh(config, seed, dir, observer)?.network),
-    )?;
-    Ok((NeuralPolicy::new(network), key))
+) -> Result<Vec<(NeuralPolicy, serde_json::Value)>> {
+    let mut keys = Vec::with_capacity(stages.len());
+    for stage in stages {
+        let env = env_fingerprint(&pirl_neural::env_spec(&stage.config)?);
+        keys.push(key_of(&OracleKey {
+            config: &stage.config,
+            seed,
+            env,
+        })?);
+    }
+    let mut networks: Vec<Option<Network>> = stages
+        .iter()
+        .zip(&keys)
+        .map(|(stage, key)| {
+            pipeline.reuse(&stage.name, &stage.dir, key, |dir| {
+                load_oracle(dir).ok().map(|(_, network)| network)
+            })
+        })
+        .collect();
+    let to_train: Vec<usize> = (0..stages.len()).filter(|&i| networks[i].is_none()).collect();
+    let first = pipeline.next_place();
+    for (k, &i) in to_train.iter().enumerate() {
+        let place = Place {
+            number: first.number + k,
+            ..first
+        };
+        pipeline.begin(&stages[i].name, &stages[i].dir, place)?;
+    }
+    let next = AtomicUsize::new(0);
+    let trainings = |observer: &mut dyn Observer| {
+        let mut trained = Vec::new();
+        while let Some(&i) = to_train.get(next.fetch_add(1, Ordering::Relaxed)) {
+            let started = Instant::now();
+            let stage = &stages[i];
+            let network = train_fresh(&stage.config, seed, &stage.dir, observer).map(|t| t.network);
+            trained.push((i, network, started.elapsed().as_secs_f64()));
+        }
+        trained
+    };
+    let workers = rayon::current_num_threads().clamp(1, to_train.len().max(1));
+    let mut trained = std::thread::scope(|scope| {
+        let others: Vec<_> = (1..workers).map(|_| scope.spawn(|| trainings(&mut ()))).collect();
+        let mut trained = trainings(&mut *pipeline.observer);
+        for other in others {
+            trained.extend(
+                other
+                    .join()
+                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
+            );
+        }
+        trained
+    });
+    trained.sort_by_key(|(i, _, _)| *i);
+    let mut failed = None;
+    for (i, network, seconds) in trained {
+        match network {
+            Ok(network) => {
+                pipeline.finish(stages[i].name.clone(), &stages[i].dir, keys[i].clone(), seconds)?;
+                networks[i] = Some(network);
+            }
+            Err(error) => {
+                failed.get_or_insert(error);
+            }
+        }
+    }
+    if let Some(error) = failed {
+        return Err(error);
+    }
+    Ok(networks
+        .into_iter()
+        .zip(keys)
+        .map(|(network, key)| {
+            (
+                NeuralPolicy::new(network.expect("every oracle reused or trained")),
+                key,
+            )
+        })
+        .collect())
 }
 
 /// The key of a search stage: every choice of `config`, with its sketch as `sketch_text` (the
@@ -411,6 +516,56 @@ mod tests {
             env_fingerprint(&race(0.999)),
             "a car that grips a little less is another car"
         );
+    }
+
+    #[test]
+    fn oracles_trained_side_by_side_are_those_trained_one_at_a_time_and_are_then_reused() {
+        let stages = |out: &Path| -> Vec<OracleStage> {
+            ["CartPole-v0", "Pendulum-v1", "MountainCar-v0"]
+                .into_iter()
+                .map(|env| {
+                    let mut config = OracleConfig::default_for(env).unwrap();
+                    config.set_total_steps(600);
+                    config.eval.every = 300;
+                    config.eval.episodes = 2;
+                    config.eval.stop_at = None;
+                    OracleStage {
+                        name: format!("oracle {env}"),
+                        dir: out.join(env),
+                        config,
+                    }
+                })
+                .collect()
+        };
+        let run = |out: &Path, threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| {
+                let mut observer = ();
+                let mut pipeline = Pipeline::new(out, false, &mut observer);
+                let oracles = oracle_stages(&mut pipeline, &stages(out), 3).unwrap();
+                let networks: Vec<Network> = oracles.iter().map(|(o, _)| o.network().clone()).collect();
+                let keys: Vec<serde_json::Value> = oracles.into_iter().map(|(_, key)| key).collect();
+                let reused: Vec<bool> = pipeline.stages().iter().map(|s| s.reused).collect();
+                (networks, keys, reused)
+            })
+        };
+        let alone = scratch("oracles-one-at-a-time");
+        let (networks, keys, reused) = run(&alone, 1);
+        assert_eq!(reused, [false; 3]);
+        let out = scratch("oracles-side-by-side");
+        let side_by_side = run(&out, 2);
+        assert_eq!(side_by_side, (networks.clone(), keys.clone(), vec![false; 3]));
+        assert_eq!(
+            run(&out, 2),
+            (networks, keys, vec![true; 3]),
+            "a rerun reuses them all"
+        );
+        for dir in [alone, out] {
+            std::fs::remove_dir_all(dir).unwrap();
+        }
     }
 
     #[test]

@@ -16,7 +16,7 @@
 //!   time each stage took.
 
 use crate::error::{ExperimentError, Result};
-use crate::pipeline::{oracle_stage, search_key, Pipeline, Stage};
+use crate::pipeline::{oracle_stages, search_key, OracleStage, Pipeline, Stage};
 use crate::propel::PropelStage;
 use crate::record::{finished_programs, search_into, write, write_program};
 use crate::table::{Document, Listing, Table};
@@ -203,12 +203,14 @@ impl Table6 {
         for (env, _) in TASKS {
             tasks.push(Task::new(env, self.quick)?);
         }
-        // An oracle, a search per fitter and a loop of PROPEL for each task, then the
-        // evaluation.
+        // An oracle for each task (the oracles trained side by side), a search per fitter and a
+        // loop of PROPEL for each, then the evaluation.
         let searches: usize = tasks.iter().map(|t| fitters_for(&t.actions).len()).sum();
         pipeline.plan(2 * TASKS.len() + searches + 1);
-        for task in &mut tasks {
-            task.train(pipeline, self.seed)?;
+        let stages: Vec<OracleStage> = tasks.iter().map(|task| task.oracle_stage(pipeline)).collect();
+        let oracles = oracle_stages(pipeline, &stages, self.seed)?;
+        for (task, (oracle, key)) in tasks.iter_mut().zip(oracles) {
+            task.trained = Some((env_spec(&task.config)?, oracle, key));
         }
         let mut found = Vec::new();
         for task in &tasks {
@@ -479,14 +481,15 @@ impl Task {
         })
     }
 
-    /// Trains its oracle (or reuses one trained with the same configuration and seed).
-    fn train(&mut self, pipeline: &mut Pipeline, seed: u64) -> Result<()> {
-        let env = self.config.env.clone();
-        let dir = pipeline.out().join("oracles").join(&env);
-        let name = format!("oracle {env} ({})", self.config.algo.name());
-        let (oracle, key) = oracle_stage(pipeline, name, &dir, &self.config, seed)?;
-        self.trained = Some((env_spec(&self.config)?, oracle, key));
-        Ok(())
+    /// The stage of its oracle, which the table trains with the other tasks' side by side
+    /// (or reuses, where one trained with the same configuration and seed is there).
+    fn oracle_stage(&self, pipeline: &Pipeline) -> OracleStage {
+        let env = &self.config.env;
+        OracleStage {
+            name: format!("oracle {env} ({})", self.config.algo.name()),
+            dir: pipeline.out().join("oracles").join(env),
+            config: self.config.clone(),
+        }
     }
 
     /// The oracle, its environment and its stage's key.

@@ -27,7 +27,7 @@ mod evaluate;
 mod report;
 
 use crate::error::{ExperimentError, Result};
-use crate::pipeline::{oracle_stage, search_key, Pipeline};
+use crate::pipeline::{oracle_stages, search_key, OracleStage, Pipeline};
 use crate::propel::PropelStage;
 use crate::record::{finished_programs, search_into, write, write_program};
 use crate::{budget_name, read_programs, shipped_oracle_config, Programs, EVALUATION_SEED};
@@ -388,11 +388,12 @@ impl RacingTables {
             .iter()
             .filter(|t| self.track.as_ref().is_none_or(|only| only == t.name))
             .collect();
-        // An oracle, a search per variant and PROPEL on each track, then the evaluation.
+        // The oracles, trained side by side; a search per variant and PROPEL on each track;
+        // then the evaluation.
         pipeline.plan(tracks.len() * (2 + VARIANTS.len()) + 1);
+        let oracles = self.oracles(pipeline, &tracks)?;
         let mut trained = Vec::new();
-        for track in tracks {
-            let (oracle, oracle_key) = self.oracle(pipeline, track.name)?;
+        for (track, (oracle, oracle_key)) in tracks.into_iter().zip(oracles) {
             let searches = Searches {
                 run: self,
                 guide: &guide,
@@ -439,13 +440,28 @@ impl RacingTables {
         Ok(report)
     }
 
-    /// The oracle of `track` (trained, or reused if one trained with the same configuration
-    /// and seed is there), and its stage's key.
-    fn oracle(&self, pipeline: &mut Pipeline, track: &str) -> Result<(NeuralPolicy, serde_json::Value)> {
-        let config = self.oracle_config(track)?;
-        let dir = pipeline.out().join("oracles").join(format!("Racing-{track}"));
-        let name = format!("oracle {track} ({})", config.algo.name());
-        oracle_stage(pipeline, name, &dir, &config, self.seed)
+    /// The oracle of each of `tracks` (trained, side by side, or reused if one trained with
+    /// the same configuration and seed is there), and its stage's key.
+    fn oracles(
+        &self,
+        pipeline: &mut Pipeline,
+        tracks: &[&TrainingTrack],
+    ) -> Result<Vec<(NeuralPolicy, serde_json::Value)>> {
+        let stages = tracks
+            .iter()
+            .map(|track| {
+                let config = self.oracle_config(track.name)?;
+                Ok(OracleStage {
+                    name: format!("oracle {} ({})", track.name, config.algo.name()),
+                    dir: pipeline
+                        .out()
+                        .join("oracles")
+                        .join(format!("Racing-{}", track.name)),
+                    config,
+                })
+            })
+            .collect::<Result<Vec<_>>>()?;
+        oracle_stages(pipeline, &stages, self.seed)
     }
 
     fn oracle_config(&self, track: &str) -> Result<OracleConfig> {
