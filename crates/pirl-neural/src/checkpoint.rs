@@ -120,10 +120,12 @@ impl Store {
             (TENSORS_CRC.to_string(), self.checksum().to_string()),
             (MANIFEST_CRC.to_string(), crc32fast::hash(&text).to_string()),
         ]);
-        let serialized =
-            safetensors::serialize(views, Some(checksums)).map_err(|e| CheckpointError::Tensors {
+        let serialized = safetensors::serialize(views, Some(checksums))
+            .map_err(|e| e.to_string())
+            .and_then(with_ordered_header)
+            .map_err(|message| CheckpointError::Tensors {
                 path: tensor_path.clone(),
-                message: e.to_string(),
+                message,
             })?;
         // The two files land together: a run ended between them would leave a checkpoint whose
         // halves disagree.
@@ -213,6 +215,28 @@ impl Store {
         }
         Ok((manifest, store))
     }
+}
+
+/// A safetensors file's bytes with its header written again, its keys in order: the crate
+/// takes the metadata as a `HashMap`, whose order differs from one run to the next, and the
+/// same checkpoint should be the same bytes.
+fn with_ordered_header(file: Vec<u8>) -> Result<Vec<u8>, String> {
+    let length = file
+        .get(..8)
+        .map(|b| u64::from_le_bytes(b.try_into().expect("8 bytes")) as usize)
+        .filter(|&n| n <= file.len() - 8)
+        .ok_or("safetensors wrote no header")?;
+    // `serde_json::Map` is ordered by key.
+    let header: serde_json::Value =
+        serde_json::from_slice(&file[8..8 + length]).map_err(|e| e.to_string())?;
+    let mut text = serde_json::to_vec(&header).map_err(|e| e.to_string())?;
+    // Padded with spaces, as safetensors pads it, so that the data stays aligned to 8 bytes.
+    text.resize(text.len().next_multiple_of(8), b' ');
+    let mut ordered = Vec::with_capacity(8 + text.len() + file.len() - 8 - length);
+    ordered.extend_from_slice(&(text.len() as u64).to_le_bytes());
+    ordered.extend_from_slice(&text);
+    ordered.extend_from_slice(&file[8 + length..]);
+    Ok(ordered)
 }
 
 fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), CheckpointError> {

@@ -264,3 +264,35 @@ fn hostile_checkpoints_are_refused_not_loaded() {
     refused(&dir, "does not match its tensor file's checksum");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_same_checkpoint_is_written_as_the_same_bytes() {
+    let mut store = pirl_neural::Store::default();
+    store.put("q", &[0.5, -1.25, 3.0]);
+    store.put("target", &[2.0; 5]);
+    let manifest = serde_json::json!({"kind": "test", "steps": 7});
+    // The safetensors crate takes the checksums as a `HashMap`, which each write orders anew.
+    let written: Vec<(Vec<u8>, Vec<u8>)> = (0..8)
+        .map(|k| {
+            let dir = scratch_dir(&format!("same-bytes-{k}"));
+            std::fs::create_dir_all(&dir).unwrap();
+            store.write(&dir, "oracle", &manifest).unwrap();
+            let files = (
+                std::fs::read(dir.join("oracle.safetensors")).unwrap(),
+                std::fs::read(dir.join("oracle.json")).unwrap(),
+            );
+            let (read_manifest, mut read) =
+                pirl_neural::Store::read::<serde_json::Value>(&dir, "oracle").unwrap();
+            assert_eq!(read_manifest, manifest);
+            assert_eq!(read.take("q", Some(3)).unwrap(), [0.5, -1.25, 3.0]);
+            std::fs::remove_dir_all(dir).unwrap();
+            files
+        })
+        .collect();
+    assert!(
+        written.windows(2).all(|w| w[0] == w[1]),
+        "every write gives the same bytes"
+    );
+    let header_length = u64::from_le_bytes(written[0].0[..8].try_into().unwrap());
+    assert_eq!(header_length % 8, 0, "the tensors start aligned to 8 bytes");
+}
