@@ -1,5 +1,5 @@
-//! Table 6 from code, on its smoke budget: the pipeline trains the three oracles, runs the six
-//! searches, evaluates every row, and writes `table6.md` and `table6.json` into the directory
+//! Table 6 from code, on its smoke budget: the pipeline trains the five oracles, runs the eight
+//! searches and PROPEL on each task (the tasks side by side), evaluates every row, and writes `table6.md` and `table6.json` into the directory
 //! given (a fresh one under the system's temporary directory by default). Run it again on the
 //! same directory and every stage is reused.
 //!

@@ -10,10 +10,11 @@ use crate::record::train_fresh;
 use pirl_core::{ActionSpace, EnvFactory, SplitMix64};
 use pirl_lang::Sketch;
 use pirl_ndps::{Iteration, SearchConfig, Watcher};
-use pirl_neural::{load_oracle, Network, NeuralPolicy, OracleConfig, Progress};
+use pirl_neural::{load_oracle, NeuralPolicy, OracleConfig, Progress};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
 use std::time::Instant;
 
 /// How long one stage took, and whether it was reused from an earlier run.
@@ -29,8 +30,9 @@ pub struct Stage {
 }
 
 /// What a pipeline tells whoever watches it: every method does nothing unless overridden.
-/// Stop requests are not its to answer: the stages stop at `pirl_core::stop`.
-pub trait Observer {
+/// Stop requests are not its to answer: the stages stop at `pirl_core::stop`. It is `Send`, since
+/// the stages of [`Pipeline::side_by_side`] run on other threads too.
+pub trait Observer: Send {
     /// A stage that has no result to reuse starts.
     fn stage_started(&mut self, _stage: &str, _place: Place) {}
     /// A stage is reused from an earlier run's results.
@@ -71,6 +73,56 @@ impl std::fmt::Display for Place {
 /// Watches nothing.
 impl Observer for () {}
 
+/// The observer of the job [`Pipeline::side_by_side`] runs on the calling thread: the run's,
+/// told everything, through the lock the other jobs share.
+struct Lead<'a, 'o>(&'a Mutex<&'o mut dyn Observer>);
+
+/// The observer of a job [`Pipeline::side_by_side`] runs on another thread: which of its stages
+/// start or are reused, told to the run's. What goes on within them (a training's progress, a
+/// search's steps) only the calling thread's job shows, so that two do not draw over each other.
+struct Beside<'a, 'o>(&'a Mutex<&'o mut dyn Observer>);
+
+/// The observer behind `lock`, held until the call returns (a panic while it was held leaves it
+/// as it was: it only shows progress).
+fn observer<'a, 'o>(
+    lock: &'a Mutex<&'o mut dyn Observer>,
+) -> std::sync::MutexGuard<'a, &'o mut dyn Observer> {
+    lock.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+impl Observer for Lead<'_, '_> {
+    fn stage_started(&mut self, stage: &str, place: Place) {
+        observer(self.0).stage_started(stage, place);
+    }
+    fn stage_reused(&mut self, stage: &str, place: Place) {
+        observer(self.0).stage_reused(stage, place);
+    }
+    fn training(&mut self, env: &str, progress: &Progress) {
+        observer(self.0).training(env, progress);
+    }
+    fn training_ended(&mut self) {
+        observer(self.0).training_ended();
+    }
+    fn iteration(&mut self, stage: &str, step: &Iteration) {
+        observer(self.0).iteration(stage, step);
+    }
+    fn round(&mut self, stage: &str, round: &pirl_propel::Round) {
+        observer(self.0).round(stage, round);
+    }
+    fn watcher(&mut self, stage: &str) -> Option<Watcher<'static>> {
+        observer(self.0).watcher(stage)
+    }
+}
+
+impl Observer for Beside<'_, '_> {
+    fn stage_started(&mut self, stage: &str, place: Place) {
+        observer(self.0).stage_started(stage, place);
+    }
+    fn stage_reused(&mut self, stage: &str, place: Place) {
+        observer(self.0).stage_reused(stage, place);
+    }
+}
+
 /// The file in a stage's folder that holds its key.
 pub const STAGE_FILE: &str = "stage.json";
 
@@ -87,6 +139,9 @@ pub struct Pipeline<'o> {
     fresh: bool,
     stages: Vec<Stage>,
     planned: Option<usize>,
+    /// Stages numbered before this pipeline's first: those of the run before a job of
+    /// [`Pipeline::side_by_side`], and of the jobs before it.
+    numbered_before: usize,
     observer: &'o mut dyn Observer,
 }
 
@@ -98,6 +153,7 @@ impl<'o> Pipeline<'o> {
             fresh,
             stages: Vec::new(),
             planned: None,
+            numbered_before: 0,
             observer,
         }
     }
@@ -110,7 +166,7 @@ impl<'o> Pipeline<'o> {
     /// The place of the stage about to start.
     fn next_place(&self) -> Place {
         Place {
-            number: self.stages.len() + 1,
+            number: self.numbered_before + self.stages.len() + 1,
             planned: self.planned,
         }
     }
@@ -135,7 +191,7 @@ impl<'o> Pipeline<'o> {
         if let Some(value) = self.reuse(&name, dir, &key, load) {
             return Ok((value, true));
         }
-        self.begin(&name, dir, self.next_place())?;
+        self.begin(&name, dir)?;
         let started = Instant::now();
         let value = make(dir, &mut *self.observer)?;
         self.finish(name, dir, key, started.elapsed().as_secs_f64())?;
@@ -168,10 +224,10 @@ impl<'o> Pipeline<'o> {
         Some(value)
     }
 
-    /// Starts the stage `name` at `place`: said to the observer, its folder made, and its
-    /// earlier key removed first, since its results are about to change.
-    fn begin(&mut self, name: &str, dir: &Path, place: Place) -> Result<()> {
-        self.observer.stage_started(name, place);
+    /// Starts the stage `name`: said to the observer, its folder made, and its earlier key
+    /// removed first, since its results are about to change.
+    fn begin(&mut self, name: &str, dir: &Path) -> Result<()> {
+        self.observer.stage_started(name, self.next_place());
         std::fs::create_dir_all(dir).map_err(ExperimentError::io(dir))?;
         let record_path = dir.join(STAGE_FILE);
         match std::fs::remove_file(&record_path) {
@@ -210,6 +266,94 @@ impl<'o> Pipeline<'o> {
     /// The stages so far, in order.
     pub fn stages(&self) -> &[Stage] {
         &self.stages
+    }
+
+    /// Runs `jobs` side by side, each a sequence of stages that needs nothing another makes (a
+    /// training track's searches, a task's): as many at once as rayon has threads, each thread
+    /// taking the next job when it is done with one. A job is how many stages it runs, so that
+    /// they are numbered as one job after the other would number them, and the run itself, on
+    /// a pipeline of its own under the same directory. Each job's results are those it gives
+    /// alone, since every stage is seeded and thread-count independent. The observer sees every
+    /// job's stages start, and what goes on within the calling thread's. The jobs' stages then
+    /// follow this pipeline's, in the jobs' order, and their results are returned in it. An
+    /// error is the first by that order, once every job has ended (a stop request ends each at
+    /// its next stop point, and whatever stages finished are recorded, to be reused). The jobs
+    /// beyond the calling thread's run on threads of their own, whose parallel work goes to
+    /// rayon's global pool.
+    pub fn side_by_side<T, J>(&mut self, jobs: Vec<(usize, J)>) -> Result<Vec<T>>
+    where
+        T: Send,
+        J: FnOnce(&mut Pipeline<'_>) -> Result<T> + Send,
+    {
+        let count = jobs.len();
+        let mut numbered_before = self.numbered_before + self.stages.len();
+        let queue: Vec<Mutex<Option<(usize, J)>>> = jobs
+            .into_iter()
+            .map(|(stages, job)| {
+                let first = numbered_before;
+                numbered_before += stages;
+                Mutex::new(Some((first, job)))
+            })
+            .collect();
+        let next = AtomicUsize::new(0);
+        let (out, fresh, planned) = (&self.out, self.fresh, self.planned);
+        let work = |observer: &mut dyn Observer| {
+            let mut done = Vec::new();
+            loop {
+                let i = next.fetch_add(1, Ordering::Relaxed);
+                let Some(slot) = queue.get(i) else {
+                    return done;
+                };
+                let taken = slot
+                    .lock()
+                    .unwrap_or_else(|poisoned| poisoned.into_inner())
+                    .take();
+                let (numbered_before, job) = taken.expect("each job is taken once");
+                let mut pipeline = Pipeline {
+                    out: out.clone(),
+                    fresh,
+                    stages: Vec::new(),
+                    planned,
+                    numbered_before,
+                    observer: &mut *observer,
+                };
+                let result = job(&mut pipeline);
+                done.push((i, result, pipeline.stages));
+            }
+        };
+        let workers = rayon::current_num_threads().clamp(1, count.max(1));
+        let observer: &mut dyn Observer = &mut *self.observer;
+        let shared = Mutex::new(observer);
+        let mut done = std::thread::scope(|scope| {
+            let others: Vec<_> = (1..workers)
+                .map(|_| scope.spawn(|| work(&mut Beside(&shared))))
+                .collect();
+            let mut done = work(&mut Lead(&shared));
+            for other in others {
+                done.extend(
+                    other
+                        .join()
+                        .unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
+                );
+            }
+            done
+        });
+        done.sort_by_key(|(i, _, _)| *i);
+        let mut results = Vec::with_capacity(count);
+        let mut failed = None;
+        for (_, result, stages) in done {
+            self.stages.extend(stages);
+            match result {
+                Ok(value) => results.push(value),
+                Err(error) => {
+                    failed.get_or_insert(error);
+                }
+            }
+        }
+        match failed {
+            Some(error) => Err(error),
+            None => Ok(results),
+        }
     }
 }
 
@@ -324,95 +468,44 @@ pub struct OracleStage {
 
 /// The oracles of `stages`, in order, each trained per its configuration and `seed` into its
 /// folder (or reused from an earlier run's), with its stage's key, which the searches that
-/// imitate it include in theirs. Those not reused are trained side by side: a training runs on
-/// one core and needs nothing another makes, so as many train at once as rayon has threads,
-/// each thread taking the next oracle when it is done with one. Each is the oracle it would be
-/// trained alone, to the bit; the observer sees the calling thread's trainings only. Reused
-/// stages are counted first, then the trained ones in order, each with its own time. A stop
-/// request ends the trainings under way at a checkpoint, and those that finished are recorded,
-/// to be reused.
+/// imitate it include in theirs. They are trained side by side ([`Pipeline::side_by_side`]): a
+/// training runs on one core and needs nothing another makes, and each is the oracle it would
+/// be trained alone, to the bit.
 pub fn oracle_stages(
     pipeline: &mut Pipeline,
     stages: &[OracleStage],
     seed: u64,
 ) -> Result<Vec<(NeuralPolicy, serde_json::Value)>> {
-    let mut keys = Vec::with_capacity(stages.len());
-    for stage in stages {
-        let env = env_fingerprint(&pirl_neural::env_spec(&stage.config)?);
-        keys.push(key_of(&OracleKey {
-            config: &stage.config,
-            seed,
-            env,
-        })?);
-    }
-    let mut networks: Vec<Option<Network>> = stages
+    let jobs = stages
         .iter()
-        .zip(&keys)
-        .map(|(stage, key)| {
-            pipeline.reuse(&stage.name, &stage.dir, key, |dir| {
-                load_oracle(dir).ok().map(|(_, network)| network)
+        .map(|stage| {
+            (1, move |pipeline: &mut Pipeline<'_>| {
+                oracle_stage(pipeline, stage, seed)
             })
         })
         .collect();
-    let to_train: Vec<usize> = (0..stages.len()).filter(|&i| networks[i].is_none()).collect();
-    let first = pipeline.next_place();
-    for (k, &i) in to_train.iter().enumerate() {
-        let place = Place {
-            number: first.number + k,
-            ..first
-        };
-        pipeline.begin(&stages[i].name, &stages[i].dir, place)?;
-    }
-    let next = AtomicUsize::new(0);
-    let trainings = |observer: &mut dyn Observer| {
-        let mut trained = Vec::new();
-        while let Some(&i) = to_train.get(next.fetch_add(1, Ordering::Relaxed)) {
-            let started = Instant::now();
-            let stage = &stages[i];
-            let network = train_fresh(&stage.config, seed, &stage.dir, observer).map(|t| t.network);
-            trained.push((i, network, started.elapsed().as_secs_f64()));
-        }
-        trained
-    };
-    let workers = rayon::current_num_threads().clamp(1, to_train.len().max(1));
-    let mut trained = std::thread::scope(|scope| {
-        let others: Vec<_> = (1..workers).map(|_| scope.spawn(|| trainings(&mut ()))).collect();
-        let mut trained = trainings(&mut *pipeline.observer);
-        for other in others {
-            trained.extend(
-                other
-                    .join()
-                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
-            );
-        }
-        trained
-    });
-    trained.sort_by_key(|(i, _, _)| *i);
-    let mut failed = None;
-    for (i, network, seconds) in trained {
-        match network {
-            Ok(network) => {
-                pipeline.finish(stages[i].name.clone(), &stages[i].dir, keys[i].clone(), seconds)?;
-                networks[i] = Some(network);
-            }
-            Err(error) => {
-                failed.get_or_insert(error);
-            }
-        }
-    }
-    if let Some(error) = failed {
-        return Err(error);
-    }
-    Ok(networks
-        .into_iter()
-        .zip(keys)
-        .map(|(network, key)| {
-            (
-                NeuralPolicy::new(network.expect("every oracle reused or trained")),
-                key,
-            )
-        })
-        .collect())
+    pipeline.side_by_side(jobs)
+}
+
+/// The oracle of `stage`, trained with `seed` (or reused), and its stage's key.
+fn oracle_stage(
+    pipeline: &mut Pipeline,
+    stage: &OracleStage,
+    seed: u64,
+) -> Result<(NeuralPolicy, serde_json::Value)> {
+    let key = key_of(&OracleKey {
+        config: &stage.config,
+        seed,
+        env: env_fingerprint(&pirl_neural::env_spec(&stage.config)?),
+    })?;
+    let (network, _) = pipeline.stage(
+        stage.name.clone(),
+        &stage.dir,
+        &key,
+        |dir| load_oracle(dir).ok().map(|(_, network)| network),
+        |dir, observer| train_fresh(&stage.config, seed, dir, observer).map(|trained| trained.network),
+    )?;
+    Ok((NeuralPolicy::new(network), key))
 }
 
 /// The key of a search stage: every choice of `config`, with its sketch as `sketch_text` (the
@@ -466,6 +559,7 @@ pub fn search_key(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use pirl_neural::Network;
 
     /// A stage that writes `value` to `dir/value` and counts its runs.
     fn counted(
@@ -566,6 +660,94 @@ mod tests {
         for dir in [alone, out] {
             std::fs::remove_dir_all(dir).unwrap();
         }
+    }
+
+    /// Watches which stages start, and their numbers.
+    #[derive(Default)]
+    struct Started(Vec<(String, usize)>);
+
+    impl Observer for Started {
+        fn stage_started(&mut self, stage: &str, place: Place) {
+            self.0.push((stage.to_string(), place.number));
+        }
+    }
+
+    #[test]
+    fn jobs_side_by_side_give_their_stages_and_results_in_order_and_the_first_error() {
+        let out = scratch("side-by-side");
+        // Job k runs k + 1 stages, each writing its own value; job 1's last fails.
+        let run = |threads: usize, fail: bool| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| {
+                let mut observer = Started::default();
+                let mut pipeline = Pipeline::new(&out, true, &mut observer);
+                pipeline.always("first".into(), || Ok(())).unwrap();
+                let jobs = (0..3)
+                    .map(|k: usize| {
+                        (k + 1, move |pipeline: &mut Pipeline<'_>| {
+                            let mut values = Vec::new();
+                            for j in 0..=k {
+                                let name = format!("job {k} stage {j}");
+                                let dir = pipeline.out().join(format!("{k}-{j}"));
+                                let (value, _) = pipeline.stage(
+                                    name,
+                                    &dir,
+                                    &"key",
+                                    |_| None,
+                                    |_, _| {
+                                        if fail && k == 1 && j == 1 {
+                                            return Err(ExperimentError::Input("job 1 fails".into()));
+                                        }
+                                        Ok(10 * k + j)
+                                    },
+                                )?;
+                                values.push(value);
+                            }
+                            Ok(values)
+                        })
+                    })
+                    .collect();
+                let results = pipeline.side_by_side(jobs);
+                let stages: Vec<String> = pipeline.stages().iter().map(|s| s.stage.clone()).collect();
+                (results, stages, observer.0)
+            })
+        };
+        let (results, stages, started) = run(1, false);
+        assert_eq!(results.unwrap(), [vec![0], vec![10, 11], vec![20, 21, 22]]);
+        let names = [
+            "first",
+            "job 0 stage 0",
+            "job 1 stage 0",
+            "job 1 stage 1",
+            "job 2 stage 0",
+            "job 2 stage 1",
+            "job 2 stage 2",
+        ];
+        assert_eq!(stages, names);
+        let numbered: Vec<(String, usize)> = names.iter().zip(1..).map(|(n, k)| (n.to_string(), k)).collect();
+        assert_eq!(started, numbered, "numbered as one job after the other");
+
+        let (results, stages, started) = run(2, false);
+        assert_eq!(results.unwrap(), [vec![0], vec![10, 11], vec![20, 21, 22]]);
+        assert_eq!(stages, names, "in the jobs' order, whichever thread ran them");
+        let mut seen = started.clone();
+        seen.sort_by_key(|(_, number)| *number);
+        assert_eq!(
+            seen, numbered,
+            "every job's stages seen, with their numbers: {started:?}"
+        );
+
+        let (results, stages, _) = run(2, true);
+        let error = results.unwrap_err();
+        assert!(error.to_string().contains("job 1 fails"), "{error}");
+        assert!(
+            stages.contains(&"job 2 stage 2".to_string()),
+            "the other jobs ran to their end: {stages:?}"
+        );
+        std::fs::remove_dir_all(&out).unwrap();
     }
 
     #[test]

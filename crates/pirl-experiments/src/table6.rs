@@ -71,7 +71,8 @@ const PROPEL_BUDGET: (usize, usize) = (2, 10_000);
 /// A projection's patience and pool: NDPS's own search gives up after 3 iterations that do not
 /// improve its reward and fits pools of 60 templates, but a projection starts from a program
 /// that search already chose, so it gives up after one and fits 20 (the smallest changes to the
-/// current program), and Table 6 stays under 10 minutes in all.
+/// current program), and PROPEL adds little to Table 6 (its five loops took 2:34 one after the
+/// other on seed 0, of the table's 12:53 then).
 const PROJECTION: (usize, usize) = (1, 20);
 const PROPEL_SMOKE_BUDGET: (usize, usize) = (1, 500);
 
@@ -212,28 +213,18 @@ impl Table6 {
         for (task, (oracle, key)) in tasks.iter_mut().zip(oracles) {
             task.trained = Some((env_spec(&task.config)?, oracle, key));
         }
-        let mut found = Vec::new();
-        for task in &tasks {
-            let rows = fitters_for(&task.actions)
-                .iter()
-                .map(|(fitter, method)| {
-                    Ok(ProgramRow {
-                        method,
-                        file: fitter_name(*fitter),
-                        programs: self.program(pipeline, task, *fitter)?,
-                    })
+        // Then each task's searches and PROPEL, the tasks side by side (a search fits on every
+        // core, but simulates and lifts on fewer).
+        let jobs = tasks
+            .iter()
+            .map(|task| {
+                let stages = fitters_for(&task.actions).len() + 1;
+                (stages, move |pipeline: &mut Pipeline<'_>| {
+                    self.task_stages(pipeline, task)
                 })
-                .collect::<Result<Vec<_>>>()?;
-            found.push(rows);
-        }
-        for (task, rows) in tasks.iter().zip(&mut found) {
-            let programs = self.propel(pipeline, task, rows)?;
-            rows.push(ProgramRow {
-                method: "PROPEL",
-                file: "propel",
-                programs,
-            });
-        }
+            })
+            .collect();
+        let found: Vec<Vec<ProgramRow>> = pipeline.side_by_side(jobs)?;
         let name = format!(
             "evaluate {} oracles and {} programs, {} episodes each",
             tasks.len(),
@@ -259,6 +250,28 @@ impl Table6 {
         write(&out.join("table6.md"), report.document.to_markdown().as_bytes())?;
         write(&out.join("table6.json"), &serde_json::to_vec_pretty(&report)?)?;
         Ok(report)
+    }
+
+    /// `task`'s rows of programs: NDPS's with each fitter, one after the other, then PROPEL's
+    /// from the better of them.
+    fn task_stages(&self, pipeline: &mut Pipeline, task: &Task) -> Result<Vec<ProgramRow>> {
+        let mut rows = fitters_for(&task.actions)
+            .iter()
+            .map(|(fitter, method)| {
+                Ok(ProgramRow {
+                    method,
+                    file: fitter_name(*fitter),
+                    programs: self.program(pipeline, task, *fitter)?,
+                })
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let programs = self.propel(pipeline, task, &rows)?;
+        rows.push(ProgramRow {
+            method: "PROPEL",
+            file: "propel",
+            programs,
+        });
+        Ok(rows)
     }
 
     /// The programs NDPS finds with `fitter` imitating `task`'s oracle (reused if an earlier

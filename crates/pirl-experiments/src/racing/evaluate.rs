@@ -12,6 +12,7 @@ use pirl_envs::racing::race::{self, Driver, PolicyDriver, RaceReport};
 use pirl_envs::racing::sensors::Readings;
 use pirl_lang::{parse_program, Program, ProgramPolicy, Style};
 use pirl_neural::NeuralPolicy;
+use rayon::prelude::*;
 use std::path::Path;
 
 /// Who drives a race: the oracle or a program.
@@ -151,28 +152,35 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
             )
             .chain(std::iter::once((PAPER_PROGRAM, Who::Program(&printed), None)))
             .collect();
-    for (label, who, programs) in drivers {
-        let paper = paper_row(label);
-        let mut trace = Vec::new();
-        let result = race_of(track.name, who, &Faults::default(), EVALUATION_SEED, &mut |r| {
-            if r.record().laps.is_empty() {
-                trace.push((r.record().distance, r.controls().steer));
-            }
-        })?;
+    // The races, side by side: each driver's as it is and rounded, and its steering on the
+    // first lap.
+    let races = drivers
+        .par_iter()
+        .map(|&(_, who, programs)| {
+            let mut trace = Vec::new();
+            let result = race_of(track.name, who, &Faults::default(), EVALUATION_SEED, &mut |r| {
+                if r.record().laps.is_empty() {
+                    trace.push((r.record().distance, r.controls().steer));
+                }
+            })?;
+            let rounded_race = programs
+                .map(|p| {
+                    race_of(
+                        track.name,
+                        Who::Program(&p.rounded),
+                        &Faults::default(),
+                        EVALUATION_SEED,
+                        &mut |_| {},
+                    )
+                })
+                .transpose()?;
+            Ok((result, trace, rounded_race))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    for ((label, who, programs), (result, trace, rounded_race)) in drivers.into_iter().zip(races) {
         if matches!(label, "DRL" | "NDPS" | "PROPEL") {
             steering.push((label, trace));
         }
-        let rounded_race = programs
-            .map(|p| {
-                race_of(
-                    track.name,
-                    Who::Program(&p.rounded),
-                    &Faults::default(),
-                    EVALUATION_SEED,
-                    &mut |_| {},
-                )
-            })
-            .transpose()?;
         // A search's program is printed rounded; the paper's as the paper prints it.
         let printed_program = match (programs, who) {
             (Some(p), _) => Some(&p.rounded),
@@ -187,7 +195,7 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
             ifs: printed_program.map(|p| p.outputs.iter().map(|o| o.body.if_count()).sum()),
             race: result,
             rounded_race,
-            paper,
+            paper: paper_row(label),
         });
     }
     figure3(out, track.name, &steering)?;
@@ -209,6 +217,7 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
         ("PROPEL", Who::Program(propel)),
         (PAPER_PROGRAM, Who::Program(&printed)),
     ];
+    let mut cells = Vec::new();
     for mode in FaultMode::ALL {
         for (label, who) in blocked {
             for (i, p) in [0.5, 0.9].into_iter().enumerate() {
@@ -218,60 +227,75 @@ pub(super) fn evaluate_track(out: &Path, quick: bool, t: &Trained, report: &mut 
                     "PROPEL" => None,
                     _ => Some(track.table3[1][i]),
                 };
-                report
-                    .table3
-                    .push(Blocked::race(track.name, label, who, faults, paper)?);
+                cells.push((label, who, faults, paper));
             }
         }
     }
+    report.table3.extend(Blocked::races(track.name, cells)?);
     // Figure 4: one sensor at a time over a sweep of probabilities, failed readings 0.
     let sweep: &[f64] = if quick {
         &[0.5]
     } else {
         &[0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
     };
+    let mut points = Vec::new();
     for (label, who) in &blocked[..2] {
         for sensor in BLOCKED {
             for &p in sweep {
-                let faults = Faults::new(&[sensor], p);
-                report
-                    .figure4
-                    .push(Blocked::race(track.name, label, *who, faults, None)?);
+                points.push((*label, *who, Faults::new(&[sensor], p), None));
             }
         }
     }
+    report.figure4.extend(Blocked::races(track.name, points)?);
     figure4(out, track.name, &report.figure4)?;
 
     // Tables 4–5: the tracks neither saw.
-    for (transfer, paper) in track.transfer.iter().zip(track.transfer_paper) {
-        for (label, who) in blocked {
-            let result = race_of(transfer, who, &Faults::default(), EVALUATION_SEED, &mut |_| {})?;
-            report.transfer.push(Transfer {
-                trained_on: track.name.to_string(),
-                track: transfer.to_string(),
-                driver: label,
-                race: result,
-                paper: match label {
-                    "DRL" => (Some(paper.0), None),
-                    "PROPEL" => (None, None),
-                    _ => (None, Some((paper.1, paper.2))),
-                },
-            });
-        }
+    let transfers: Vec<_> = track
+        .transfer
+        .iter()
+        .zip(track.transfer_paper)
+        .flat_map(|(transfer, paper)| blocked.map(|(label, who)| (*transfer, paper, label, who)))
+        .collect();
+    let races = transfers
+        .par_iter()
+        .map(|&(transfer, _, _, who)| {
+            race_of(transfer, who, &Faults::default(), EVALUATION_SEED, &mut |_| {})
+        })
+        .collect::<Result<Vec<_>>>()?;
+    for ((transfer, paper, label, _), race) in transfers.into_iter().zip(races) {
+        report.transfer.push(Transfer {
+            trained_on: track.name.to_string(),
+            track: transfer.to_string(),
+            driver: label,
+            race,
+            paper: match label {
+                "DRL" => (Some(paper.0), None),
+                "PROPEL" => (None, None),
+                _ => (None, Some((paper.1, paper.2))),
+            },
+        });
     }
     Ok(())
 }
 
 impl Blocked {
+    /// Each of `cells` (a driver's label, the driver, the faults, and the paper's figure) raced
+    /// on `track` as [`Blocked::race`] races it, side by side, in their order.
+    fn races(track: &str, cells: Vec<(&'static str, Who, Faults, Option<f64>)>) -> Result<Vec<Self>> {
+        cells
+            .into_par_iter()
+            .map(|(label, who, faults, paper)| Self::race(track, label, who, faults, paper))
+            .collect()
+    }
+
     /// `FAULT_SEEDS` races of `who` on `track` with `faults`.
     fn race(track: &str, driver: &'static str, who: Who, faults: Faults, paper: Option<f64>) -> Result<Self> {
-        let mut distances = Vec::new();
-        let mut finished = 0;
-        for k in 0..FAULT_SEEDS {
-            let result = race_of(track, who, &faults, EVALUATION_SEED + k, &mut |_| {})?;
-            distances.push(result.distance);
-            finished += usize::from(result.avg_lap.is_some());
-        }
+        let races = (0..FAULT_SEEDS)
+            .into_par_iter()
+            .map(|k| race_of(track, who, &faults, EVALUATION_SEED + k, &mut |_| {}))
+            .collect::<Result<Vec<_>>>()?;
+        let distances: Vec<f64> = races.iter().map(|race| race.distance).collect();
+        let finished = races.iter().filter(|race| race.avg_lap.is_some()).count();
         Ok(Self {
             track: track.to_string(),
             driver,

@@ -388,33 +388,23 @@ impl RacingTables {
             .iter()
             .filter(|t| self.track.as_ref().is_none_or(|only| only == t.name))
             .collect();
-        // The oracles, trained side by side; a search per variant and PROPEL on each track;
-        // then the evaluation.
-        pipeline.plan(tracks.len() * (2 + VARIANTS.len()) + 1);
+        // The oracles, trained side by side; then each track's searches and PROPEL, the two
+        // tracks side by side (a search fits on every core only now and then, and races one
+        // car at a time); then the evaluation.
+        let per_track = VARIANTS.len() + 1;
+        pipeline.plan(tracks.len() * (1 + per_track) + 1);
         let oracles = self.oracles(pipeline, &tracks)?;
-        let mut trained = Vec::new();
-        for (track, (oracle, oracle_key)) in tracks.into_iter().zip(oracles) {
-            let searches = Searches {
-                run: self,
-                guide: &guide,
-                track: track.name,
-                spec: race_spec(track.name, false)?,
-                oracle: &oracle,
-                oracle_key: &oracle_key,
-            };
-            let mut programs = VARIANTS
-                .into_iter()
-                .map(|variant| Ok((variant, searches.program(pipeline, variant)?)))
-                .collect::<Result<Vec<_>>>()?;
-            let ndps = &programs.last().expect("NDPS is the last search").1.program;
-            let propelled = searches.propel(pipeline, ndps)?;
-            programs.push((Variant::Propel, propelled));
-            trained.push(Trained {
-                track,
-                oracle,
-                programs,
-            });
-        }
+        let guide = &guide;
+        let jobs = tracks
+            .into_iter()
+            .zip(oracles)
+            .map(|(track, (oracle, oracle_key))| {
+                (per_track, move |pipeline: &mut Pipeline<'_>| {
+                    self.track_stages(pipeline, guide, track, oracle, &oracle_key)
+                })
+            })
+            .collect();
+        let trained: Vec<Trained> = pipeline.side_by_side(jobs)?;
         let out = pipeline.out().to_path_buf();
         let mut report = RacingReport {
             seed: self.seed,
@@ -438,6 +428,38 @@ impl RacingTables {
         write(&out.join("racing.md"), report.document.to_markdown().as_bytes())?;
         write(&out.join("racing.json"), &serde_json::to_vec_pretty(&report)?)?;
         Ok(report)
+    }
+
+    /// `track`'s searches, one variant after another, then PROPEL from NDPS's program: with
+    /// `oracle` (whose stage's key is `oracle_key`), what the track's tables race.
+    fn track_stages(
+        &self,
+        pipeline: &mut Pipeline,
+        guide: &Guide,
+        track: &'static TrainingTrack,
+        oracle: NeuralPolicy,
+        oracle_key: &serde_json::Value,
+    ) -> Result<Trained> {
+        let searches = Searches {
+            run: self,
+            guide,
+            track: track.name,
+            spec: race_spec(track.name, false)?,
+            oracle: &oracle,
+            oracle_key,
+        };
+        let mut programs = VARIANTS
+            .into_iter()
+            .map(|variant| Ok((variant, searches.program(pipeline, variant)?)))
+            .collect::<Result<Vec<_>>>()?;
+        let ndps = &programs.last().expect("NDPS is the last search").1.program;
+        let propelled = searches.propel(pipeline, ndps)?;
+        programs.push((Variant::Propel, propelled));
+        Ok(Trained {
+            track,
+            oracle,
+            programs,
+        })
     }
 
     /// The oracle of each of `tracks` (trained, side by side, or reused if one trained with
