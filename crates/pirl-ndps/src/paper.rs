@@ -20,7 +20,8 @@ pub enum ClassicFitter {
 /// Table 6's search over `sketch` (the classic sketch, `Sketch::classic()`, in the table):
 /// histories from 10 oracle episodes and 5 of each program, 200 templates at the start, pools
 /// of 60 with the 10 closest simulated, at most 10 iterations with a patience of 3, each
-/// reward over 500 episodes, mismatches weighed by the oracle's Q-gap.
+/// reward over 500 episodes, mismatches weighed by the oracle's Q-gap; MaxSMT fits 100
+/// histories within a Z3 budget ([`CLASSIC_RLIMIT`]).
 pub fn classic(fitter: ClassicFitter, sketch: Sketch, seed: u64) -> SearchConfig {
     let fitter = classic_fitter(fitter, 100);
     SearchConfig {
@@ -62,12 +63,21 @@ pub fn classic_smoke(fitter: ClassicFitter, seed: u64) -> SearchConfig {
     }
 }
 
+/// Z3's budget for one of Table 6's MaxSMT fits. A fit either proves its optimum within
+/// milliseconds or runs to the budget: on CartPole-v0, 101 of the first 200 fits proved theirs
+/// in 0.3 s together, and the other 99 took 245 s at 300 000. So the budget sets the time of
+/// the MaxSMT searches nearly alone. At 150 000 Table 6 takes about a fifth less time than at
+/// 300 000. Its NDPS-SMT rows move by the search's own chance, either way: over seeds 0–2,
+/// Acrobot-v1 −80.46 / −79.72 / −79.22 against −85.04 / −77.00 / −79.22, MountainCar-v0
+/// −107.44 / −111.61 / −110.51 against −109.52 / −109.48 / −108.52, CartPole-v0 200.
+pub const CLASSIC_RLIMIT: u32 = 150_000;
+
 /// Table 6's fitters: MaxSMT on `max_histories` histories, or Bayesian optimisation.
 fn classic_fitter(fitter: ClassicFitter, max_histories: usize) -> Arc<dyn Fitter> {
     match fitter {
         ClassicFitter::MaxSmt => Arc::new(MaxSmtFitter {
             options: MaxSmtOptions {
-                rlimit: 300_000,
+                rlimit: CLASSIC_RLIMIT,
                 ..MaxSmtOptions::default()
             },
             max_histories,
