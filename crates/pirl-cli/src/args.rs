@@ -47,6 +47,16 @@ pub fn positive(text: &str) -> Result<f64, String> {
     }
 }
 
+/// A finite number, 0 or more.
+pub fn non_negative(text: &str) -> Result<f64, String> {
+    let value = number(text)?;
+    if value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(format!("`{text}` is not a number of 0 or more"))
+    }
+}
+
 /// A probability, from 0 to 1.
 pub fn probability(text: &str) -> Result<f64, String> {
     let value = number(text)?;

@@ -46,6 +46,10 @@ pub struct Args {
     /// range.
     #[arg(long, default_value_t = 0.3, value_parser = crate::args::fraction)]
     residual_bound: f64,
+    /// For discrete actions: how much more the Q-network must value its greedy action than
+    /// the program's to overrule it (0: wherever it prefers another).
+    #[arg(long, default_value_t = 1.0, value_parser = crate::args::non_negative)]
+    q_gap: f64,
     /// The seed of the lifts and the projections.
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -120,6 +124,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let mut config = propel_config(&spec, args.rounds, args.lift_steps, args.seed, args.smoke)
         .map_err(experiment_error)?;
     config.residual_bound = args.residual_bound;
+    config.q_gap = args.q_gap as f32;
     let env: Arc<dyn EnvFactory + Send> = Arc::new(spec.clone());
     let q: Option<QNetwork> = match &oracle {
         Some((_, Network::Q(q))) => Some(q.clone()),

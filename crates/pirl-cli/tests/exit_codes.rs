@@ -75,7 +75,7 @@ fn programs_and_their_files() {
 #[test]
 fn arguments_out_of_their_range() {
     let cartpole = example("cartpole.pirl");
-    let cases: [&[&str]; 16] = [
+    let cases: [&[&str]; 17] = [
         &["eval", "--policy", &cartpole, "--episodes", "0"],
         &["eval", "--policy", &cartpole, "--episodes", "1000000000000"],
         &["eval", "--policy", &cartpole, "--max-steps", "0"],
@@ -103,6 +103,16 @@ fn arguments_out_of_their_range() {
             "inf",
         ],
         &["bench", "--seconds", "inf"],
+        &[
+            "propel",
+            "--env",
+            "CartPole-v0",
+            "--from",
+            &cartpole,
+            "--out",
+            "unused",
+            "--q-gap=-1",
+        ],
         &["bench", "--histories", "0"],
         &["reproduce", "table6", "--episodes", "0"],
         &["verify", &cartpole, "--bounds", "--timeout=-1"],

@@ -200,6 +200,7 @@ fn propelled(error: PropelError) -> ExperimentError {
     match error {
         PropelError::Train(e) => ExperimentError::Train(e),
         PropelError::Search(e) => ExperimentError::Search(e),
+        PropelError::Env(e) => ExperimentError::Env(e),
         PropelError::Stopped => ExperimentError::Interrupted,
         PropelError::Store(e) => stored(e),
         e @ (PropelError::Bind(_) | PropelError::Unsuitable(_)) => ExperimentError::Input(e.to_string()),

@@ -33,6 +33,9 @@ pub enum PropelError {
     /// A lift failed.
     #[error(transparent)]
     Train(#[from] pirl_neural::TrainError),
+    /// The environment refused a step of the mixed policy's evaluation after a lift.
+    #[error(transparent)]
+    Env(#[from] pirl_core::EnvError),
     /// A projection failed.
     #[error(transparent)]
     Search(#[from] pirl_ndps::SearchError),

@@ -21,7 +21,7 @@
 use crate::mixed::{MixedPolicy, Residual};
 use crate::residual_env::ResidualFactory;
 use crate::PropelError;
-use pirl_core::{episode_seed, ActionSpace, EnvFactory};
+use pirl_core::{episode_seed, rollout, ActionSpace, EnvFactory, ReturnStats};
 use pirl_lang::{Program, Style};
 use pirl_ndps::{Runner, SearchConfig, StopReason};
 use pirl_neural::{
@@ -83,7 +83,10 @@ pub struct Round {
     pub round: usize,
     /// Environment steps its lift trained for.
     pub lift_steps: usize,
-    /// The mixed policy's mean return at its lift's last evaluation (none without a lift).
+    /// The mixed policy's mean return after its lift, over the learner's evaluation episodes:
+    /// the lift's last evaluation for a residual actor, which learns inside the mixed policy;
+    /// an evaluation of the program overruled by the Q-network for discrete actions, whose
+    /// DQN learns and evaluates on its own (none without a lift).
     pub lift_return: Option<f64>,
     /// The projection's program, in the paper's notation.
     pub program: String,
@@ -279,8 +282,8 @@ fn one_line(program: &Program) -> String {
         .join("; ")
 }
 
-/// A round's lift: the residual trained on the best program, its last evaluation, and (for
-/// discrete actions) the Q-network to keep; `None` if a stop request ended it.
+/// A round's lift: the residual trained on the best program, the mixed policy's return, and
+/// (for discrete actions) the Q-network to keep; `None` if a stop request ended it.
 #[allow(clippy::type_complexity)]
 fn lift(
     config: &PropelConfig,
@@ -327,7 +330,7 @@ fn lift(
         }
         ActionSpace::Discrete { .. } => {
             let q = if config.lift_steps == 0 {
-                state.q.clone().map(|q| (q, None))
+                state.q.clone().map(|q| (q, false))
             } else {
                 let Some(learner) = config
                     .learner
@@ -350,22 +353,33 @@ fn lift(
                     seed,
                     &mut progress,
                 )?;
-                let Some(done) = finished(trained) else {
+                let Some((q, _)) = finished(trained) else {
                     return Ok(None);
                 };
-                Some(done)
+                Some((q, true))
             };
-            Ok(Some(match q {
-                None => (Residual::Zero, None, None),
-                Some((q, lift_return)) => (
-                    Residual::Q {
-                        q: q.clone(),
-                        gap: config.q_gap,
-                    },
-                    lift_return,
-                    Some(q),
-                ),
-            }))
+            let Some((q, lifted)) = q else {
+                return Ok(Some((Residual::Zero, None, None)));
+            };
+            let residual = Residual::Q {
+                q: q.clone(),
+                gap: config.q_gap,
+            };
+            // The DQN's own evaluation scores its greedy policy; the round log reports the
+            // mixed policy, which is what the projection imitates.
+            let lift_return = if lifted {
+                let mixed = MixedPolicy::new(
+                    &state.best,
+                    residual.clone(),
+                    probe.observation_space(),
+                    probe.action_space(),
+                )?;
+                let episodes = rollout(|| env.make(), &mixed, config.learner.eval.episodes.max(1), seed)?;
+                ReturnStats::of(&episodes).map(|stats| stats.mean)
+            } else {
+                None
+            };
+            Ok(Some((residual, lift_return, Some(q))))
         }
     }
 }

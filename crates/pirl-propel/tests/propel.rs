@@ -1,10 +1,11 @@
 //! The mixed policy, the residual's environment, and the loop end to end on tiny budgets.
 
-use pirl_core::{rollout, run_episode, Action, EnvFactory, Policy};
+use pirl_core::SplitMix64;
+use pirl_core::{episode_seed, rollout, run_episode, Action, EnvFactory, Policy, ReturnStats};
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{parse_program, Program, ProgramPolicy, Sketch};
 use pirl_ndps::paper::{classic_smoke, ClassicFitter};
-use pirl_neural::{train_actor, OracleConfig};
+use pirl_neural::{train_actor, Mlp, NeuralPolicy, Normalizer, OracleConfig, OutputActivation, QNetwork};
 use pirl_propel::store::{self, LoopIdentity};
 use pirl_propel::{MixedPolicy, Propel, PropelConfig, PropelState, PropelStop, Residual, ResidualFactory};
 use std::ops::ControlFlow;
@@ -53,6 +54,57 @@ fn a_mixed_policy_with_no_residual_acts_exactly_as_its_program() {
         let own_returns = rollout(|| env.make(), &own, 5, 7).unwrap();
         assert_eq!(returns(&mixed), own_returns, "{id}");
     }
+}
+
+#[test]
+fn a_q_residual_overrules_the_program_exactly_where_its_greedy_action_is_worth_more_than_the_gap() {
+    let env = spec("CartPole-v0");
+    let probe = env.make();
+    let program = parse_program(CARTPOLE).unwrap();
+    let (observation, actions) = (probe.observation_space(), probe.action_space());
+    // An untrained dueling network over CartPole's 4 readings: V and 2 advantages.
+    let q = QNetwork {
+        net: Mlp::new(&[4, 16, 3], OutputActivation::Linear, &mut SplitMix64::new(3)),
+        normalizer: Normalizer {
+            mean: vec![0.0; 4],
+            std: vec![0.05; 4],
+        },
+    };
+    let mut values = NeuralPolicy::from(q.clone());
+    let mut own = ProgramPolicy::new(&program, observation, actions).unwrap();
+    let (mut overruled_somewhere, mut kept_somewhere) = (false, false);
+    for gap in [0.0_f32, 0.05, 0.2, f32::INFINITY] {
+        let residual = Residual::Q { q: q.clone(), gap };
+        let mut mixed = MixedPolicy::new(&program, residual, observation, actions).unwrap();
+        let mut e = env.make();
+        for seed in 0..3 {
+            mixed.reset();
+            run_episode(&mut e, &mut own, seed, |history, action, _| {
+                let Action::Discrete(program_action) = *action else {
+                    panic!("CartPole's actions are discrete")
+                };
+                let q = values.q_values(history).unwrap().to_vec();
+                let greedy = if q[1] > q[0] { 1 } else { 0 };
+                let expected = if q[greedy] - q[program_action] > gap {
+                    greedy
+                } else {
+                    program_action
+                };
+                assert_eq!(
+                    Policy::act(&mut mixed, history),
+                    Action::Discrete(expected),
+                    "gap {gap}"
+                );
+                overruled_somewhere |= expected != program_action;
+                kept_somewhere |= gap == 0.05 && expected == program_action && greedy != program_action;
+            })
+            .unwrap();
+        }
+    }
+    assert!(
+        overruled_somewhere && kept_somewhere,
+        "the network disagrees with the program by gaps on both sides of 0.05"
+    );
 }
 
 #[test]
@@ -215,4 +267,26 @@ fn the_loop_gives_the_same_rounds_on_one_thread_as_on_all() {
         .install(|| run_tiny(1, None));
     assert_eq!(one.rounds, all.rounds);
     assert_eq!(one.best.outputs, all.best.outputs);
+}
+
+#[test]
+fn a_discrete_rounds_lift_return_is_the_mixed_policys_not_its_q_networks() {
+    let state = run_tiny(1, None);
+    let (config, env) = (tiny("CartPole-v0", 1, 600), spec("CartPole-v0"));
+    let probe = env.make();
+    let residual = Residual::Q {
+        q: state.q.clone().expect("the lift trained a Q-network"),
+        gap: config.q_gap,
+    };
+    let start = parse_program(CARTPOLE).unwrap();
+    let mixed = MixedPolicy::new(&start, residual, probe.observation_space(), probe.action_space()).unwrap();
+    let episodes = rollout(
+        || env.make(),
+        &mixed,
+        config.learner.eval.episodes,
+        episode_seed(config.seed, 1),
+    )
+    .unwrap();
+    let mean = ReturnStats::of(&episodes).unwrap().mean;
+    assert_eq!(state.rounds[1].lift_return, Some(mean));
 }
