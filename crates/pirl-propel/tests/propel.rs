@@ -1,7 +1,6 @@
 //! The mixed policy, the residual's environment, and the loop end to end on tiny budgets.
 
-use pirl_core::SplitMix64;
-use pirl_core::{episode_seed, rollout, run_episode, Action, EnvFactory, Policy, ReturnStats};
+use pirl_core::{episode_seed, rollout, run_episode, Action, EnvFactory, Policy, ReturnStats, SplitMix64};
 use pirl_envs::{EnvOptions, EnvSpec};
 use pirl_lang::{parse_program, Program, ProgramPolicy, Sketch};
 use pirl_ndps::paper::{classic_smoke, ClassicFitter};
