@@ -330,7 +330,7 @@ fn lift(
         }
         ActionSpace::Discrete { .. } => {
             let q = if config.lift_steps == 0 {
-                state.q.clone().map(|q| (q, false))
+                state.q.clone()
             } else {
                 let Some(learner) = config
                     .learner
@@ -356,9 +356,9 @@ fn lift(
                 let Some((q, _)) = finished(trained) else {
                     return Ok(None);
                 };
-                Some((q, true))
+                Some(q)
             };
-            let Some((q, lifted)) = q else {
+            let Some(q) = q else {
                 return Ok(Some((Residual::Zero, None, None)));
             };
             let residual = Residual::Q {
@@ -367,7 +367,7 @@ fn lift(
             };
             // The DQN's own evaluation scores its greedy policy; the round log reports the
             // mixed policy, which is what the projection imitates.
-            let lift_return = if lifted {
+            let lift_return = if config.lift_steps > 0 {
                 let mixed = MixedPolicy::new(
                     &state.best,
                     residual.clone(),
