@@ -62,8 +62,9 @@ pub struct Args {
     /// Programs tried in tuning the program found on the objective (each scored as the search
     /// scores one: a race, or the reward episodes), its θ moved around the values imitation
     /// fitted (default: 120 for a race, as the racing tables tune; none for the other tasks,
-    /// as Table 6's NDPS rows, whose PROPEL projections tune with 400 in a box twice as wide);
-    /// 0 returns θ as imitation fitted them, the paper's search.
+    /// as Table 6's NDPS rows, whose PROPEL projections tune with 400 in a box twice as wide,
+    /// and from the best program without an `if` too where the one found has some); 0 returns
+    /// θ as imitation fitted them, the paper's search.
     #[arg(long, value_parser = crate::args::evaluations)]
     tune: Option<usize>,
     /// For a race: the tuning races every program it tries with the tyres' grip this

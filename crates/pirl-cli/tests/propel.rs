@@ -58,6 +58,15 @@ fn a_loop_writes_its_rounds_and_resumes_them() {
     assert_eq!(rounds[..2], first["rounds"].as_array().unwrap()[..]);
     let log = std::fs::read_to_string(out.join("rounds.jsonl")).unwrap();
     assert_eq!(log.lines().count(), 3);
+    // A resume with other settings would mix two loops' rounds: refused, saying which.
+    let other = run(&args("3", &["--resume", "--q-gap", "0.5"]));
+    assert_eq!(other.status.code(), Some(2));
+    let message = String::from_utf8_lossy(&other.stderr);
+    assert!(
+        message.contains("q_gap 1.0") && message.contains("q_gap 0.5"),
+        "{message}"
+    );
+    assert_eq!(std::fs::read_to_string(out.join("rounds.jsonl")).unwrap(), log);
 
     let program = out.join("program.pirl");
     let evaluated = json(&pirl(

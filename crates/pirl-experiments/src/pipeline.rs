@@ -545,13 +545,20 @@ pub fn search_key(
         "objective": format!("{:?}", config.objective),
         "ridge": config.ridge,
         "perturbations": format!("{:?}", config.perturbations),
-        "tuning": config.tuning.as_ref().map(|t| serde_json::json!({
-            "evaluations": t.evaluations,
-            "reach": t.reach,
-            "perturbations": format!("{:?}", t.perturbations),
-            "starts": t.starts,
-            "min_step": t.min_step,
-        })),
+        "tuning": config.tuning.as_ref().map(|t| {
+            let mut key = serde_json::json!({
+                "evaluations": t.evaluations,
+                "reach": t.reach,
+                "perturbations": format!("{:?}", t.perturbations),
+                "starts": t.starts,
+                "min_step": t.min_step,
+            });
+            // Only where it is on: the keys of the stages that tune without it stay as they were.
+            if t.if_free_starts {
+                key["if_free_starts"] = true.into();
+            }
+            key
+        }),
         "seed": config.seed,
     })
 }

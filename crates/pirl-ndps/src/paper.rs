@@ -121,23 +121,29 @@ pub const RACING_TUNING: Tuning = Tuning {
     perturbations: Vec::new(),
     starts: 2,
     min_step: 0.0,
+    if_free_starts: false,
 };
 
 /// The tuning of the classic tasks' programs (PROPEL's projections in Table 6, and `pirl
 /// search --tune` there): 400 programs tried, each scored over the search's 500 reward
-/// episodes, each parameter within ±2 times its fitted size (`reach` 2), from the answer
-/// alone, the step never below a tenth of the box. A classic episode takes milliseconds
-/// where a race takes seconds, and an `if` between a constant and a PID term (Pendulum-v1's
-/// programs) makes a landscape of ledges: Table 6's NDPS-BOPT program on Pendulum-v1 (seed 0,
-/// −621 over the search's episodes) tuned to −555 in 400 tries with the racing tuning's box,
-/// two starts and a step that narrows without end, and to −194 with this one (−173.9 over
-/// 100 unseen episodes).
+/// episodes, each parameter within ±2 times its fitted size (`reach` 2), from the answer and
+/// the sketch's programs without an `if` (`if_free_starts`), the step never below a tenth of
+/// the box. A classic episode takes milliseconds where a race takes seconds, and an `if`
+/// between a constant and a PID term (Pendulum-v1's programs) makes a landscape of ledges:
+/// Table 6's NDPS-BOPT program on Pendulum-v1 (seed 0, −621 over the search's episodes) tuned
+/// to −555 in 400 tries with the racing tuning's box, two starts and a step that narrows
+/// without end, and to −194 with this one from the answer alone (−173.9 over 100 unseen
+/// episodes). The programs without an `if` are starts for the tasks whose sketch gives them
+/// parameters (continuous actions; a discrete one's are single actions): with them, Table 6's
+/// PROPEL programs on Pendulum-v1 score −181.40 / −662.23 / −180.94 over its unseen episodes
+/// on seeds 0 / 1 / 2, from the answer alone −175.28 / −813.05 / −271.37.
 pub const CLASSIC_TUNING: Tuning = Tuning {
     evaluations: 400,
     reach: 2.0,
     perturbations: Vec::new(),
     starts: 1,
     min_step: 0.1,
+    if_free_starts: true,
 };
 
 /// [`RACING_BAYES`] on the smoke budget.

@@ -349,7 +349,7 @@ pub(crate) fn search(
         None => {
             set.create(spec, oracle, config.create_episodes, config.seed)?;
             collecting.tick();
-            let initial = initial_candidates(&templates, outputs, &sensors, &set, config, watch)
+            let initial = initial_candidates(&templates, outputs, &sensors, &set, config, (watch, 0))
                 .map_err(stopped_in(0))?;
             let (best, reward) = best_by_score(spec, initial, config.initial_simulated, config, (watch, 0))
                 .map_err(stopped_in(0))?;
@@ -421,16 +421,35 @@ pub(crate) fn search(
         .filter(|_| stop != Some(StopReason::Interrupted) && !unbeatable(best_reward));
     if let Some(tuning) = tuning {
         let step = log.last().map_or(0, |last| last.iteration + 1);
-        let others = other_starts(&best, chosen_programs, tuning.starts);
-        match tune(
-            spec,
-            (&best, best_reward),
-            &others,
-            (&sensors, &set),
-            config,
-            tuning,
-            (watch, step),
-        ) {
+        let mut others = other_starts(&best, chosen_programs, tuning.starts);
+        let if_free = if tuning.if_free_starts {
+            let except: Vec<&Candidate> = std::iter::once(&best)
+                .chain(others.iter().map(|(c, _)| c))
+                .collect();
+            if_free_starts(
+                spec,
+                &templates,
+                outputs,
+                (&sensors, &set),
+                config,
+                (&except, (watch, step)),
+            )
+        } else {
+            Ok(Vec::new())
+        };
+        let tuned = if_free.and_then(|if_free| {
+            others.extend(if_free);
+            tune(
+                spec,
+                (&best, best_reward),
+                &others,
+                (&sensors, &set),
+                config,
+                tuning,
+                (watch, step),
+            )
+        });
+        match tuned {
             Ok((tuned, reward)) => {
                 best = with_distances(tuned, &sensors, &set, config)?;
                 best_reward = reward;
@@ -607,14 +626,14 @@ fn initial_candidates(
     sensors: &[String],
     set: &LabelledHistories,
     config: &SearchConfig,
-    watch: &(dyn Fn(&Work) + Sync),
+    (watch, iteration): Watching,
 ) -> Result<Vec<Candidate>, SearchError> {
     let initial: Vec<(Template, Vec<f64>)> = templates
         .iter()
         .take(config.initial_templates.max(1))
         .map(|t| (t.clone(), vec![0.0; t.params]))
         .collect();
-    let fitting = Tally::start(watch, 0, Phase::Fitting, initial.len() * outputs);
+    let fitting = Tally::start(watch, iteration, Phase::Fitting, initial.len() * outputs);
     let mut per_output = Vec::with_capacity(outputs);
     for j in 0..outputs {
         let entries: Vec<(usize, Template, Vec<f64>)> = initial
@@ -686,6 +705,55 @@ fn other_starts(best: &Candidate, mut chosen: Vec<(Candidate, f64)>, starts: usi
         }
     }
     others
+}
+
+/// The sketch's programs without an `if` that have a parameter to tune (of `templates`), one
+/// of each structure but `except`'s, fitted to `set` as initialisation fits the sketch's
+/// templates, each with its score: for several outputs, the combinations initialisation would
+/// simulate, closest first, as many as there are such templates.
+fn if_free_starts(
+    spec: &dyn EnvFactory,
+    templates: &[Template],
+    outputs: usize,
+    (sensors, set): (&[String], &LabelledHistories),
+    config: &SearchConfig,
+    (except, watching): (&[&Candidate], Watching),
+) -> Result<Vec<(Candidate, f64)>, SearchError> {
+    let if_free: Vec<Template> = templates
+        .iter()
+        .filter(|t| t.params > 0 && t.expr.if_count() == 0)
+        .cloned()
+        .collect();
+    if if_free.is_empty() {
+        return Ok(Vec::new());
+    }
+    let config = SearchConfig {
+        initial_templates: if_free.len(),
+        initial_simulated: if_free.len(),
+        ..config.clone()
+    };
+    let structure = |c: &Candidate| {
+        c.parts
+            .iter()
+            .map(|p| p.template.expr.clone())
+            .collect::<Vec<_>>()
+    };
+    let taken: Vec<_> = except.iter().map(|c| structure(c)).collect();
+    let fitted = initial_candidates(&if_free, outputs, sensors, set, &config, watching)?;
+    let fresh: Vec<Candidate> = fitted
+        .into_iter()
+        .filter(|c| !taken.contains(&structure(c)))
+        .take(if_free.len())
+        .collect();
+    let tally = Tally::start(watching.0, watching.1, Phase::Simulating, fresh.len());
+    let mut starts = Vec::with_capacity(fresh.len());
+    for candidate in fresh {
+        stop_point()?;
+        let reward = score(spec, &candidate, &config)?;
+        tally.tick();
+        starts.push((candidate, reward));
+    }
+    Ok(starts)
 }
 
 /// Whether `a` (a candidate and its score) is better than `b` under `objective`: the higher

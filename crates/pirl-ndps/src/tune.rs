@@ -37,6 +37,15 @@
 //! the answer and the best other steps, and gives the other half to the climb that ranks best
 //! by then: one round of successive halving (Jamieson and Talwalkar, 2016), for the price of
 //! one scoring of each start.
+//!
+//! The structure can matter more than any θ of it. On Pendulum-v1 a single PID term on the
+//! angle's sine swings the pendulum up and holds it there once its derivative gain is five
+//! times what imitation of the TD3 oracle fits; untuned it scores below the `if`s imitation
+//! prefers, so neither the search nor a projection from an `if` program ever keeps it, and no
+//! tuning of those `if`s comes near it; nor does the PID term on the angular velocity, which
+//! scores better untuned. A tuning with `if_free_starts` also climbs from the sketch's
+//! programs without an `if`, one of each structure, fitted to the same histories, as more
+//! starts.
 
 use crate::bayes::gaussian;
 use crate::histories::LabelledHistories;
@@ -75,6 +84,12 @@ pub struct Tuning {
     /// ledges, on which the one-fifth rule, failing at every ledge's edge, narrows the step to
     /// nothing and the climb stops near where it started. 0: the step narrows without end.
     pub min_step: f64,
+    /// Whether the tuning also climbs from the sketch's programs without an `if`, one of each
+    /// structure (its templates of no `if` and at least one parameter, fitted to the search's
+    /// histories) but those it climbs from already: more starts, sharing the budget as
+    /// `starts` do. Imitation may prefer a structure whose θ no tuning makes good to a simpler
+    /// one that tunes far (Pendulum-v1's).
+    pub if_free_starts: bool,
 }
 
 impl Tuning {
@@ -312,6 +327,7 @@ mod tests {
             perturbations: Vec::new(),
             starts: 1,
             min_step,
+            if_free_starts: false,
         };
         for (given, least) in [(0.1, 0.1), (-1.0, 0.0), (2.0, 1.0), (f64::NAN, 0.0)] {
             assert_eq!(tuning(given).least_step(), least, "min_step {given}");

@@ -170,6 +170,7 @@ fn tuning_configs(max_iterations: usize, starts: usize) -> (SearchConfig, Tuning
         perturbations: Vec::new(),
         starts,
         min_step: 0.0,
+        if_free_starts: false,
     };
     let tuned = SearchConfig {
         tuning: Some(tuning.clone()),
@@ -415,4 +416,65 @@ fn the_runner_fits_with_the_fitter_it_is_given() {
         .run(&spec, &mut oracle.clone())
         .unwrap();
     assert_eq!(found, plain);
+}
+
+/// Pendulum-v1's swing-up and hold in one PID term on the angle's sine, which imitation of it
+/// recovers.
+const PENDULUM_PID: &str = "#! env=Pendulum-v1 window=5\n-1.77 * (-0.002 - peek(h_sin_theta, -1)) + 2.157 * fold(+, (-0.002 - h_sin_theta)) + 110.44 * (peek(h_sin_theta, -2) - peek(h_sin_theta, -1))";
+/// A bang-bang program on the angular velocity, which no tuning of its four constants makes
+/// hold the pendulum up.
+const PENDULUM_BANG_BANG: &str =
+    "#! env=Pendulum-v1 window=5\nif 0.0 + 1.0 * peek(h_theta_dot, -1) > 0.0 then 2.0 else -2.0";
+
+#[test]
+fn a_tuning_from_the_if_free_programs_too_leaves_a_structure_that_no_tuning_makes_good() {
+    use pirl_core::{History, Policy};
+    let spec = EnvSpec::new("Pendulum-v1", &EnvOptions::default()).unwrap();
+    let probe = pirl_core::EnvFactory::make(&spec);
+    let teacher = pirl_lang::parse_program(PENDULUM_PID).unwrap();
+    let mut teacher =
+        pirl_lang::ProgramPolicy::new(&teacher, probe.observation_space(), probe.action_space()).unwrap();
+    let start = pirl_lang::parse_program(PENDULUM_BANG_BANG).unwrap();
+    let mut search = |if_free_starts: bool| {
+        let config = SearchConfig {
+            sketch: Sketch::control(),
+            reward_episodes: 4,
+            max_iterations: 0,
+            tuning: Some(Tuning {
+                evaluations: 8,
+                reach: 1.0,
+                perturbations: Vec::new(),
+                starts: 1,
+                min_step: 0.1,
+                if_free_starts,
+            }),
+            ..config(Arc::new(quick_bayes()))
+        };
+        let mut oracle = |h: &History| teacher.act(h);
+        Runner::new(config)
+            .with_start(start.clone())
+            .run(&spec, &mut oracle)
+            .unwrap()
+    };
+    let (alone, with) = (search(false), search(true));
+    // The tuned step's program as the tuning left it (the answer is that, simplified).
+    let tuned = |found: &Found| found.log.last().unwrap().program.clone();
+    eprintln!(
+        "alone {}: {}\nwith {}: {}",
+        alone.reward,
+        tuned(&alone),
+        with.reward,
+        tuned(&with)
+    );
+    assert!(tuned(&alone).starts_with("if "), "{}", tuned(&alone));
+    assert!(!tuned(&with).contains("if "), "{}", tuned(&with));
+    assert!(
+        with.reward > alone.reward + 100.0,
+        "{} against {}",
+        with.reward,
+        alone.reward
+    );
+    assert_eq!(with.log.len(), 2, "the start, then the tuning: {:?}", with.log);
+    assert!(with.log[1].tuned && with.log[1].reward == with.reward);
+    assert_eq!(search(true).program, with.program, "the same seed tunes the same");
 }

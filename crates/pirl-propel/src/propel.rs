@@ -84,7 +84,8 @@ pub struct Round {
     /// Environment steps its lift trained for.
     pub lift_steps: usize,
     /// The mixed policy's mean return after its lift, over the learner's evaluation episodes:
-    /// the lift's last evaluation for a residual actor, which learns inside the mixed policy;
+    /// for a residual actor, which learns inside the mixed policy, the evaluation of the one
+    /// the lift kept (the best of its evaluations);
     /// an evaluation of the program overruled by the Q-network for discrete actions, whose
     /// DQN learns and evaluates on its own (none without a lift).
     pub lift_return: Option<f64>,
@@ -384,12 +385,14 @@ fn lift(
     }
 }
 
-/// A lift's model and its last evaluation, unless a stop request ended it.
+/// A lift's model and that model's evaluation, unless a stop request ended it: the model is
+/// the best of the lift's evaluations, so its return is their highest, not necessarily the
+/// last.
 fn finished<M>(trained: Trained<M>) -> Option<(M, Option<f64>)> {
     if matches!(trained.finish, Finish::Interrupted { .. }) {
         return None;
     }
-    let lift_return = trained.curve.last().map(|p| p.eval_return);
+    let lift_return = trained.curve.iter().map(|p| p.eval_return).reduce(f64::max);
     Some((trained.model, lift_return))
 }
 
@@ -441,4 +444,39 @@ fn project(
         return Ok((found.reward, None));
     }
     Ok((found.reward, Some(found)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pirl_neural::CurvePoint;
+
+    fn point(step: usize, eval_return: f64) -> CurvePoint {
+        CurvePoint {
+            step,
+            episodes: step / 10,
+            train_return: f64::NAN,
+            eval_return,
+        }
+    }
+
+    #[test]
+    fn a_lift_reports_the_return_of_the_model_it_keeps_not_its_last_evaluation() {
+        let trained = |finish| Trained {
+            model: "the best evaluated",
+            curve: vec![point(100, -300.0), point(200, -180.0), point(300, -250.0)],
+            finish,
+        };
+        assert_eq!(
+            finished(trained(Finish::Done)),
+            Some(("the best evaluated", Some(-180.0)))
+        );
+        assert_eq!(finished(trained(Finish::Interrupted { step: 300 })), None);
+        let unevaluated = Trained {
+            model: "the start",
+            curve: Vec::new(),
+            finish: Finish::Done,
+        };
+        assert_eq!(finished(unevaluated), Some(("the start", None)));
+    }
 }

@@ -1,7 +1,7 @@
 //! A loop's rounds in a directory, written after every round, to read back and resume from:
 //!
-//! - `propel.json`: what the loop is (the environment and its seed), so that a directory is
-//!   resumed only by the run that wrote it;
+//! - `propel.json`: what the loop is (the environment, its seed, and a key of whatever else
+//!   shapes its rounds), so that a directory is resumed only by the loop that wrote it;
 //! - `rounds.jsonl`: the round log, one [`Round`] per line, the start's first;
 //! - `program.pirl`: the best program, and `program-rounded.pirl`, the same with its constants
 //!   rounded;
@@ -73,8 +73,9 @@ pub struct LoopIdentity {
     pub env: String,
     /// The loop's seed.
     pub seed: u64,
-    /// Whatever else tells this loop from another in the same directory (a table's stage
-    /// key: its start, budget and projection); none for `pirl propel`'s loops.
+    /// Whatever else tells this loop from another in the same directory: a table's stage key
+    /// (its start, budget and projection), or `pirl propel`'s start and settings; none if
+    /// nothing else does.
     #[serde(default, skip_serializing_if = "serde_json::Value::is_null")]
     pub key: serde_json::Value,
 }
@@ -95,9 +96,39 @@ impl LoopIdentity {
         Self { key, ..self }
     }
 
-    fn text(&self) -> String {
-        format!("{} from seed {}", self.env, self.seed)
+    /// The loop as an error names it beside `other`: its environment and seed, and the fields
+    /// of its key in which it differs from `other`'s (a plain value as it is, a nested one by
+    /// its name alone).
+    fn text_beside(&self, other: &LoopIdentity) -> String {
+        let mut text = format!("{} from seed {}", self.env, self.seed);
+        let names: std::collections::BTreeSet<&String> = [&self.key, &other.key]
+            .into_iter()
+            .filter_map(serde_json::Value::as_object)
+            .flat_map(|fields| fields.keys())
+            .filter(|name| key_field(&self.key, name) != key_field(&other.key, name))
+            .collect();
+        let mut differing: Vec<String> = names
+            .into_iter()
+            .map(|name| match key_field(&self.key, name) {
+                Some(serde_json::Value::Object(_) | serde_json::Value::Array(_)) => format!("another {name}"),
+                Some(value) => format!("{name} {value}"),
+                None => format!("no {name}"),
+            })
+            .collect();
+        if differing.is_empty() && self.key != other.key {
+            differing.push("another key".into());
+        }
+        if !differing.is_empty() {
+            text.push_str(" with ");
+            text.push_str(&differing.join(", "));
+        }
+        text
     }
+}
+
+/// A key's field `name`, if the key is an object with one.
+fn key_field<'k>(key: &'k serde_json::Value, name: &str) -> Option<&'k serde_json::Value> {
+    key.as_object().and_then(|fields| fields.get(name))
 }
 
 /// The Q-network's manifest.
@@ -153,8 +184,8 @@ pub fn load(dir: &Path, identity: &LoopIdentity) -> Result<Option<PropelState>, 
     if &found != identity {
         return Err(StoreError::Another {
             path: manifest_path,
-            found: found.text(),
-            expected: identity.text(),
+            found: found.text_beside(identity),
+            expected: identity.text_beside(&found),
         });
     }
     let log = std::fs::read_to_string(&rounds_path).map_err(io(&rounds_path))?;
@@ -200,4 +231,44 @@ pub fn load(dir: &Path, identity: &LoopIdentity) -> Result<Option<PropelState>, 
         rounded,
         q,
     }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn another_loop_is_named_by_the_settings_it_differs_in() {
+        let saved = LoopIdentity::new("CartPole-v0", 0).with_key(json!({
+            "start": "if x > 0 then 1 else 0",
+            "q_gap": 1.0,
+            "projection": {"episodes": 500},
+        }));
+        let this = LoopIdentity::new("CartPole-v0", 0).with_key(json!({
+            "start": "if x > 0 then 1 else 0",
+            "q_gap": 0.5,
+            "projection": {"episodes": 5},
+            "smoke": true,
+        }));
+        assert_eq!(
+            saved.text_beside(&this),
+            "CartPole-v0 from seed 0 with another projection, q_gap 1.0, no smoke"
+        );
+        assert_eq!(
+            this.text_beside(&saved),
+            "CartPole-v0 from seed 0 with another projection, q_gap 0.5, smoke true"
+        );
+        let unkeyed = LoopIdentity::new("CartPole-v0", 1);
+        assert_eq!(
+            unkeyed.text_beside(&LoopIdentity::new("CartPole-v0", 2)),
+            "CartPole-v0 from seed 1"
+        );
+        assert_eq!(
+            LoopIdentity::new("CartPole-v0", 1)
+                .with_key(json!(3))
+                .text_beside(&unkeyed),
+            "CartPole-v0 from seed 1 with another key"
+        );
+    }
 }
