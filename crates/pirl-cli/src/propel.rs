@@ -147,10 +147,9 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         (None, None) => unreachable!("clap requires --from or --oracle"),
     };
     // What shapes the rounds besides the environment and seed; not `--rounds`, which a resume
-    // may raise to go on.
+    // may raise to go on, nor `--lift-steps`, which each round logs.
     let identity = LoopIdentity::new(stage_name(&spec), args.seed).with_key(serde_json::json!({
         "start": start.to_text(Style::Paper),
-        "lift_steps": args.lift_steps,
         "residual_bound": args.residual_bound,
         "q_gap": args.q_gap,
         "smoke": args.smoke,
