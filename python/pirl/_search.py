@@ -153,7 +153,8 @@ def search(
             templates, for environments stepped in Python) or ``smoke`` (a pipeline check);
             ``overrides`` changes single fields (``max_iterations``, ``reward_episodes``, …;
             ``tuning``: that many evaluations of the objective tune the program found, its
-            structure kept, 0 or absent not at all, as the paper's search).
+            structure kept, or for continuous actions also climbing from the sketch's programs
+            without an ``if``; 0 or absent not at all, as the paper's search).
         seed: the search's seed: the same seed gives the same program, whatever the threads.
         sensors: a Gymnasium environment's observation channel names, as programs read them.
         actions: a Box action space's output names (default ``a0``, ``a1``, …).
