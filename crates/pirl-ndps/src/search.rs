@@ -707,10 +707,10 @@ fn other_starts(best: &Candidate, mut chosen: Vec<(Candidate, f64)>, starts: usi
     others
 }
 
-/// The sketch's programs without an `if` that have a parameter to tune (of `templates`), one
-/// of each structure but `except`'s, fitted to `set` as initialisation fits the sketch's
-/// templates, each with its score: for several outputs, the combinations initialisation would
-/// simulate, closest first, as many as there are such templates.
+/// The sketch's programs without an `if` that have a parameter to tune: one of each such
+/// structure among `templates` but `except`'s, fitted to `set` as initialisation fits the
+/// sketch's templates, each with its score (for several outputs, the combinations
+/// initialisation would simulate, closest first, as many as there are such templates).
 fn if_free_starts(
     spec: &dyn EnvFactory,
     templates: &[Template],

@@ -39,13 +39,14 @@
 //! one scoring of each start.
 //!
 //! The structure can matter more than any θ of it. On Pendulum-v1 a single PID term on the
-//! angle's sine swings the pendulum up and holds it there once its derivative gain is five
-//! times what imitation of the TD3 oracle fits; untuned it scores below the `if`s imitation
-//! prefers, so neither the search nor a projection from an `if` program ever keeps it, and no
-//! tuning of those `if`s comes near it; nor does the PID term on the angular velocity, which
-//! scores better untuned. A tuning with `if_free_starts` also climbs from the sketch's
-//! programs without an `if`, one of each structure, fitted to the same histories, as more
-//! starts.
+//! angle's sine swings the pendulum up and holds it there once its derivative gain is several
+//! times what imitation of the TD3 oracle fits (19 for Table 6's seed-1 oracle, where the
+//! programs that hold it have 60 to 120); untuned it scores below the `if`s imitation prefers,
+//! so neither the search nor a projection from an `if` program ever keeps it, and no tuning of
+//! those `if`s comes near it. Nor does the PID term on the angular velocity, which untuned
+//! scores better than the sine's. A tuning with `if_free_starts` also climbs from the
+//! sketch's programs without an `if`, one of each structure, fitted to the same histories, as
+//! more starts.
 
 use crate::bayes::gaussian;
 use crate::histories::LabelledHistories;
