@@ -745,15 +745,7 @@ fn if_free_starts(
         .filter(|c| !taken.contains(&structure(c)))
         .take(if_free.len())
         .collect();
-    let tally = Tally::start(watching.0, watching.1, Phase::Simulating, fresh.len());
-    let mut starts = Vec::with_capacity(fresh.len());
-    for candidate in fresh {
-        stop_point()?;
-        let reward = score(spec, &candidate, &config)?;
-        tally.tick();
-        starts.push((candidate, reward));
-    }
-    Ok(starts)
+    scored(spec, fresh, &config, watching)
 }
 
 /// Whether `a` (a candidate and its score) is better than `b` under `objective`: the higher
@@ -773,28 +765,38 @@ fn best_by_score(
     fitted: Vec<Candidate>,
     count: usize,
     config: &SearchConfig,
-    (watch, iteration): Watching,
+    watching: Watching,
 ) -> Result<(Candidate, f64), SearchError> {
-    let mut best: Option<(Candidate, f64)> = None;
-    let tally = Tally::start(
-        watch,
-        iteration,
-        Phase::Simulating,
-        count.max(1).min(fitted.len()),
-    );
-    for candidate in fitted.into_iter().take(count.max(1)) {
+    let pool = fitted.into_iter().take(count.max(1)).collect();
+    let best = scored(spec, pool, config, watching)?
+        .into_iter()
+        .reduce(|top, next| {
+            if better(&*config.objective, (&next.0, next.1), (&top.0, top.1)) {
+                next
+            } else {
+                top
+            }
+        });
+    Ok(best.expect("a pool holds at least one candidate"))
+}
+
+/// Each of `candidates` with its score, simulated one after the other in order, a stop
+/// request honoured between them.
+fn scored(
+    spec: &dyn EnvFactory,
+    candidates: Vec<Candidate>,
+    config: &SearchConfig,
+    (watch, iteration): Watching,
+) -> Result<Vec<(Candidate, f64)>, SearchError> {
+    let tally = Tally::start(watch, iteration, Phase::Simulating, candidates.len());
+    let mut scored = Vec::with_capacity(candidates.len());
+    for candidate in candidates {
         stop_point()?;
         let reward = score(spec, &candidate, config)?;
         tally.tick();
-        let wins = match &best {
-            None => true,
-            Some((top, top_reward)) => better(&*config.objective, (&candidate, reward), (top, *top_reward)),
-        };
-        if wins {
-            best = Some((candidate, reward));
-        }
+        scored.push((candidate, reward));
     }
-    Ok(best.expect("a pool holds at least one candidate"))
+    Ok(scored)
 }
 
 /// The current candidate refitted from its θ, then, for each output in turn, the candidates
